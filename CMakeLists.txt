@@ -1,0 +1,57 @@
+# SPDX-License-Identifier: MIT
+# cfddem: header-only C++20 library for unresolved (volume-averaged) CFD-DEM coupling.
+cmake_minimum_required(VERSION 3.25)
+project(cfddem VERSION 0.1.0 DESCRIPTION "Unresolved CFD-DEM coupling, header-only" LANGUAGES CXX)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+option(CFDDEM_USE_OPENMP "Link OpenMP into cfddem::cfddem when it is found" ON)
+option(CFDDEM_BUILD_TESTS "Build the unit tests (top-level builds only)" ${PROJECT_IS_TOP_LEVEL})
+option(CFDDEM_BUILD_BENCH "Build the benchmarks (top-level builds only)" ${PROJECT_IS_TOP_LEVEL})
+option(CFDDEM_BUILD_EXAMPLES "Build the example programs (top-level builds only)" ${PROJECT_IS_TOP_LEVEL})
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+if(CFDDEM_USE_OPENMP)
+  find_package(OpenMP COMPONENTS CXX)
+endif()
+
+add_library(cfddem INTERFACE)
+add_library(cfddem::cfddem ALIAS cfddem)
+target_include_directories(cfddem INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(cfddem INTERFACE cxx_std_20)
+target_link_libraries(cfddem INTERFACE Eigen3::Eigen)
+set(CFDDEM_WITH_OPENMP OFF)
+if(CFDDEM_USE_OPENMP AND OpenMP_CXX_FOUND)
+  target_link_libraries(cfddem INTERFACE OpenMP::OpenMP_CXX)
+  set(CFDDEM_WITH_OPENMP ON)
+endif()
+
+# ---- install + export: find_package(cfddem) ----
+install(TARGETS cfddem EXPORT cfddemTargets)
+install(DIRECTORY include/cfddem DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(CFDDEM_CMAKE_DIR ${CMAKE_INSTALL_DATADIR}/cmake/cfddem)
+install(EXPORT cfddemTargets NAMESPACE cfddem:: DESTINATION ${CFDDEM_CMAKE_DIR})
+configure_package_config_file(cmake/cfddemConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/cfddemConfig.cmake INSTALL_DESTINATION ${CFDDEM_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/cfddemConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${PROJECT_BINARY_DIR}/cfddemConfig.cmake ${PROJECT_BINARY_DIR}/cfddemConfigVersion.cmake
+  DESTINATION ${CFDDEM_CMAKE_DIR})
+
+if(PROJECT_IS_TOP_LEVEL)
+  include(cmake/cfddem_warnings.cmake)
+endif()
+
+if(CFDDEM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(CFDDEM_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(CFDDEM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

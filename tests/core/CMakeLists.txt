@@ -1,0 +1,3 @@
+cfddem_add_test(core_validate_test validate_test.cpp)
+cfddem_add_test(core_material_test material_test.cpp)
+cfddem_add_test(core_time_step_test time_step_test.cpp)

@@ -1,0 +1,1 @@
+cfddem_add_test(geometry_scene_test scene_test.cpp)
