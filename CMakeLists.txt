@@ -43,6 +43,8 @@ install(FILES ${PROJECT_BINARY_DIR}/cfddemConfig.cmake ${PROJECT_BINARY_DIR}/cfd
 
 if(PROJECT_IS_TOP_LEVEL)
   include(cmake/cfddem_warnings.cmake)
+  # Every program of ours (examples, benchmarks, tests) lands in <build>/bin.
+  set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 endif()
 
 if(CFDDEM_BUILD_TESTS)
