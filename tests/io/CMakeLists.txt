@@ -1,0 +1,1 @@
+cfddem_add_test(io_progress_test progress_test.cpp)
