@@ -1,0 +1,16 @@
+// SPDX-License-Identifier: MIT
+/// @file dem.hpp  Umbrella of the DEM layer: particles, materials, contact and rolling laws, walls,
+/// integrator, neighbour search and the Engine.
+#pragma once
+
+#include <cfddem/dem/concepts.hpp>
+#include <cfddem/dem/contact/hertz_mindlin.hpp>
+#include <cfddem/dem/engine.hpp>
+#include <cfddem/dem/integrate/velocity_verlet.hpp>
+#include <cfddem/dem/material_table.hpp>
+#include <cfddem/dem/neighbor/neighbor.hpp>
+#include <cfddem/dem/particle_set.hpp>
+#include <cfddem/dem/rolling/cdt.hpp>
+#include <cfddem/dem/rolling/epsd.hpp>
+#include <cfddem/dem/rolling/none.hpp>
+#include <cfddem/dem/walls/wall_set.hpp>

@@ -1,0 +1,194 @@
+// SPDX-License-Identifier: MIT
+/// @file hertz_mindlin.hpp  Hertz normal force with viscoelastic damping from the coefficient of
+/// restitution, Mindlin tangential spring with history and Coulomb cap: the LIGGGHTS 3.8
+/// `hertz tangential history` law of MODEL.md section 11, with two cfddem defaults that differ from
+/// LIGGGHTS (both switchable, see Params):
+///
+/// 1. The normal force is clipped at zero (no pull at the end of a damped rebound). Clipping changes
+///    the restitution the damping law returns (e = 0.69 requested gives 0.710, 0.05 gives 0.213),
+///    so with clipping the damping coefficient is calibrated so that the continuous clipped law
+///    returns the requested e exactly (detail::clipped_damping_coefficient). The law remains
+///    velocity-independent (e does not depend on impact speed, masses or stiffness).
+/// 2. The dashpot is evaluated pair-implicitly (NormalDamping::pair_implicit): the normal force
+///    uses the end-of-step normal velocity that this contact alone would produce,
+///    v* = (v_half + dt F_el / (2 m*)) / (1 + a) with a = dt gamma_n / (2 m*), which gives
+///    F_n = (k_n delta - gamma_n v_n,half) / (1 + a). LIGGGHTS uses the half-step velocity
+///    (NormalDamping::half_step), which loses accuracy at coarse dt for strong damping (e = 0.05
+///    needs about t_c/650 for 1 %) and becomes unstable (energy gain) when dt gamma_n / m* > ~1.
+///    The pair-implicit form is the explicit force divided by (1 + a) > 1, a function of delta only
+///    in its elastic part and dissipative in its damping part, so it cannot add energy in a
+///    many-body bed; for e = 1 it is identical to LIGGGHTS. docs/dem.md has the e-versus-dt table.
+///
+/// Params::liggghts() reproduces LIGGGHTS exactly (tensile end, standard beta, half-step dashpot).
+#pragma once
+
+#include <cfddem/core/material.hpp>
+#include <cfddem/core/types.hpp>
+#include <cfddem/core/validate.hpp>
+#include <cfddem/dem/material_table.hpp>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <string_view>
+
+namespace cfddem::dem::contact {
+
+/// Constants of one type pair, precomputed by the engine (one small table entry per type pair).
+struct PairCoefficients {
+  double y_eff = 0.0;   ///< Y* [Pa]
+  double g_eff = 0.0;   ///< G* [Pa]
+  double damp_n = 0.0;  ///< gamma_n = damp_n sqrt(S_n m*) [-] (LIGGGHTS: -2 sqrt(5/6) beta)
+  double damp_t = 0.0;  ///< gamma_t = damp_t sqrt(k_t m*) [-] (always -2 sqrt(5/6) beta, as LIGGGHTS)
+  double mu = 0.0;      ///< sliding friction [-]
+  double mu_r = 0.0;    ///< rolling friction [-]
+  double eta_r = 0.0;   ///< rolling viscous damping [-]
+};
+
+/// Geometry and kinematics of one contact; body j is the other particle or the wall.
+struct ContactInput {
+  Vec3 n;          ///< unit normal from j to i
+  double delta;    ///< overlap [m], > 0
+  double r_eff;    ///< R* [m] (r_i for a wall)
+  double m_eff;    ///< m* [kg] (m_i for a wall)
+  double c_i;      ///< lever r_i - delta/2 [m]
+  double c_j;      ///< lever r_j - delta/2 [m] (0 for a wall)
+  Vec3 v_rel;      ///< v_i - v_j [m/s]
+  Vec3 omega_sum;  ///< c_i omega_i + c_j omega_j [m rad/s] (c_i omega_i for a wall)
+};
+
+/// What a contact does to its two bodies.
+struct ContactOutput {
+  Vec3 force_i;     ///< on i [N]; -force_i on j
+  Vec3 n_cross_ft;  ///< n x F_t [N]: torque on i is -c_i n x F_t, on j -c_j n x F_t
+  double f_n;       ///< normal force (after clipping) [N]
+  double k_n;       ///< normal stiffness (4/3) Y* sqrt(R* delta) [N/m]
+};
+
+/// How the normal dashpot is evaluated in the time integration.
+enum class NormalDamping {
+  half_step,      ///< LIGGGHTS: with the half-step (drifted) normal velocity
+  pair_implicit,  ///< with the pair-local implicit end-of-step velocity (cfddem default)
+};
+
+namespace detail {
+/// Restitution of the continuous normal law with damping coefficient @p damp_n (gamma_n = damp_n
+/// sqrt(S_n m*)), clipped or tensile, from a fine RK4 head-on integration in units m* = 1,
+/// (4/3) Y* sqrt(R*) = 1, v = 1 (the law is scale-free, so this is the value for every pair).
+[[nodiscard]] inline double continuous_restitution(double damp_n, bool clip) {
+  const double c = damp_n * std::sqrt(1.5);  // gamma_n = c delta^(1/4) in these units
+  auto acc = [&](double d, double w) {
+    if (d <= 0.0) return 0.0;
+    double f = d * std::sqrt(d) + c * std::sqrt(std::sqrt(d)) * w;
+    if (clip) f = std::max(f, 0.0);
+    return -f;
+  };
+  const double h = 3.22 / 4000.0;  // undamped contact time is 3.2 in these units
+  double d = 0.0, w = 1.0;
+  for (long n = 0; n < 4000L * 400; ++n) {
+    const double k1d = w, k1w = acc(d, w);
+    const double k2d = w + 0.5 * h * k1w, k2w = acc(d + 0.5 * h * k1d, w + 0.5 * h * k1w);
+    const double k3d = w + 0.5 * h * k2w, k3w = acc(d + 0.5 * h * k2d, w + 0.5 * h * k2w);
+    const double k4d = w + h * k3w, k4w = acc(d + h * k3d, w + h * k3w);
+    const double dn = d + h / 6.0 * (k1d + 2 * k2d + 2 * k3d + k4d);
+    const double wn = w + h / 6.0 * (k1w + 2 * k2w + 2 * k3w + k4w);
+    if (dn <= 0.0 && n > 0) return -(w + d / (d - dn) * (wn - w));
+    d = dn;
+    w = wn;
+    if (clip && w < 0.0 && acc(d, w) == 0.0) return -w;  // clipped and receding: they coast apart
+  }
+  return 0.0;  // creeping for 400 contact times: effectively e = 0
+}
+
+/// Damping coefficient for which the clipped continuous law returns restitution @p e (bisection;
+/// e = 1 gives 0). Larger than the LIGGGHTS value -2 sqrt(5/6) beta(e) (3.55 versus 1.26 for e = 0.05).
+[[nodiscard]] inline double clipped_damping_coefficient(double e) {
+  if (e >= 1.0) return 0.0;
+  double lo = 0.0, hi = 1.0;
+  while (continuous_restitution(hi, true) > e) hi *= 2.0;
+  for (int it = 0; it < 40; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (continuous_restitution(mid, true) > e ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+}  // namespace detail
+
+struct HertzMindlin {
+  static constexpr std::string_view name = "hertz_mindlin";
+  /// Per-contact history: the tangential spring displacement xi [m].
+  using History = Vec3;
+
+  struct Params {
+    /// Allow the tensile end of a damped contact (LIGGGHTS default, `limitForce off`); cfddem
+    /// clips the normal force at zero by default.
+    bool tensile = false;
+    /// Dashpot evaluation (see the file comment).
+    NormalDamping damping = NormalDamping::pair_implicit;
+    /// With clipping: choose the normal damping so that the clipped law returns the requested e
+    /// (true, default) or use LIGGGHTS' beta(e) unchanged (false; then e comes out higher).
+    bool calibrate_clipped = true;
+
+    void validate() const {}  // every combination is valid
+    /// LIGGGHTS 3.8 exactly: tensile end, beta(e), half-step dashpot.
+    [[nodiscard]] static Params liggghts() { return Params{true, NormalDamping::half_step, false}; }
+  };
+
+  HertzMindlin() : HertzMindlin(Params{}) {}
+  explicit HertzMindlin(const Params& p) : p_(p) { p_.validate(); }
+  [[nodiscard]] const Params& params() const noexcept { return p_; }
+
+  /// Pair constants for materials @p a, @p b with interaction @p in (validated; messages name the
+  /// bad value).
+  [[nodiscard]] PairCoefficients coefficients(const Material& a, const Material& b, const Interaction& in) const {
+    a.validate("HertzMindlin: material i");
+    b.validate("HertzMindlin: material j");
+    in.validate("HertzMindlin: interaction");
+    PairCoefficients c;
+    c.y_eff = effective_youngs_modulus(a, b);
+    c.g_eff = effective_shear_modulus(a, b);
+    const double liggghts = -2.0 * std::sqrt(5.0 / 6.0) * restitution_damping_factor(in.restitution);
+    c.damp_t = liggghts;
+    c.damp_n = (!p_.tensile && p_.calibrate_clipped) ? detail::clipped_damping_coefficient(in.restitution) : liggghts;
+    c.mu = in.friction;
+    c.mu_r = in.rolling_friction;
+    c.eta_r = in.rolling_damping;
+    return c;
+  }
+
+  /// Force of one touching contact (delta > 0), updating its history @p xi (MODEL.md section 11).
+  [[nodiscard]] ContactOutput evaluate(const PairCoefficients& c, const ContactInput& in, History& xi,
+                                       double dt) const noexcept {
+    const double sq = std::sqrt(in.r_eff * in.delta);
+    const double k_n = (4.0 / 3.0) * c.y_eff * sq;
+    const double gamma_n = c.damp_n * std::sqrt(2.0 * c.y_eff * sq * in.m_eff);
+    const double v_n = in.v_rel.dot(in.n);
+    double f_n = k_n * in.delta - gamma_n * v_n;
+    if (p_.damping == NormalDamping::pair_implicit) f_n /= 1.0 + 0.5 * dt * gamma_n / in.m_eff;
+    if (!p_.tensile) f_n = std::max(f_n, 0.0);
+
+    // Tangential spring with history and Coulomb cap.
+    const double k_t = 8.0 * c.g_eff * sq;
+    const Vec3 v_t = in.v_rel - v_n * in.n + in.n.cross(in.omega_sum);
+    xi += v_t * dt;
+    xi -= xi.dot(in.n) * in.n;
+    Vec3 f_t = -k_t * xi;
+    const double f_cap = c.mu * std::abs(f_n);
+    const double ft2 = f_t.squaredNorm();
+    if (ft2 > f_cap * f_cap) {
+      const double ft = std::sqrt(ft2);
+      f_t *= f_cap / ft;
+      xi = f_t * (-1.0 / k_t);
+    } else {
+      const double gamma_t = c.damp_t * std::sqrt(k_t * in.m_eff);
+      f_t -= gamma_t * v_t;
+    }
+    return ContactOutput{f_n * in.n + f_t, in.n.cross(f_t), f_n, k_n};
+  }
+
+ private:
+  Params p_;
+};
+
+}  // namespace cfddem::dem::contact

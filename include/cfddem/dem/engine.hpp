@@ -1,0 +1,517 @@
+// SPDX-License-Identifier: MIT
+/// @file engine.hpp  dem::Engine<Contact, Rolling>: spheres with Hertz-Mindlin contacts, rolling
+/// resistance, scene walls, Verlet neighbour lists, velocity Verlet, coupling hooks, time-step limits.
+///
+/// One step (as LIGGGHTS nve/sphere): half kick and drift; delete particles past outlet faces;
+/// reorder by cell every reorder_every steps; rebuild neighbour and wall lists when some particle
+/// moved more than skin / 2; forces (gravity, coupling, pair contacts, wall contacts); half kick.
+///
+/// Threads (OpenMP): the force loop splits the particle rows into one contiguous block per thread;
+/// thread 0 accumulates into the particle arrays, each other thread into its own buffer, and the
+/// buffers are added in thread order, so results are bitwise reproducible for a given thread count
+/// (no atomics, static schedules only).
+#pragma once
+
+#include <cfddem/core/error.hpp>
+#include <cfddem/core/material.hpp>
+#include <cfddem/core/time_step.hpp>
+#include <cfddem/core/types.hpp>
+#include <cfddem/core/validate.hpp>
+#include <cfddem/dem/concepts.hpp>
+#include <cfddem/dem/contact/hertz_mindlin.hpp>
+#include <cfddem/dem/integrate/velocity_verlet.hpp>
+#include <cfddem/dem/material_table.hpp>
+#include <cfddem/dem/neighbor/cell_list.hpp>
+#include <cfddem/dem/neighbor/contact_history.hpp>
+#include <cfddem/dem/neighbor/verlet_list.hpp>
+#include <cfddem/dem/neighbor/wall_list.hpp>
+#include <cfddem/dem/particle_set.hpp>
+#include <cfddem/dem/rolling/cdt.hpp>
+#include <cfddem/dem/rolling/epsd.hpp>
+#include <cfddem/dem/rolling/none.hpp>
+#include <cfddem/dem/walls/wall_set.hpp>
+#include <cfddem/geometry/scene.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace cfddem::dem {
+
+/// Engine settings (SI).
+struct EngineParams {
+  double dt = 1e-6;                    ///< DEM time step [s]
+  Vec3 gravity{0.0, -9.81, 0.0};       ///< [m/s^2]
+  double skin = 1e-4;                  ///< Verlet skin [m], > 0 (0.5 to 1 radius is typical)
+  double expected_impact_speed = 1.0;  ///< relative impact speed for the Hertz and collision limits [m/s]
+  /// Refuse dt above this fraction of the smallest limit. 0.6 admits the duct-cavity study's
+  /// dt = 4.3e-6 s (0.57 of the Rayleigh time); 0.2 is the usual conservative rule.
+  double max_dt_fraction = 0.6;
+  int wall_type = 0;                   ///< material type of the scene's walls
+  int reorder_every = 1000;            ///< steps between cell-order reorderings (0 = never)
+  /// Radius [m] for a time-step check of every particle type at construction (0 = check only when
+  /// particles are added; the check is always repeated for each new smallest radius).
+  double reference_radius = 0.0;
+
+  void validate() const {
+    constexpr std::string_view o = "EngineParams";
+    require_positive(o, "dt", dt, "s");
+    require(gravity.allFinite(), o, "gravity must be finite");
+    require_positive(o, "skin", skin, "m", "use about 0.5 to 1 particle radius");
+    require_positive(o, "expected_impact_speed", expected_impact_speed, "m/s");
+    require_in_range(o, "max_dt_fraction", max_dt_fraction, "", 0.0, Bound::open, 1.0, Bound::closed);
+    require_in_range(o, "reorder_every", reorder_every, "steps", 0.0, Bound::closed, INFINITY, Bound::open);
+    require_non_negative(o, "reference_radius", reference_radius, "m");
+  }
+};
+
+/// Counts of touching contacts (computed on request, not in the step).
+struct ContactCounts {
+  Index particle_pairs = 0;  ///< touching particle-particle pairs
+  Index wall = 0;            ///< touching particle-wall contacts
+};
+
+template <class Contact = contact::HertzMindlin, class Rolling = rolling::None>
+class Engine {
+ public:
+  using ContactLaw = Contact;
+  using RollingLaw = Rolling;
+  /// Per-contact history: tangential spring plus the rolling policy's (none for None and Cdt).
+  struct History {
+    typename Contact::History t;
+    [[no_unique_address]] typename Rolling::History r;
+  };
+
+  /// Builds walls from @p scene and the pair constants from @p materials. Throws InvalidArgument on
+  /// bad parameters, a bad wall_type, or (with reference_radius > 0) a dt above the limit.
+  Engine(geometry::Scene scene, MaterialTable materials, EngineParams params,
+         typename Contact::Params contact_params = {}, typename Rolling::Params rolling_params = {})
+      : scene_(std::move(scene)),
+        materials_(std::move(materials)),
+        params_(params),
+        contact_(contact_params),
+        rolling_(rolling_params),
+        walls_(scene_),
+        list_(VerletList::Params{params.skin}),
+        pair_hist_(History{history_zero<typename Contact::History>(), history_zero<typename Rolling::History>()}),
+        wall_hist_(History{history_zero<typename Contact::History>(), history_zero<typename Rolling::History>()}) {
+    params_.validate();
+    require(materials_.type_count() > 0, "Engine", "the material table is empty");
+    materials_.check_type(params_.wall_type, "EngineParams: wall_type");
+    const int nt = materials_.type_count();
+    coeff_.resize(static_cast<std::size_t>(nt * nt));
+    for (int a = 0; a < nt; ++a)
+      for (int b = 0; b < nt; ++b)
+        coeff_[static_cast<std::size_t>(a * nt + b)] =
+            contact_.coefficients(materials_.material(a), materials_.material(b), materials_.interaction(a, b));
+    min_radius_.assign(static_cast<std::size_t>(nt), INFINITY);
+    if (params_.reference_radius > 0.0) {
+      std::vector<double> r(static_cast<std::size_t>(nt), INFINITY);
+      for (int a = 0; a < nt; ++a)
+        if (a != params_.wall_type || nt == 1) r[static_cast<std::size_t>(a)] = params_.reference_radius;
+      check_dt_(compute_limits_(r));
+    }
+  }
+
+  // ---- particles ----
+
+  /// Adds a sphere of material @p type (density from the table) and returns its id. Throws
+  /// InvalidArgument on a bad type, radius, position, or when its radius makes dt exceed the limit.
+  std::int64_t add_particle(int type, double radius, const Vec3& x, const Vec3& v = Vec3::Zero(),
+                            const Vec3& omega = Vec3::Zero()) {
+    materials_.check_type(type, "Engine::add_particle");
+    require_positive("Engine::add_particle", "radius", radius, "m");
+    if (radius < min_radius_[static_cast<std::size_t>(type)]) {
+      std::vector<double> r = min_radius_;
+      r[static_cast<std::size_t>(type)] = radius;
+      const TimeStepLimits lim = compute_limits_(r);
+      check_dt_(lim);
+      min_radius_ = std::move(r);
+      limits_ = lim;
+    }
+    const std::int64_t pid = p_.add(type, radius, materials_.material(type).density, x, v, omega);
+    const Index i = p_.size() - 1;
+    p_.force.col(i) = p_.mass[i] * params_.gravity;
+    list_.invalidate();
+    return pid;
+  }
+
+  /// Removes the particle with @p id (the last particle takes its index; all ids stay valid).
+  void remove_particle(std::int64_t id) {
+    p_.remove(id);
+    list_.invalidate();
+  }
+
+  // ---- time stepping ----
+
+  /// Advances @p n velocity-Verlet steps.
+  void step(int n = 1) {
+    for (int s = 0; s < n; ++s) step_once_();
+  }
+
+  // ---- views ----
+  [[nodiscard]] const ParticleSet& particles() const noexcept { return p_; }
+  /// Mutable state for setting velocities, positions or spins between steps (not the count: use
+  /// add_particle / remove_particle). Changed positions are picked up by the skin check.
+  [[nodiscard]] ParticleSet& state() noexcept { return p_; }
+  [[nodiscard]] Index particle_count() const noexcept { return p_.size(); }
+  [[nodiscard]] const Vec3Field& positions() const noexcept { return p_.x; }
+  [[nodiscard]] const Vec3Field& velocities() const noexcept { return p_.v; }
+  [[nodiscard]] const Vec3Field& angular_velocities() const noexcept { return p_.omega; }
+  [[nodiscard]] const ScalarField& radii() const noexcept { return p_.radius; }
+  [[nodiscard]] const ScalarField& masses() const noexcept { return p_.mass; }
+  [[nodiscard]] double dt() const noexcept { return params_.dt; }
+  [[nodiscard]] double time() const noexcept { return time_; }
+  [[nodiscard]] std::int64_t step_count() const noexcept { return steps_; }
+  [[nodiscard]] const EngineParams& params() const noexcept { return params_; }
+  [[nodiscard]] const MaterialTable& materials() const noexcept { return materials_; }
+  [[nodiscard]] const geometry::Scene& scene() const noexcept { return scene_; }
+  [[nodiscard]] const WallSet& walls() const noexcept { return walls_; }
+  [[nodiscard]] const Contact& contact_law() const noexcept { return contact_; }
+  /// Pair constants of types @p a, @p b.
+  [[nodiscard]] const contact::PairCoefficients& coefficients(int a, int b) const {
+    materials_.check_type(a, "Engine::coefficients");
+    materials_.check_type(b, "Engine::coefficients");
+    return coeff_[static_cast<std::size_t>(a * materials_.type_count() + b)];
+  }
+  /// Time-step limits for the particles added so far (all zero before the first).
+  [[nodiscard]] TimeStepLimits limits() const { return limits_; }
+  /// Particles deleted at outlet faces (and by delete_if).
+  [[nodiscard]] std::int64_t deleted_count() const noexcept { return deleted_; }
+  /// Neighbour-list builds so far.
+  [[nodiscard]] std::int64_t rebuild_count() const noexcept { return rebuilds_; }
+  [[nodiscard]] const VerletList& neighbor_list() const noexcept { return list_; }
+
+  // ---- coupling hooks (per particle index; they move with their particle) ----
+  [[nodiscard]] ScalarField& coupling_beta() noexcept { return p_.beta; }
+  [[nodiscard]] Vec3Field& coupling_fluid_velocity() noexcept { return p_.fluid_velocity; }
+  [[nodiscard]] Vec3Field& coupling_force() noexcept { return p_.coupling_force; }
+  [[nodiscard]] Vec3Field& coupling_torque() noexcept { return p_.coupling_torque; }
+  [[nodiscard]] ScalarField& added_mass_coefficient() noexcept { return p_.added_mass; }
+
+  /// Deletes every particle for which pred(x, index) is true (a deletion region); returns how many,
+  /// adding them to deleted_count().
+  template <class Pred>
+  Index delete_if(Pred&& pred) {
+    Index k = 0;
+    for (Index i = p_.size() - 1; i >= 0; --i)
+      if (pred(Vec3(p_.x.col(i)), i)) {
+        p_.remove_at(i);
+        ++k;
+      }
+    if (k > 0) list_.invalidate();
+    deleted_ += k;
+    return k;
+  }
+
+  // ---- diagnostics ----
+  [[nodiscard]] double kinetic_energy() const noexcept { return p_.kinetic_energy(); }
+  /// Gravitational potential energy -sum m g . x [J] (zero at the origin).
+  [[nodiscard]] double potential_energy() const noexcept {
+    double e = 0.0;
+    for (Index i = 0; i < p_.size(); ++i) e -= p_.mass[i] * params_.gravity.dot(p_.x.col(i));
+    return e;
+  }
+  /// Elastic energy of the normal Hertz springs, sum (8/15) Y* sqrt(R*) delta^(5/2) [J] (walls
+  /// included; the tangential springs are not counted).
+  [[nodiscard]] double elastic_energy() const {
+    double e = 0.0;
+    const int nt = materials_.type_count();
+    for_each_touching_([&](Index i, Index j, double delta) {
+      const int b = j >= 0 ? p_.type[static_cast<std::size_t>(j)] : params_.wall_type;
+      const double y = coeff_[static_cast<std::size_t>(p_.type[static_cast<std::size_t>(i)] * nt + b)].y_eff;
+      const double r = j >= 0 ? effective_radius(p_.radius[i], p_.radius[j]) : p_.radius[i];
+      e += 8.0 / 15.0 * y * std::sqrt(r) * std::pow(delta, 2.5);
+    });
+    return e;
+  }
+  /// Kinetic + gravitational + normal elastic energy [J].
+  [[nodiscard]] double total_energy() const { return kinetic_energy() + potential_energy() + elastic_energy(); }
+  /// Touching contacts now (geometric test; O(N) over the lists plus walls).
+  [[nodiscard]] ContactCounts contact_counts() const {
+    ContactCounts c;
+    for_each_touching_([&](Index, Index j, double) { (j >= 0 ? c.particle_pairs : c.wall)++; });
+    return c;
+  }
+
+ private:
+  geometry::Scene scene_;
+  MaterialTable materials_;
+  EngineParams params_;
+  Contact contact_;
+  [[no_unique_address]] Rolling rolling_;
+  WallSet walls_;
+  ParticleSet p_;
+  VerletList list_;
+  WallList wall_list_;
+  PairHistory<History> pair_hist_;
+  WallHistory<History> wall_hist_;
+  std::vector<contact::PairCoefficients> coeff_;  // type_count^2, row-major
+  std::vector<double> min_radius_;                // per type, INFINITY when none added
+  TimeStepLimits limits_;
+  std::vector<Vec3Field> fbuf_, tbuf_;            // per thread > 0
+  double time_ = 0.0;
+  std::int64_t steps_ = 0, deleted_ = 0, rebuilds_ = 0;
+  bool forces_valid_ = false;
+
+  // ---- limits ----
+  [[nodiscard]] TimeStepLimits compute_limits_(const std::vector<double>& min_r) const {
+    TimeStepLimits L;
+    L.rayleigh = L.hertz = L.collision = INFINITY;
+    const int nt = materials_.type_count();
+    const double v = params_.expected_impact_speed;
+    const bool clip = false;  // the LIGGGHTS (tensile) law's contact time: the shorter, safer one
+    auto mass_of = [&](int t, double r) { return materials_.material(t).density * 4.0 / 3.0 * pi * r * r * r; };
+    auto pair = [&](double m_eff, double r_eff, int a, int b) {
+      const double y = coeff_[static_cast<std::size_t>(a * nt + b)].y_eff;
+      const double e = materials_.interaction(a, b).restitution;
+      L.hertz = std::min(L.hertz, hertz_contact_time(m_eff, r_eff, y, v));
+      L.collision = std::min(L.collision, integrate_hertz_collision(m_eff, r_eff, y, e, v, clip).duration);
+    };
+    bool any = false;
+    for (int a = 0; a < nt; ++a) {
+      const double ra = min_r[static_cast<std::size_t>(a)];
+      if (!std::isfinite(ra)) continue;
+      any = true;
+      const double ma = mass_of(a, ra);
+      L.rayleigh = std::min(L.rayleigh, rayleigh_time(ra, materials_.material(a)));
+      pair(ma, ra, a, params_.wall_type);  // against a wall
+      for (int b = a; b < nt; ++b) {
+        const double rb = min_r[static_cast<std::size_t>(b)];
+        if (!std::isfinite(rb)) continue;
+        const double mb = mass_of(b, rb);
+        pair(effective_mass(ma, mb), effective_radius(ra, rb), a, b);
+      }
+    }
+    if (!any) return TimeStepLimits{};
+    L.smallest = std::min({L.rayleigh, L.hertz, L.collision});
+    L.smallest_name = L.smallest == L.rayleigh ? "rayleigh" : (L.smallest == L.hertz ? "hertz" : "collision");
+    return L;
+  }
+  void check_dt_(const TimeStepLimits& L) const {
+    if (L.smallest <= 0.0) return;
+    const double allowed = params_.max_dt_fraction * L.smallest;
+    if (params_.dt <= allowed) return;
+    throw InvalidArgument("Engine: dt = " + cfddem::detail::format_value(params_.dt) + " s exceeds max_dt_fraction " +
+                          cfddem::detail::format_value(params_.max_dt_fraction) + " x " + L.smallest_name + " time " +
+                          cfddem::detail::format_value(L.smallest) + " s = " + cfddem::detail::format_value(allowed) +
+                          " s; lower dt or raise EngineParams::max_dt_fraction");
+  }
+
+  // ---- step ----
+  void step_once_() {
+    const double dt = params_.dt;
+    if (!forces_valid_) {
+      maybe_rebuild_();
+      compute_forces_();
+      forces_valid_ = true;
+    }
+    integrate::kick_drift(p_, dt);
+    if (!walls_.outlets().empty()) {
+      Index k = 0;
+      for (Index i = p_.size() - 1; i >= 0; --i)
+        if (walls_.past_outlet(p_.x.col(i))) {
+          p_.remove_at(i);
+          ++k;
+        }
+      if (k > 0) list_.invalidate();
+      deleted_ += k;
+    }
+    if (params_.reorder_every > 0 && steps_ > 0 && steps_ % params_.reorder_every == 0 && p_.size() > 1) {
+      const std::vector<Index> perm = cell_order_permutation(p_.x, 2.0 * p_.radius.maxCoeff() + params_.skin);
+      p_.apply_permutation(perm);
+      list_.invalidate();
+    }
+    maybe_rebuild_();
+    compute_forces_();
+    integrate::half_kick(p_, dt);
+    time_ += dt;
+    ++steps_;
+  }
+
+  void maybe_rebuild_() {
+    if (!list_.needs_rebuild(p_.x)) return;
+    const std::span<const std::int64_t> ids(p_.id.data(), p_.id.size());
+    list_.build(p_.x, p_.radius, ids);
+    pair_hist_.update(list_);
+    wall_list_.build(p_.x, p_.radius, ids, walls_.size(), params_.skin,
+                     [this](int w, const Vec3& q) { return walls_.gap(w, q); });
+    wall_hist_.update(wall_list_);
+    ++rebuilds_;
+  }
+
+  [[nodiscard]] int threads_() const noexcept {
+#ifdef _OPENMP
+    return p_.size() >= 512 ? omp_get_max_threads() : 1;
+#else
+    return 1;
+#endif
+  }
+
+  void compute_forces_() {
+    integrate::body_and_coupling_forces(p_, params_.gravity);
+    const Index n = p_.size();
+    const int nt = threads_();
+    if (nt == 1) {
+      contacts_rows_(0, n, p_.force, p_.torque);
+      return;
+    }
+    if (static_cast<int>(fbuf_.size()) < nt - 1) {
+      fbuf_.resize(static_cast<std::size_t>(nt - 1));
+      tbuf_.resize(static_cast<std::size_t>(nt - 1));
+    }
+    for (int t = 0; t < nt - 1; ++t)
+      if (fbuf_[static_cast<std::size_t>(t)].cols() != n) {
+        fbuf_[static_cast<std::size_t>(t)].resize(3, n);
+        tbuf_[static_cast<std::size_t>(t)].resize(3, n);
+      }
+#ifdef _OPENMP
+#pragma omp parallel num_threads(nt)
+    {
+      const int t = omp_get_thread_num();
+      const Index i0 = n * t / nt, i1 = n * (t + 1) / nt;
+      if (t == 0) {
+        contacts_rows_(i0, i1, p_.force, p_.torque);
+      } else {
+        Vec3Field& f = fbuf_[static_cast<std::size_t>(t - 1)];
+        Vec3Field& q = tbuf_[static_cast<std::size_t>(t - 1)];
+        f.setZero();
+        q.setZero();
+        contacts_rows_(i0, i1, f, q);
+      }
+#pragma omp barrier
+#pragma omp for schedule(static)
+      for (Index i = 0; i < n; ++i)
+        for (int s = 0; s < nt - 1; ++s) {
+          p_.force.col(i) += fbuf_[static_cast<std::size_t>(s)].col(i);
+          p_.torque.col(i) += tbuf_[static_cast<std::size_t>(s)].col(i);
+        }
+    }
+#endif
+  }
+
+  static bool is_zero_(const History& h) noexcept {
+    if constexpr (std::is_same_v<typename Rolling::History, rolling::NoHistory>)
+      return h.t[0] == 0.0 && h.t[1] == 0.0 && h.t[2] == 0.0;
+    else
+      return h.t[0] == 0.0 && h.t[1] == 0.0 && h.t[2] == 0.0 && h.r[0] == 0.0 && h.r[1] == 0.0 && h.r[2] == 0.0;
+  }
+
+  /// Pair and wall contacts of rows [i0, i1): forces into F, torques into T (both bodies).
+  void contacts_rows_(Index i0, Index i1, Vec3Field& F, Vec3Field& T) {
+    const auto& off = list_.offsets();
+    const auto& nb = list_.neighbors();
+    const auto& woff = wall_list_.offsets();
+    const auto& wl = wall_list_.walls();
+    const int ntypes = materials_.type_count();
+    const double dt = params_.dt;
+    const History zero = pair_hist_.zero();
+    for (Index i = i0; i < i1; ++i) {
+      const Vec3 xi = p_.x.col(i);
+      const double ri = p_.radius[i], mi = p_.mass[i];
+      const int ti = p_.type[static_cast<std::size_t>(i)];
+      const contact::PairCoefficients* crow = coeff_.data() + static_cast<std::size_t>(ti * ntypes);
+      Vec3 fi = Vec3::Zero(), tqi = Vec3::Zero();
+      for (Index k = off[static_cast<std::size_t>(i)]; k < off[static_cast<std::size_t>(i) + 1]; ++k) {
+        const Index j = nb[static_cast<std::size_t>(k)];
+        const Vec3 d = xi - p_.x.col(j);
+        const double rj = p_.radius[j];
+        const double rs = ri + rj;
+        const double dsq = d.squaredNorm();
+        History& h = pair_hist_[k];
+        if (dsq >= rs * rs) {
+          if (!is_zero_(h)) h = zero;
+          continue;
+        }
+        const double dist = std::sqrt(dsq);
+        const double delta = rs - dist;
+        const Vec3 nrm = d / dist;
+        const double mj = p_.mass[j];
+        const double ci = ri - 0.5 * delta, cj = rj - 0.5 * delta;
+        const contact::PairCoefficients& c = crow[p_.type[static_cast<std::size_t>(j)]];
+        const double r_eff = ri * rj / rs, m_eff = mi * mj / (mi + mj);
+        const contact::ContactInput in{nrm,   delta, r_eff, m_eff, ci, cj, p_.v.col(i) - p_.v.col(j),
+                                       ci * p_.omega.col(i) + cj * p_.omega.col(j)};
+        const contact::ContactOutput out = contact_.evaluate(c, in, h.t, dt);
+        fi += out.force_i;
+        F.col(j) -= out.force_i;
+        tqi -= ci * out.n_cross_ft;
+        T.col(j) -= cj * out.n_cross_ft;
+        if constexpr (Rolling::enabled) {
+          const rolling::RollingInput rin{nrm, p_.omega.col(i) - p_.omega.col(j), out.k_n, delta, out.f_n, r_eff, ri, ci,
+                                          mi * ri * ri, mj * rj * rj, c.mu_r, c.eta_r, dt};
+          const Vec3 tr = rolling_.template torque<false>(rin, h.r);
+          tqi -= tr;
+          T.col(j) += tr;
+        }
+      }
+      // Walls.
+      const contact::PairCoefficients& cw = crow[params_.wall_type];
+      for (Index k = woff[static_cast<std::size_t>(i)]; k < woff[static_cast<std::size_t>(i) + 1]; ++k) {
+        const WallContact wc = walls_.contact(wl[static_cast<std::size_t>(k)], xi);
+        History& h = wall_hist_[k];
+        const double delta = ri - wc.gap;
+        if (delta <= 0.0) {
+          if (!is_zero_(h)) h = zero;
+          continue;
+        }
+        const double ci = ri - 0.5 * delta;
+        const contact::ContactInput in{wc.n, delta, ri, mi, ci, 0.0, p_.v.col(i), ci * p_.omega.col(i)};
+        const contact::ContactOutput out = contact_.evaluate(cw, in, h.t, dt);
+        fi += out.force_i;
+        tqi -= ci * out.n_cross_ft;
+        if constexpr (Rolling::enabled) {
+          const rolling::RollingInput rin{wc.n, p_.omega.col(i), out.k_n, delta, out.f_n, ri, ri, ci,
+                                          mi * ri * ri, 0.0, cw.mu_r, cw.eta_r, dt};
+          tqi -= rolling_.template torque<true>(rin, h.r);
+        }
+      }
+      F.col(i) += fi;
+      T.col(i) += tqi;
+    }
+  }
+
+  /// Calls f(i, j, delta) for every touching pair (j >= 0) and wall contact (j = -1), using the
+  /// current lists (or brute force when the lists are stale).
+  template <class Fn>
+  void for_each_touching_(Fn&& f) const {
+    const Index n = p_.size();
+    const bool fresh = list_.size() == n && !list_.needs_rebuild(p_.x);
+    if (fresh) {
+      const auto& off = list_.offsets();
+      const auto& nb = list_.neighbors();
+      for (Index i = 0; i < n; ++i)
+        for (Index k = off[static_cast<std::size_t>(i)]; k < off[static_cast<std::size_t>(i) + 1]; ++k) {
+          const Index j = nb[static_cast<std::size_t>(k)];
+          const double delta = p_.radius[i] + p_.radius[j] - (p_.x.col(i) - p_.x.col(j)).norm();
+          if (delta > 0.0) f(i, j, delta);
+        }
+    } else {
+      for (Index i = 0; i < n; ++i)
+        for (Index j = i + 1; j < n; ++j) {
+          const double delta = p_.radius[i] + p_.radius[j] - (p_.x.col(i) - p_.x.col(j)).norm();
+          if (delta > 0.0) f(i, j, delta);
+        }
+    }
+    for (Index i = 0; i < n; ++i)
+      for (int w = 0; w < walls_.size(); ++w) {
+        const double delta = p_.radius[i] - walls_.gap(w, p_.x.col(i));
+        if (delta > 0.0) f(i, Index{-1}, delta);
+      }
+  }
+};
+
+static_assert(DemEngine<Engine<contact::HertzMindlin, rolling::None>>);
+static_assert(DemEngine<Engine<contact::HertzMindlin, rolling::Cdt>>);
+static_assert(DemEngine<Engine<contact::HertzMindlin, rolling::Epsd>>);
+
+}  // namespace cfddem::dem
