@@ -1,0 +1,11 @@
+# SPDX-License-Identifier: MIT
+# DEM benchmarks. Shared by DEM-core (contact_kernel_bench, restitution_vs_dt) and DEM-infra
+# (dem_throughput, neighbor_bench): each appends only its own lines.
+# DEM-infra: throughput on the settled cavity bed (LIGGGHTS case B settings) and the neighbour rebuild.
+add_executable(dem_throughput dem_throughput.cpp)
+cfddem_target(dem_throughput)
+target_compile_definitions(dem_throughput PRIVATE CFDDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(neighbor_bench neighbor_bench.cpp)
+cfddem_target(neighbor_bench)
+target_link_libraries(neighbor_bench PRIVATE benchmark::benchmark)
+target_compile_definitions(neighbor_bench PRIVATE CFDDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
