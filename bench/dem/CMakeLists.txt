@@ -9,3 +9,6 @@ add_executable(neighbor_bench neighbor_bench.cpp)
 cfddem_target(neighbor_bench)
 target_link_libraries(neighbor_bench PRIVATE benchmark::benchmark)
 target_compile_definitions(neighbor_bench PRIVATE CFDDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# DEM-core: restitution versus time step for the damped-contact treatments (a table, not a timing).
+add_executable(restitution_vs_dt restitution_vs_dt.cpp)
+cfddem_target(restitution_vs_dt)

@@ -3,3 +3,4 @@
 # and DEM-infra (neighbor_* insert_* bed_*): each appends only its own lines.
 cfddem_add_test(dem_neighbor_list_test neighbor_list_test.cpp)
 cfddem_add_test(dem_insert_random_test insert_random_test.cpp)
+cfddem_add_test(dem_contact_restitution_test contact_restitution_test.cpp)

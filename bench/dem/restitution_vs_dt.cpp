@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: MIT
+// Restitution versus time step: the head-on collision of LIGGGHTS anchor case A (two spheres
+// r = 0.7 mm, rho = 2500, Y* = 3.3e8 Pa, v_rel = 0.26 m/s, 20 um gap, no gravity) run through
+// dem::Engine for three treatments of the damped normal contact:
+//   default   clipped normal force, damping calibrated for the clipped law, pair-implicit dashpot
+//   tens+pi   tensile end (LIGGGHTS law, beta(e)), pair-implicit dashpot
+//   liggghts  tensile end, beta(e), half-step dashpot (LIGGGHTS 3.8 exactly)
+// for e in {0.05, 0.0501, 0.69, 0.9}, at dt = t_c / N (t_c = damped contact time from
+// integrate_hertz_collision) and at the anchor's absolute dt values. The anchor's own LIGGGHTS
+// figures (RESULTS.md section 4) are printed next to the liggghts column where they exist.
+// Usage: restitution_vs_dt   (prints Markdown tables)
+#include <cfddem/dem.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+using namespace cfddem;
+using namespace cfddem::dem;
+
+namespace {
+struct Out {
+  double e = NAN, tc = NAN;
+};
+
+Out collide(double e, double dt, const contact::HertzMindlin::Params& cp) {
+  geometry::Scene s;
+  s.domain = geometry::Box{Vec3(-0.01, -0.01, -0.01), Vec3(0.01, 0.01, 0.01)};
+  const double y = youngs_modulus_for_self_effective(3.3e8, 0.23);
+  MaterialTable mt({Material{2500.0, y, 0.23}}, Interaction{e, 0.0, 0.0, 0.0});
+  EngineParams p;
+  p.dt = dt;
+  p.gravity.setZero();
+  p.skin = 1e-4;
+  p.expected_impact_speed = 0.26;
+  p.max_dt_fraction = 1.0;
+  Engine<> eng(s, mt, p, cp);
+  eng.add_particle(0, 7e-4, Vec3(-0.71e-3, 0, 0), Vec3(0.13, 0, 0));
+  eng.add_particle(0, 7e-4, Vec3(0.71e-3, 0, 0), Vec3(-0.13, 0, 0));
+  const auto& P = eng.particles();
+  // Contact time from the linearly interpolated zero crossings of the overlap (as the anchor).
+  auto overlap = [&] { return 1.4e-3 - (P.x.col(1) - P.x.col(0)).norm(); };
+  double prev = overlap(), t_on = NAN, t_off = NAN;
+  const int steps = static_cast<int>(2.5e-4 / dt) + 1;
+  for (int n = 0; n < steps; ++n) {
+    eng.step();
+    const double d = overlap();
+    const double t = eng.time();
+    if (prev <= 0.0 && d > 0.0 && std::isnan(t_on)) t_on = t - dt * d / (d - prev);
+    if (prev > 0.0 && d <= 0.0 && std::isnan(t_off)) t_off = t - dt * d / (d - prev);
+    prev = d;
+  }
+  return {(P.v(0, 1) - P.v(0, 0)) / 0.26, t_off - t_on};
+}
+}  // namespace
+
+int main() {
+  const double m = 2500.0 * 4.0 / 3.0 * pi * std::pow(7e-4, 3);
+  const contact::HertzMindlin::Params def{};
+  const contact::HertzMindlin::Params tens_pi{true, contact::NormalDamping::pair_implicit, false};
+  const contact::HertzMindlin::Params lig = contact::HertzMindlin::Params::liggghts();
+  // LIGGGHTS 3.8 measurements, RESULTS.md section 4 (dt -> e); 0.0501 stands in for 0.05.
+  const std::map<double, double> anchor_069{{1e-7, 0.689881}, {2e-7, 0.689653}, {5e-7, 0.688715}, {1e-6, 0.688322},
+                                            {2e-6, 0.684053}, {4.3e-6, 0.677859}, {5e-6, 0.693196}};
+  const std::map<double, double> anchor_005{{1e-7, 0.049532}, {2e-7, 0.048873}, {5e-7, 0.047001}, {1e-6, 0.043633},
+                                            {2e-6, 0.038229}, {4.3e-6, 0.023869}, {5e-6, 0.022187}};
+  for (double e : {0.05, 0.0501, 0.69, 0.9}) {
+    const double tc = integrate_hertz_collision(0.5 * m, 3.5e-4, 3.3e8, e, 0.26).duration;
+    std::printf("\n### e = %g (t_c = %.3f us from integrate_hertz_collision)\n\n", e, tc * 1e6);
+    std::printf("| dt | t_c/dt | e default | err | e tens+pi | err | e liggghts | err | LIGGGHTS 3.8 |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|\n");
+    std::vector<double> dts;
+    for (double nn : {10.0, 15.0, 20.0, 30.0, 50.0, 100.0, 200.0, 650.0}) dts.push_back(tc / nn);
+    for (double d : {1e-7, 1e-6, 2e-6, 4.3e-6, 5e-6}) dts.push_back(d);
+    for (double dt : dts) {
+      const Out a = collide(e, dt, def), b = collide(e, dt, tens_pi), c = collide(e, dt, lig);
+      std::string anchor = "";
+      const auto& tab = e == 0.69 ? anchor_069 : anchor_005;
+      if (e == 0.69 || e == 0.0501) {
+        const auto it = tab.find(dt);
+        if (it != tab.end()) anchor = std::to_string(it->second);
+      }
+      std::printf("| %.3g | %.1f | %.4f | %+.1f%% | %.4f | %+.1f%% | %.4f | %+.1f%% | %s |\n", dt, tc / dt, a.e,
+                  100 * (a.e / e - 1), b.e, 100 * (b.e / e - 1), c.e, 100 * (c.e / e - 1), anchor.c_str());
+    }
+  }
+  return 0;
+}
