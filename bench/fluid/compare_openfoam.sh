@@ -1,0 +1,44 @@
+#!/bin/bash
+# SPDX-License-Identifier: MIT
+# Side-by-side comparison of cfddem's duct_flow with the OpenFOAM icoFoam anchor (shared/anchors/openfoam)
+# on the straight duct and the duct-cavity scene at Re 500, N = 8, 10, 12 cells per Dh, plus the
+# Re 1241 centre-plane comparison against the anchor's CSV. One invocation runs everything, sequentially
+# (timings never overlap), and prints one table.
+#
+# Usage: bench/fluid/compare_openfoam.sh [path/to/duct_flow]
+#   env: SCRATCH (default /tmp/cfddem_fluid_compare), REUSE_OPENFOAM=1 reuses finished anchor runs,
+#        COURANT (duct_flow's dt = COURANT dx / U_avg, default 2), THREADS (duct_flow OpenMP threads, default 1)
+set -e
+HERE=$(dirname "$(readlink -f "$0")")
+DUCT_FLOW=${1:-$HERE/../../build/fluid/bin/duct_flow}
+DUCT_FLOW=$(readlink -f "$DUCT_FLOW")
+[ -x "$DUCT_FLOW" ] || { echo "duct_flow not found at $DUCT_FLOW (build the duct_flow target first)"; exit 2; }
+SCRATCH=${SCRATCH:-/tmp/cfddem_fluid_compare}
+COURANT=${COURANT:-2}
+THREADS=${THREADS:-1}
+mkdir -p "$SCRATCH"
+if [ ! -d "$SCRATCH/shared" ]; then cp -r /work/shared "$SCRATCH/shared"; chmod -R u+w "$SCRATCH/shared"; fi
+ANCHOR=$SCRATCH/shared/anchors/openfoam
+RUNROOT=$SCRATCH/ofruns
+if ! command -v icoFoam > /dev/null; then
+  echo "[$(date +%T)] installing OpenFOAM (Debian package openfoam)"; apt-get install -y openfoam > "$SCRATCH/apt.log" 2>&1
+fi
+if [ "${REUSE_OPENFOAM:-0}" = 1 ] && [ -f "$RUNROOT/summary.json" ]; then
+  echo "[$(date +%T)] reusing OpenFOAM runs in $RUNROOT"
+else
+  echo "[$(date +%T)] OpenFOAM anchor runs (straight duct and cavity, N = 8 10 12) in $RUNROOT"
+  RUNROOT=$RUNROOT "$ANCHOR/run.sh" cases duct cav > "$SCRATCH/openfoam.log" 2>&1
+  python3 "$ANCHOR/tools/analyse.py" "$RUNROOT" > "$SCRATCH/openfoam_tables.md"
+fi
+OURS=$SCRATCH/duct_flow; mkdir -p "$OURS"
+for n in 8 10 12; do
+  echo "[$(date +%T)] duct_flow straight N=$n"
+  "$DUCT_FLOW" --case straight --cells-per-dh $n --re 500 --courant "$COURANT" --threads "$THREADS" --t-end 15 > "$OURS/straight_$n.log"
+  echo "[$(date +%T)] duct_flow cavity N=$n"
+  "$DUCT_FLOW" --case cavity --cells-per-dh $n --re 500 --courant "$COURANT" --threads "$THREADS" --t-end 30 \
+      --csv "$OURS/cavity_$n.csv" > "$OURS/cavity_$n.log"
+done
+echo "[$(date +%T)] duct_flow cavity Re 1241 N=12 (centre plane vs the anchor's symmetric t = 15 s sample)"
+"$DUCT_FLOW" --case cavity --cells-per-dh 12 --re 1241 --courant 1 --threads "$THREADS" --t-end 15 --steady-tol 1e-12 \
+    --compare-csv "$ANCHOR/cav_Re1241_N12_t15_symmetric_centreplane.csv" > "$OURS/cavity_re1241.log"
+python3 "$HERE/compare_openfoam.py" "$RUNROOT/summary.json" "$OURS"

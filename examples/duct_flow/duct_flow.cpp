@@ -1,0 +1,204 @@
+// SPDX-License-Identifier: MIT
+// duct_flow: the reference fluid solver on the straight square duct and on the duct-cavity scene
+// (no particles), run to steady state. Prints progress, then one JSON object on its last line.
+//
+//   duct_flow --case straight|cavity --cells-per-dh N --re R [options]   (--help lists them)
+#include <cfddem/analysis/friction_factor.hpp>
+#include <cfddem/analysis/steady_state.hpp>
+#include <cfddem/fluid/fluid.hpp>
+#include <cfddem/geometry/duct_cavity.hpp>
+#include <cfddem/io/grid_vtk.hpp>
+#include <cfddem/io/slice_csv.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace cfddem;
+
+namespace {
+
+void usage() {
+  std::cout <<
+      "duct_flow: volume-averaged PISO (cfddem::fluid::Piso) on the straight duct or the duct-cavity scene\n"
+      "usage: duct_flow --case straight|cavity --cells-per-dh N --re R [options]\n"
+      "  --case straight|cavity   straight square duct of 8.5 Dh (from the developed profile) or the\n"
+      "                           duct-cavity scene (from rest, sudden start)\n"
+      "  --cells-per-dh N         cubic cells per hydraulic diameter (>= 4)\n"
+      "  --re R                   Reynolds number U_avg Dh / nu\n"
+      "options:\n"
+      "  --courant C              dt = C dx / U_avg (default 1.0)\n"
+      "  --t-end T                stop at T seconds at the latest (default 15 straight, 40 cavity)\n"
+      "  --steady-tol E           stop when dP changed by < E (relative) over 1 flow time Dh/U * 5 (default 1e-7)\n"
+      "  --correctors K           PISO correctors (default 2)\n"
+      "  --convection upwind|tvd  convection scheme (default upwind)\n"
+      "  --wall quadratic|half    wall closure (default quadratic)\n"
+      "  --start sudden|exponential  inlet start-up (default sudden)\n"
+      "  --nu NU                  kinematic viscosity (default 1.0023e-6, the OpenFOAM anchor's)\n"
+      "  --threads T              OpenMP threads (default: OpenMP's)\n"
+      "  --vtk FILE               write the final fields as VTK rectilinear grid\n"
+      "  --csv FILE               write the centre-plane (x = 0) slice as CSV\n"
+      "  --compare-csv FILE       compare |U| at the points of an OpenFOAM anchor centre-plane CSV\n"
+      "  --history FILE           write t, dP, wall time per step\n"
+      "  --help                   this text\n"
+      "Last output line: JSON with cells, f_re (straight) or f_over_f0 (cavity), steps, physical_time_s,\n"
+      "wall_time_s, steady, t_ss_1e-4_s, wall_time_to_steady_s and more.\n";
+}
+
+[[noreturn]] void fail(const std::string& m) {
+  std::cerr << "duct_flow: " << m << " (see --help)\n";
+  std::exit(2);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::map<std::string, std::string> opt;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      usage();
+      return 0;
+    }
+    if (a.rfind("--", 0) != 0) fail("unexpected argument '" + a + "'");
+    if (i + 1 >= argc) fail("option " + a + " needs a value");
+    opt[a.substr(2)] = argv[++i];
+  }
+  auto get = [&](const std::string& k, const std::string& def) { return opt.count(k) ? opt[k] : def; };
+  const std::string kase = get("case", "");
+  if (kase != "straight" && kase != "cavity") fail("--case must be straight or cavity");
+  if (!opt.count("cells-per-dh")) fail("--cells-per-dh is required");
+  if (!opt.count("re")) fail("--re is required");
+  const int n = std::atoi(opt["cells-per-dh"].c_str());
+  const double re = std::atof(opt["re"].c_str());
+  const double courant = std::atof(get("courant", "1.0").c_str());
+  const double nu = std::atof(get("nu", "1.0023e-6").c_str());
+  const bool straight = kase == "straight";
+  const double t_end = std::atof(get("t-end", straight ? "15" : "40").c_str());
+  const double steady_tol = std::atof(get("steady-tol", "1e-7").c_str());
+#ifdef _OPENMP
+  if (opt.count("threads")) omp_set_num_threads(std::atoi(opt["threads"].c_str()));
+#endif
+
+  const double dh = 0.02;
+  const double length = 8.5 * dh;
+  try {
+    if (n < 1) fail("--cells-per-dh must be a positive integer");
+    require_positive("duct_flow", "re", re, "");
+    const double u_avg = re * nu / dh;
+    const geometry::Scene scene = straight ? geometry::straight_duct(dh, 8.5) : geometry::duct_cavity();
+    const double z_in = scene.domain.lo.z(), z_out = scene.domain.hi.z();
+
+    fluid::Inlet inlet;
+    inlet.shape = fluid::InletShape::fully_developed_duct;
+    inlet.u_mean = u_avg;
+    inlet.start = get("start", "sudden") == "exponential" ? fluid::StartUp::exponential : fluid::StartUp::sudden;
+    fluid::Piso::Params p;
+    p.cell_size = dh / n;
+    p.nu = nu;
+    p.n_correctors = std::atoi(get("correctors", "2").c_str());
+    p.convection = get("convection", "upwind") == "tvd" ? fluid::Convection::limited_linear : fluid::Convection::upwind;
+    p.wall = get("wall", "quadratic") == "half" ? fluid::WallClosure::half_cell : fluid::WallClosure::quadratic;
+    p.max_courant = std::max(10.0, 4.0 * courant);
+    const auto t_setup0 = std::chrono::steady_clock::now();
+    fluid::Piso solver(scene, inlet, p);
+    if (straight) {
+      // start from the developed profile everywhere (the anchor does the same): copy the inlet faces
+      const auto w_in = solver.face_velocity(2);
+      const auto fd = solver.face_counts(2);
+      std::map<std::pair<long, long>, double> prof;
+      for (Index j = 0; j < fd[1]; ++j)
+        for (Index i = 0; i < fd[0]; ++i) prof[{long(i), long(j)}] = w_in[static_cast<std::size_t>(i + fd[0] * j)];
+      const double h = p.cell_size;
+      const Vec3 o = scene.domain.lo;
+      solver.set_velocity([&](const Vec3& x) {
+        const long i = std::lround((x.x() - o.x()) / h - 0.5), j = std::lround((x.y() - o.y()) / h - 0.5);
+        auto it = prof.find({i, j});
+        return Vec3(0.0, 0.0, it == prof.end() ? 0.0 : it->second);
+      });
+    }
+    const double setup_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_setup0).count();
+    const double dt = courant * p.cell_size / u_avg;
+    std::cout << "duct_flow: case " << kase << ", " << n << " cells/Dh, Re " << re << ", U_avg " << u_avg
+              << " m/s, fluid cells " << solver.grid().fluid_count() << ", dt " << dt << " s (setup " << setup_s
+              << " s)\n";
+
+    analysis::SteadyStateDetector det(analysis::SteadyStateDetector::Params{5.0 * dh / u_avg, steady_tol});
+    std::vector<double> wall_at;
+    double max_div = 0.0, max_co = 0.0;
+    bool steady = false;
+    long piters = 0;
+    std::ofstream hist;
+    if (opt.count("history")) hist.open(opt["history"]);
+    const auto t0 = std::chrono::steady_clock::now();
+    while (solver.time() < t_end - 0.5 * dt) {
+      max_co = std::max(max_co, solver.courant_number(dt));
+      solver.step(dt);
+      piters += solver.last_pressure_iterations();
+      max_div = std::max(max_div, solver.last_divergence());
+      const double dp = analysis::pressure_drop(solver, 2, z_in, z_out);
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      wall_at.push_back(wall);
+      if (hist) hist << solver.time() << ' ' << dp << ' ' << wall << '\n';
+      if (solver.steps() % 50 == 0)
+        std::cout << "  step " << solver.steps() << " t " << solver.time() << " dP " << dp << " p-iters "
+                  << solver.last_pressure_iterations() << " sweeps " << solver.last_momentum_sweeps() << "\n";
+      if (det.add(solver.time(), dp)) {
+        steady = true;
+        break;
+      }
+    }
+    const double wall_total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const auto& dps = det.values();
+    const double dp_end = dps.back();
+    const std::size_t iss = analysis::steady_index(dps, 1e-4);
+    const std::size_t iss3 = analysis::steady_index(dps, 1e-3);
+    const double t_ss = iss < dps.size() ? det.times()[iss] : -1.0;
+    const double wall_ss = iss < dps.size() ? wall_at[iss] : -1.0;
+    const double f = analysis::friction_factor(dp_end, dh, length, u_avg);
+    const double dp_first_cell = [&] {
+      // the anchor's definition: first-cell layer mean at the inlet (zero-gradient p)
+      return analysis::mean_pressure_on_plane(solver, 2, z_in + 0.5 * p.cell_size);
+    }();
+    const double f_cell = analysis::friction_factor(dp_first_cell, dh, length, u_avg);
+
+    if (opt.count("vtk")) io::write_grid_vtk(opt["vtk"], solver);
+    if (opt.count("csv")) io::write_centre_plane_csv(opt["csv"], solver, 0, 0.0, u_avg);
+    std::ostringstream extra;
+    if (opt.count("compare-csv")) {
+      const auto cmp = io::compare_anchor_csv(opt["compare-csv"], solver, u_avg, dh, Vec3(-0.5 * dh, 0.0, z_in));
+      extra << ", \"csv_points\": " << cmp.points << ", \"csv_max_diff_over_uavg\": " << cmp.max_diff
+            << ", \"csv_mean_diff_over_uavg\": " << cmp.mean_diff;
+      std::cout << "centre-plane |U| vs " << opt["compare-csv"] << ": " << cmp.points << " points, max diff "
+                << cmp.max_diff << " U_avg, mean diff " << cmp.mean_diff << " U_avg\n";
+    }
+
+    std::ostringstream js;
+    js.precision(8);
+    js << "{\"case\": \"" << kase << "\", \"cells_per_dh\": " << n << ", \"re\": " << re
+       << ", \"cells\": " << solver.grid().fluid_count() << ", ";
+    if (straight) js << "\"f_re\": " << f * re << ", \"f_re_first_cell\": " << f_cell * re << ", ";
+    else js << "\"f_over_f0\": " << f * re / analysis::square_duct_f_re << ", \"f_over_f0_first_cell\": "
+            << f_cell * re / analysis::square_duct_f_re << ", ";
+    js << "\"dp\": " << dp_end << ", \"steps\": " << solver.steps() << ", \"dt\": " << dt
+       << ", \"physical_time_s\": " << solver.time() << ", \"wall_time_s\": " << wall_total
+       << ", \"steady\": " << (steady ? "true" : "false") << ", \"t_ss_1e-4_s\": " << t_ss
+       << ", \"t_ss_1e-3_s\": " << (iss3 < dps.size() ? det.times()[iss3] : -1.0)
+       << ", \"steps_to_steady\": " << (iss < dps.size() ? long(iss) + 1 : -1)
+       << ", \"wall_time_to_steady_s\": " << wall_ss << ", \"max_divergence\": " << max_div
+       << ", \"max_courant\": " << max_co << ", \"pressure_iterations\": " << piters
+       << ", \"setup_s\": " << setup_s << extra.str() << "}";
+    std::cout << js.str() << std::endl;
+  } catch (const std::exception& e) {
+    std::cerr << "duct_flow: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,72 @@
+// SPDX-License-Identifier: MIT
+/// @file quiescent.hpp  A fluid at rest with hydrostatic pressure: no solve at all.
+///
+/// U = 0, kinematic grad p = g (hydrostatic: p = p0 + g.x), vorticity and DU/Dt zero. The coupling
+/// fields are accepted (and kept for output) but change nothing: one-way settling in still fluid.
+#pragma once
+
+#include <cfddem/core/types.hpp>
+#include <cfddem/core/validate.hpp>
+#include <cfddem/fluid/concepts.hpp>
+#include <cfddem/fluid/grid.hpp>
+
+#include <cmath>
+#include <span>
+#include <string_view>
+#include <vector>
+
+namespace cfddem::fluid {
+
+class Quiescent {
+ public:
+  static constexpr std::string_view name = "quiescent";
+  struct Params {
+    double cell_size = 0.0;                ///< cubic cell edge [m]
+    double nu = 1.002e-6;                  ///< kinematic viscosity [m^2/s]
+    double rho = 1000.0;                   ///< density [kg/m^3]
+    Vec3 gravity = Vec3(0.0, -9.80665, 0.0);  ///< [m/s^2]; grad p = gravity
+    void validate() const {
+      require_positive("Quiescent::Params", "cell_size", cell_size, "m");
+      require_positive("Quiescent::Params", "nu", nu, "m^2/s");
+      require_positive("Quiescent::Params", "rho", rho, "kg/m^3");
+    }
+  };
+  Quiescent(const geometry::Scene& scene, const Params& p)
+      : prm_((p.validate(), p)), grid_(scene, Grid::Params{p.cell_size}),
+        eps_(static_cast<std::size_t>(grid_.size()), 1.0), ksl_(static_cast<std::size_t>(grid_.size()), 0.0),
+        us_(Vec3Field::Zero(3, grid_.size())), force_(Vec3Field::Zero(3, grid_.size())) {}
+
+  [[nodiscard]] CellGridView cells() const noexcept { return grid_.view(); }
+  [[nodiscard]] const Grid& grid() const noexcept { return grid_; }
+  [[nodiscard]] Index locate(const Vec3& x) const noexcept { return grid_.locate(x); }
+  [[nodiscard]] Vec3 velocity_at(const Vec3&) const noexcept { return Vec3::Zero(); }
+  [[nodiscard]] Vec3 pressure_gradient_at(const Vec3&) const noexcept { return prm_.gravity; }
+  [[nodiscard]] Vec3 vorticity_at(const Vec3&) const noexcept { return Vec3::Zero(); }
+  [[nodiscard]] Vec3 acceleration_at(const Vec3&) const noexcept { return Vec3::Zero(); }
+  /// Hydrostatic kinematic pressure relative to the domain origin [m^2/s^2].
+  [[nodiscard]] double pressure_at(const Vec3& x) const noexcept { return prm_.gravity.dot(x - grid_.origin()); }
+  [[nodiscard]] double density() const noexcept { return prm_.rho; }
+  [[nodiscard]] double viscosity() const noexcept { return prm_.nu; }
+  [[nodiscard]] std::span<double> void_fraction() noexcept { return eps_; }
+  [[nodiscard]] std::span<double> exchange_coefficient() noexcept { return ksl_; }
+  [[nodiscard]] Vec3Field& particle_velocity() noexcept { return us_; }
+  [[nodiscard]] Vec3Field& force_density() noexcept { return force_; }
+  /// Only advances the clock.
+  void step(double dt) {
+    require_positive("Quiescent::step", "dt", dt, "s");
+    t_ += dt;
+  }
+  [[nodiscard]] double max_dt() const noexcept { return INFINITY; }
+  [[nodiscard]] double time() const noexcept { return t_; }
+
+ private:
+  Params prm_;
+  Grid grid_;
+  std::vector<double> eps_, ksl_;
+  Vec3Field us_, force_;
+  double t_ = 0.0;
+};
+
+static_assert(FluidSolver<Quiescent>);
+
+}  // namespace cfddem::fluid
