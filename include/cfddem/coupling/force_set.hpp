@@ -1,0 +1,198 @@
+// SPDX-License-Identifier: MIT
+/// @file force_set.hpp  ForceSet<Models...>: the compile-time list of fluid-particle force models.
+/// Drag laws add to the implicit coefficient beta, the others to the explicit force; each model's
+/// declared inputs (needs_vorticity, needs_spin, ...) are the only ones gathered.
+#pragma once
+
+#include <cfddem/core/error.hpp>
+#include <cfddem/core/types.hpp>
+#include <cfddem/core/validate.hpp>
+#include <cfddem/models/drag/concepts.hpp>
+#include <cfddem/models/force/concepts.hpp>
+
+#include <cstddef>
+#include <string>
+#include <tuple>
+#include <type_traits>
+#include <utility>
+
+namespace cfddem::coupling {
+
+/// What a force set gives for one particle.
+struct ParticleForces {
+  double beta = 0.0;                 ///< implicit coefficient, drag F = beta (u_f - u_p) [kg/s]
+  Vec3 force = Vec3::Zero();         ///< sum of the explicit forces [N]
+  double added_mass = 0.0;           ///< particle-inertia added mass for the DEM [kg]
+};
+
+/// Per-particle inputs of a batch, as structure of arrays (one column / entry per particle). The
+/// optional arrays may stay null when no model of the set needs them (ForceSet::needs_* say which);
+/// compute() throws InvalidArgument naming a needed array that is missing or of the wrong size.
+struct ParticleInputs {
+  const ScalarField* d = nullptr;                  ///< diameters [m] (required)
+  const Vec3Field* u_r = nullptr;                  ///< slip u_f - u_p [m/s] (required)
+  const ScalarField* eps_f = nullptr;              ///< fluid fraction at the particle [-] (required)
+  double rho_f = 1000.0;                           ///< fluid density [kg/m^3]
+  double nu = 1e-6;                                ///< kinematic viscosity [m^2/s]
+  const ScalarField* volume = nullptr;             ///< particle volumes [m^3] (optional: pi d^3 / 6)
+  const Vec3Field* vorticity = nullptr;            ///< fluid vorticity [1/s]
+  const Vec3Field* spin = nullptr;                 ///< particle angular velocity [rad/s]
+  const Vec3Field* grad_p = nullptr;               ///< pressure gradient [Pa/m]
+  const Vec3Field* div_tau = nullptr;              ///< viscous stress divergence [N/m^3]
+  const Vec3Field* fluid_acceleration = nullptr;   ///< Du_f/Dt [m/s^2]
+};
+
+/// Per-particle outputs of a batch; compute() resizes them (no reallocation at a fixed count).
+struct ParticleOutputs {
+  ScalarField beta;        ///< [kg/s]
+  Vec3Field force;         ///< explicit force [N]
+  ScalarField added_mass;  ///< [kg] (only written when a model has added mass)
+};
+
+namespace detail {
+template <std::size_t I, class M>
+struct Slot {
+  [[no_unique_address]] M model;
+};
+template <class Seq, class... Ms>
+struct Slots;
+template <std::size_t... I, class... Ms>
+struct Slots<std::index_sequence<I...>, Ms...> : Slot<I, Ms>... {
+  Slots() = default;
+  explicit Slots(const Ms&... ms) : Slot<I, Ms>{ms}... {}
+};
+template <class M>
+inline constexpr bool is_force_model_v = drag::DragLaw<M> || force::ForceLaw<M>;
+}  // namespace detail
+
+/// A compile-time list of force models. Each model is a drag::DragLaw (adds to beta) or a
+/// force::ForceLaw (lift laws included; adds to the explicit force). A model left out costs nothing:
+/// no storage (empty models occupy no bytes, [[no_unique_address]]), no branch, no input gathered;
+/// models declaring is_noop are skipped at compile time. Loops over the models are fold expressions.
+/// Basset history is not listed here (it has per-particle state): see force::BassetHistory.
+template <class... Ms>
+class ForceSet : private detail::Slots<std::index_sequence_for<Ms...>, Ms...> {
+  static_assert((detail::is_force_model_v<Ms> && ...),
+                "ForceSet: every model must satisfy cfddem::drag::DragLaw or cfddem::force::ForceLaw "
+                "(lift laws are ForceLaws)");
+  static_assert(((force::provides_buoyancy_v<Ms> ? 1 : 0) + ... + 0) <= 1,
+                "ForceSet: buoyancy counted twice: force::Buoyancy together with force::PressureGradient<true> "
+                "(a pressure that includes the hydrostatic head). Use PressureGradient<false> with Buoyancy, or drop "
+                "Buoyancy");
+  using Base = detail::Slots<std::index_sequence_for<Ms...>, Ms...>;
+
+ public:
+  static constexpr std::size_t size = sizeof...(Ms);
+  static constexpr bool needs_vorticity = (force::needs_vorticity_v<Ms> || ...);
+  static constexpr bool needs_spin = (force::needs_spin_v<Ms> || ...);
+  static constexpr bool needs_pressure_gradient = (force::needs_pressure_gradient_v<Ms> || ...);
+  static constexpr bool needs_viscous_stress = (force::needs_viscous_stress_v<Ms> || ...);
+  static constexpr bool needs_fluid_acceleration = (force::needs_fluid_acceleration_v<Ms> || ...);
+  static constexpr bool has_added_mass = (force::has_added_mass_v<Ms> || ...);
+  static constexpr bool has_drag = (drag::DragLaw<Ms> || ...);
+
+  ForceSet() = default;
+  /// Models with parameters, in list order.
+  explicit ForceSet(const Ms&... ms) : Base(ms...) {}
+
+  /// The I-th model.
+  template <std::size_t I>
+  [[nodiscard]] const auto& get() const noexcept {
+    using M = std::tuple_element_t<I, std::tuple<Ms...>>;
+    return static_cast<const detail::Slot<I, M>&>(*this).model;
+  }
+
+  /// All models for one particle. Fields of `in` that no model needs are not read.
+  [[nodiscard]] ParticleForces evaluate(const force::ForceInput& in) const noexcept {
+    ParticleForces out;
+    [&]<std::size_t... I>(std::index_sequence<I...>) {
+      (add<I>(in, out), ...);
+    }(std::index_sequence_for<Ms...>{});
+    return out;
+  }
+
+  /// Gathers one particle's input from a sampler, calling only the accessors some model needs:
+  /// s.d(p), s.u_r(p), s.eps_f(p), s.rho_f(p), s.nu(p) always; s.vorticity(p), s.spin(p), s.grad_p(p),
+  /// s.div_tau(p), s.fluid_acceleration(p) only under the matching needs_* flag (a sampler need not
+  /// even declare the others), s.volume(p) if the sampler has it.
+  template <class Sampler>
+  [[nodiscard]] static force::ForceInput gather(const Sampler& s, Index p) {
+    force::ForceInput in;
+    in.d = s.d(p);
+    in.u_r = s.u_r(p);
+    in.eps_f = s.eps_f(p);
+    in.rho_f = s.rho_f(p);
+    in.nu = s.nu(p);
+    if constexpr (requires { s.volume(p); }) in.volume = s.volume(p);
+    if constexpr (needs_vorticity) in.vorticity = s.vorticity(p);
+    if constexpr (needs_spin) in.spin = s.spin(p);
+    if constexpr (needs_pressure_gradient) in.grad_p = s.grad_p(p);
+    if constexpr (needs_viscous_stress) in.div_tau = s.div_tau(p);
+    if constexpr (needs_fluid_acceleration) in.fluid_acceleration = s.fluid_acceleration(p);
+    return in;
+  }
+
+  /// Batch over all particles (OpenMP). Reads only the arrays the set needs.
+  void compute(const ParticleInputs& in, ParticleOutputs& out) const {
+    require(in.d && in.u_r && in.eps_f, "ForceSet::compute", "ParticleInputs d, u_r and eps_f are required");
+    const Index n = in.d->size();
+    check(in.u_r, n, true, "u_r");
+    require(in.eps_f->size() == n, "ForceSet::compute", "ParticleInputs::eps_f has the wrong size");
+    if (in.volume) require(in.volume->size() == n, "ForceSet::compute", "ParticleInputs::volume has the wrong size");
+    check(in.vorticity, n, needs_vorticity, "vorticity");
+    check(in.spin, n, needs_spin, "spin");
+    check(in.grad_p, n, needs_pressure_gradient, "grad_p");
+    check(in.div_tau, n, needs_viscous_stress, "div_tau");
+    check(in.fluid_acceleration, n, needs_fluid_acceleration, "fluid_acceleration");
+    out.beta.resize(n);
+    out.force.resize(3, n);
+    if constexpr (has_added_mass) out.added_mass.resize(n);
+#pragma omp parallel for schedule(static)
+    for (Index p = 0; p < n; ++p) {
+      force::ForceInput fi;
+      fi.d = (*in.d)[p];
+      fi.u_r = in.u_r->col(p);
+      fi.eps_f = (*in.eps_f)[p];
+      fi.rho_f = in.rho_f;
+      fi.nu = in.nu;
+      if (in.volume) fi.volume = (*in.volume)[p];
+      if constexpr (needs_vorticity) fi.vorticity = in.vorticity->col(p);
+      if constexpr (needs_spin) fi.spin = in.spin->col(p);
+      if constexpr (needs_pressure_gradient) fi.grad_p = in.grad_p->col(p);
+      if constexpr (needs_viscous_stress) fi.div_tau = in.div_tau->col(p);
+      if constexpr (needs_fluid_acceleration) fi.fluid_acceleration = in.fluid_acceleration->col(p);
+      const ParticleForces r = evaluate(fi);
+      out.beta[p] = r.beta;
+      out.force.col(p) = r.force;
+      if constexpr (has_added_mass) out.added_mass[p] = r.added_mass;
+    }
+  }
+
+ private:
+  static void check(const Vec3Field* f, Index n, bool needed, const char* what) {
+    if (!needed) return;
+    require(f != nullptr && f->cols() == n, "ForceSet::compute",
+            std::string("a model of the set needs ParticleInputs::") + what + " (missing or wrong size)");
+  }
+  template <std::size_t I>
+  void add(const force::ForceInput& in, ParticleForces& out) const noexcept {
+    using M = std::tuple_element_t<I, std::tuple<Ms...>>;
+    const M& m = get<I>();
+    if constexpr (force::is_noop_v<M>) {
+      (void)m;
+    } else if constexpr (drag::DragLaw<M>) {
+      drag::DragInput di;
+      di.d = in.d;
+      di.u_r = in.u_r;
+      di.eps_f = in.eps_f;
+      di.rho_f = in.rho_f;
+      di.nu = in.nu;
+      out.beta += m.beta(di);
+    } else {
+      out.force += m.force(in);
+      if constexpr (force::has_added_mass_v<M>) out.added_mass += m.added_mass(in);
+    }
+  }
+};
+
+}  // namespace cfddem::coupling

@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: MIT
+/// @file divided.hpp  Divided void fraction: 29 equal-volume marker points (CFDEMcoupling "divided").
+#pragma once
+
+#include <cfddem/core/validate.hpp>
+#include <cfddem/models/void_fraction/concepts.hpp>
+
+#include <array>
+#include <cmath>
+
+namespace cfddem::void_fraction {
+
+/// CFDEMcoupling "divided" (MODEL.md 5.3): the sphere of radius R = porosity^(1/3) r is cut into 29
+/// equal volumes: a centre sphere of radius (1/29)^(1/3) R and two shells split at (15/29)^(1/3) R,
+/// 14 points each at the shells' volume-centroid radii r_a = 0.6276065 R and r_b = 0.9085281 R: 8
+/// points (+-r/2, +-r/2, +-r/sqrt 2) (zeta = pi/4 .. 7 pi/4 outer, theta = pi/4, 3 pi/4 inner) and the
+/// 6 axis points -x, -y, -z, +x, +y, +z. Each point in a fluid cell gives that cell 1/29; the centre
+/// cell takes the rest (points outside the grid or in solid cells fall back to it), so the particle's
+/// whole volume is always deposited.
+struct Divided {
+  static constexpr std::string_view name = "divided";
+  struct Params {
+    double porosity = 1.0;  ///< representation-radius factor Pi >= 1 (r -> Pi^(1/3) r, same volume) [-]
+    void validate() const {
+      require_in_range("Divided::Params", "porosity", porosity, "", 1.0, Bound::closed, 100.0, Bound::closed,
+                       "1 keeps the particle's own radius");
+    }
+  };
+  Divided() : Divided(Params{}) {}
+  explicit Divided(const Params& p) : p_(p) {
+    p_.validate();
+    const double r1 = std::cbrt(1.0 / 29.0), r2 = std::cbrt(15.0 / 29.0);
+    const double ra = 0.75 * (std::pow(r2, 4) - std::pow(r1, 4)) / (r2 * r2 * r2 - r1 * r1 * r1);
+    const double rb = 0.75 * (1.0 - std::pow(r2, 4)) / (1.0 - r2 * r2 * r2);
+    const double pi_ = 3.14159265358979323846;
+    Index m = 1;
+    for (const double rs : {ra, rb}) {
+      for (int iz = 0; iz < 4; ++iz) {
+        const double zeta = pi_ / 4.0 + iz * pi_ / 2.0;
+        for (int it = 0; it < 2; ++it) {
+          const double theta = pi_ / 4.0 + it * pi_ / 2.0;
+          points_[static_cast<std::size_t>(m++)] =
+              rs * Vec3(std::sin(theta) * std::cos(zeta), std::sin(theta) * std::sin(zeta), std::cos(theta));
+        }
+      }
+      for (const Vec3& a : {Vec3(-1, 0, 0), Vec3(0, -1, 0), Vec3(0, 0, -1), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)})
+        points_[static_cast<std::size_t>(m++)] = rs * a;
+    }
+    points_[0] = Vec3::Zero();
+  }
+  [[nodiscard]] const Params& params() const noexcept { return p_; }
+  /// The 29 marker points for unit radius, in CFDEMcoupling's order (m = 0 centre, 1-14 shell a, 15-28 shell b).
+  [[nodiscard]] const std::array<Vec3, 29>& unit_points() const noexcept { return points_; }
+
+  [[nodiscard]] Index max_cells(const StructuredCells&, double) const noexcept { return 29; }
+  [[nodiscard]] Index stencil(const StructuredCells& g, const Vec3& x, double r, Index* cells, double* w) const noexcept {
+    const Index c0 = g.locate(x);
+    if (c0 < 0) return 0;
+    const double big_r = std::cbrt(p_.porosity) * r;
+    cells[0] = c0;
+    w[0] = 0.0;
+    Index count = 1;
+    Index found = 0;
+    for (std::size_t m = 1; m < 29; ++m) {
+      const Index c = g.locate(x + big_r * points_[m]);
+      if (c < 0) continue;
+      ++found;
+      count = detail::add_to_stencil(c, 1.0 / 29.0, cells, w, count);
+    }
+    w[0] += static_cast<double>(29 - found) / 29.0;
+    return count;
+  }
+
+ private:
+  Params p_;
+  std::array<Vec3, 29> points_{};
+};
+static_assert(VoidFractionModel<Divided>);
+
+}  // namespace cfddem::void_fraction

@@ -1,0 +1,5 @@
+# SPDX-License-Identifier: MIT
+# Tests of the fluid-particle interaction models, one executable per model kind.
+cfddem_add_test(models_drag_test
+  drag/stokes_test.cpp drag/schiller_naumann_test.cpp drag/di_felice_test.cpp drag/koch_hill_ladd_test.cpp
+  drag/gidaspow_test.cpp drag/beetstra_test.cpp drag/drag_properties_test.cpp)
