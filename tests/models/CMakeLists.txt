@@ -3,3 +3,5 @@
 cfddem_add_test(models_drag_test
   drag/stokes_test.cpp drag/schiller_naumann_test.cpp drag/di_felice_test.cpp drag/koch_hill_ladd_test.cpp
   drag/gidaspow_test.cpp drag/beetstra_test.cpp drag/drag_properties_test.cpp)
+cfddem_add_test(models_lift_test
+  lift/mei_test.cpp lift/saffman_mei_test.cpp lift/magnus_test.cpp lift/lift_direction_test.cpp)

@@ -4,6 +4,8 @@
 
 #include <cfddem/models/force/concepts.hpp>
 
+#include <Eigen/Geometry>  // cross products
+
 namespace cfddem::lift {
 
 using force::ForceInput;
