@@ -220,8 +220,8 @@ TEST_CASE("velocity averaging: number (CFDEM dense) and volume weighted", "[mode
     w.build(Divided{}, g, x, r);
     Vec3Field us;
     VelocityAverage(AverageWeighting::number).compute(w, v, r, us);
-    CHECK_THAT(us(0, 0), WithinRel(0.7435897, 1e-7));
-    CHECK_THAT(us(1, 0), WithinRel(0.2564103, 1e-7));
+    CHECK_THAT(us(0, 0), WithinRel(29.0 / 39.0, 1e-14));  // 1 / (1 + 10/29) = 0.743590
+    CHECK_THAT(us(1, 0), WithinRel(10.0 / 39.0, 1e-14));  // (10/29) / (39/29) = 0.256410
   }
 }
 
