@@ -7,3 +7,4 @@ cfddem_add_test(models_lift_test
   lift/mei_test.cpp lift/saffman_mei_test.cpp lift/magnus_test.cpp lift/lift_direction_test.cpp)
 cfddem_add_test(models_force_test force/explicit_forces_test.cpp force/basset_test.cpp)
 cfddem_add_test(models_void_fraction_test void_fraction/void_fraction_test.cpp)
+cfddem_add_test(models_smoothing_test smoothing/constant_diffusion_test.cpp)

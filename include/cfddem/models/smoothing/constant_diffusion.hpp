@@ -72,7 +72,8 @@ class ConstantDiffusion {
   }
 
  private:
-  // y = A x on fluid cells (solid cells: y = x, they are decoupled identity rows).
+  // y = A x on fluid cells. Solid cells are not unknowns: y = 0 there, and since their residual and
+  // preconditioner entries are 0 too, CG never changes them (and they do not distort the norms).
   void apply(const StructuredCells& g, const double* x, double* y) const {
     const Index nx = g.n[0], ny = g.n[1], nz = g.n[2];
     const double l2 = p_.length * p_.length;
@@ -83,7 +84,7 @@ class ConstantDiffusion {
         for (Index i = 0; i < nx; ++i) {
           const Index c = g.flat(i, j, k);
           if (!g.is_fluid(c)) {
-            y[c] = x[c];
+            y[c] = 0.0;
             continue;
           }
           double s = g.cell_volume(c) * x[c];
@@ -128,13 +129,13 @@ class ConstantDiffusion {
       for (Index j = 0; j < g.n[1]; ++j)
         for (Index i = 0; i < g.n[0]; ++i) {
           const Index c = g.flat(i, j, k);
-          inv_diag_[c] = g.is_fluid(c) ? 1.0 / diagonal(g, i, j, k) : 1.0;
+          inv_diag_[c] = g.is_fluid(c) ? 1.0 / diagonal(g, i, j, k) : 0.0;
         }
     // b = V f0; start from x = f0 (already close for small L): r = b - A f0.
     apply(g, f, q_.data());
     double bnorm = 0.0;
     for (Index c = 0; c < n; ++c) {
-      const double b = g.is_fluid(c) ? g.cell_volume(c) * f[c] : f[c];
+      const double b = g.is_fluid(c) ? g.cell_volume(c) * f[c] : 0.0;
       bnorm += b * b;
       r_[c] = b - q_[c];
     }

@@ -1,0 +1,128 @@
+// SPDX-License-Identifier: MIT
+// Smoothing. References: MODEL.md 7.1 (1D, 5 cells, dx = 1, zero-gradient ends, system
+// (1 + 2c) f_i - c f_(i+-1) = f0_i with c = L^2/dx^2 and 1 + c in the end rows):
+//   L = 1: f0 = (0,0,1,0,0) -> (1,2,5,2,1)/11; eps0 = (1,1,0.4,1,1) -> (0.945455, 0.890909,
+//   0.727273, 0.890909, 0.945455), sum 4.4; L = 0.5: (0.985366, 0.926829, 0.575610, ...).
+//   MODEL.md 7.2 temporal: f = 0.4, f_ref = 1, gamma = 0.5 -> 0.6.
+#include <cfddem/models/smoothing/smoothing.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <cstdint>
+#include <iomanip>
+#include <random>
+#include <vector>
+
+using namespace cfddem;
+using namespace cfddem::smoothing;
+using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
+
+namespace {
+StructuredCells line(Index n) {
+  StructuredCells g;
+  g.n = {n, 1, 1};
+  return g;
+}
+double weighted_sum(const StructuredCells& g, const ScalarField& f) {
+  double s = 0.0;
+  for (Index c = 0; c < g.size(); ++c)
+    if (g.is_fluid(c)) s += g.cell_volume(c) * f[c];
+  return s;
+}
+}  // namespace
+
+TEST_CASE("constant diffusion: MODEL.md 7.1 1D example", "[models][smoothing][constant_diffusion]") {
+  const StructuredCells g = line(5);
+  ConstantDiffusion cd(ConstantDiffusion::Params{1.0});
+  ScalarField f(5);
+  f << 0, 0, 1, 0, 0;
+  cd.smooth(g, f);
+  const double ref[5] = {1.0 / 11, 2.0 / 11, 5.0 / 11, 2.0 / 11, 1.0 / 11};
+  for (int i = 0; i < 5; ++i) CHECK_THAT(f[i], WithinRel(ref[i], 1e-11));
+  ScalarField eps(5);
+  eps << 1, 1, 0.4, 1, 1;
+  cd.smooth_bounded(g, eps, 0.1, 1.0);
+  const double ref_eps[5] = {0.945455, 0.890909, 0.727273, 0.890909, 0.945455};
+  for (int i = 0; i < 5; ++i) CHECK_THAT(eps[i], WithinRel(ref_eps[i], 1e-6));
+  CHECK_THAT(eps.sum(), WithinRel(4.4, 1e-12));
+  CHECK(cd.last_clamp() < 1e-12);
+  ConstantDiffusion half(ConstantDiffusion::Params{0.5});
+  eps << 1, 1, 0.4, 1, 1;
+  half.smooth(g, eps);
+  CHECK_THAT(eps[0], WithinRel(0.985366, 1e-6));
+  CHECK_THAT(eps[1], WithinRel(0.926829, 1e-6));
+  CHECK_THAT(eps[2], WithinRel(0.575610, 1e-6));
+}
+
+TEST_CASE("constant diffusion in 3D: conservative and bounded with solid cells", "[models][smoothing][constant_diffusion]") {
+  StructuredCells g;
+  g.h = Vec3(1e-3, 2e-3, 1.5e-3);
+  g.n = {12, 10, 8};
+  std::vector<std::uint8_t> mask(static_cast<std::size_t>(g.size()), 1);
+  for (Index k = 2; k < 6; ++k)
+    for (Index j = 3; j < 7; ++j)
+      for (Index i = 4; i < 6; ++i) mask[static_cast<std::size_t>(g.flat(i, j, k))] = 0;
+  g.fluid = mask.data();
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.1, 1.0);
+  ScalarField eps(g.size());
+  for (Index c = 0; c < g.size(); ++c) eps[c] = g.is_fluid(c) ? u(rng) : 1.0;
+  const double before = weighted_sum(g, eps);
+  ConstantDiffusion cd(ConstantDiffusion::Params{3e-3});
+  cd.smooth_bounded(g, eps, 0.1, 1.0);
+  INFO("CG iterations " << cd.last_iterations() << ", largest clamp " << cd.last_clamp());
+  INFO("before " << std::setprecision(17) << before << " after " << weighted_sum(g, eps));
+  CHECK_THAT(weighted_sum(g, eps), WithinRel(before, 1e-10));
+  CHECK(cd.last_clamp() < 1e-10);
+  CHECK(cd.last_iterations() > 0);
+  CHECK(cd.last_iterations() < 200);
+  for (Index c = 0; c < g.size(); ++c) {
+    CHECK(eps[c] >= 0.1);
+    CHECK(eps[c] <= 1.0);
+  }
+  SECTION("vector fields, per component") {
+    Vec3Field v(3, g.size());
+    for (Index c = 0; c < g.size(); ++c) v.col(c) = g.is_fluid(c) ? Vec3(u(rng), -u(rng), 0.0) : Vec3::Zero();
+    const Vec3 total = v.rowwise().sum();
+    cd.smooth(g, v);
+    CHECK_THAT(v.row(0).sum(), WithinRel(total.x(), 1e-10));
+    CHECK_THAT(v.row(1).sum(), WithinRel(total.y(), 1e-10));
+    CHECK_THAT(v.row(2).sum(), WithinAbs(0.0, 1e-14));
+  }
+  SECTION("a very long length gives the fluid-cell mean") {
+    ConstantDiffusion wide(ConstantDiffusion::Params{1.0});
+    ScalarField f(g.size());
+    for (Index c = 0; c < g.size(); ++c) f[c] = g.is_fluid(c) ? u(rng) : 0.0;
+    double vol = 0.0;
+    for (Index c = 0; c < g.size(); ++c) vol += g.is_fluid(c) ? g.cell_volume(c) : 0.0;
+    const double mean = weighted_sum(g, f) / vol;
+    wide.smooth(g, f);
+    for (Index c = 0; c < g.size(); ++c)
+      if (g.is_fluid(c)) CHECK_THAT(f[c], WithinRel(mean, 1e-3));
+  }
+}
+
+TEST_CASE("smoothing: none, temporal relaxation, bad parameters", "[models][smoothing]") {
+  const StructuredCells g = line(3);
+  ScalarField f(3);
+  f << 0.4, 0.5, 0.6;
+  None{}.smooth(g, f);
+  CHECK(f[0] == 0.4);
+  STATIC_REQUIRE(is_noop_v<None>);
+  CHECK_THAT(TemporalRelaxation::relax(0.4, 1.0, 0.5), WithinRel(0.6, 1e-15));
+  TemporalRelaxation tr;
+  ScalarField first = ScalarField::Constant(3, 1.0);
+  tr.smooth_bounded(g, first, 0.1, 1.0);  // first call passes through
+  CHECK(first[1] == 1.0);
+  ScalarField second = ScalarField::Constant(3, 0.4);
+  tr.smooth_bounded(g, second, 0.1, 1.0);
+  CHECK_THAT(second[1], WithinRel(0.6, 1e-15));
+  ConstantDiffusion zero;  // length 0: identity
+  zero.smooth(g, f);
+  CHECK(f[2] == 0.6);
+  REQUIRE_THROWS_WITH(ConstantDiffusion(ConstantDiffusion::Params{-1e-3}),
+                      Catch::StartsWith("ConstantDiffusion::Params: length = -0.001 m out of range [0, inf)"));
+  REQUIRE_THROWS_WITH(TemporalRelaxation(TemporalRelaxation::Params{-1.0}),
+                      Catch::StartsWith("TemporalRelaxation::Params: gamma = -1"));
+}
