@@ -1,0 +1,4 @@
+# SPDX-License-Identifier: MIT
+# Tests of the coupling layer.
+cfddem_add_test(coupling_force_set_test force_set_test.cpp)
+cfddem_add_test(coupling_momentum_test momentum_test.cpp)
