@@ -97,9 +97,12 @@ class Piso {
     }
   };
 
+  /// Builds the grid over @p scene (throws InvalidArgument for non-cubic cells, inlets narrower
+  /// than min_cells_across, bad parameters). Scenes without an inlet (e.g. two outlets and a body
+  /// force) are allowed; @p inlet is then ignored.
   Piso(const geometry::Scene& scene, const Inlet& inlet, const Params& p)
       : prm_((p.validate(), p)), grid_(scene, Grid::Params{p.cell_size}), inlet_(inlet) {
-    inlet.validate();
+    if (std::find(scene.faces.begin(), scene.faces.end(), geometry::FaceKind::inlet) != scene.faces.end()) inlet.validate();
     setup_faces();
     setup_inlets();
     setup_active();
@@ -117,6 +120,7 @@ class Piso {
     gradp_ = uc_;
     vort_ = uc_;
     dudt_ = uc_;
+    setup_ghosts();
     update_face_eps();
     apply_inlet(0.0);
     update_cell_fields(0.0);
@@ -190,6 +194,12 @@ class Piso {
   }
 
   // ---------------------------------------------------------------- state access
+  /// Takes the current void fraction as the previous level too (no d eps/dt in the next step):
+  /// call after setting the initial eps field.
+  void initialize_void_fraction() {
+    std::copy(eps_.begin(), eps_.end(), eps_old_.begin());
+    update_face_eps();
+  }
   /// Sets the velocity on every interior and outlet face from @p f (inlet faces keep the inlet
   /// value, walls 0); the pressure is left as is.
   void set_velocity(const std::function<Vec3(const Vec3&)>& f) {
@@ -357,7 +367,6 @@ class Piso {
       hi[s] = hi[s].cwiseMax(x + Vec3::Constant(0.5 * h));
       any[s] = true;
     }
-    if (inlets_.empty()) throw InvalidArgument("Piso: the scene has no open inlet face (no fluid cell next to a face of kind inlet)");
     DuctProfile duct;
     bool first = true;
     for (int s = 0; s < 6; ++s) {
@@ -401,7 +410,8 @@ class Piso {
     inlet_peak_ = 0.0;
     for (const auto& b : inlets_) inlet_peak_ = std::max(inlet_peak_, std::abs(b.base));
     const double u_ref = inlet_.shape == InletShape::user ? inlet_peak_ : inlet_.u_mean;
-    ramp_time_ = inlet_.ramp_time > 0.0 ? inlet_.ramp_time : (u_ref > 0.0 ? 25.0 * inlet_width_ / u_ref : 1.0);
+    ramp_time_ = inlet_.ramp_time > 0.0 ? inlet_.ramp_time
+                                        : (u_ref > 0.0 && inlet_width_ > 0.0 ? 25.0 * inlet_width_ / u_ref : 1.0);
   }
 
   void setup_active() {
@@ -876,45 +886,82 @@ class Piso {
     (void)n;
   }
 
-  /// Values of the blocked and outside cells (padded layer): for velocity the mirror of the fluid
-  /// neighbours (wall value 0; the inlet value across inlet faces; zero gradient across outlets),
-  /// for the other fields the neighbour average (zero gradient).
-  void fill_ghosts(Vec3Field& fld, bool velocity) const {
+  /// Values of the blocked and outside cells (padded layer), filled in order of their distance
+  /// (in face steps) from the fluid: for velocity the mirror of the source neighbours (wall value 0;
+  /// twice the inlet value minus U across inlet faces; zero gradient across outlets), for the other
+  /// fields the neighbour average (zero gradient). Edge and corner ghosts take their values from
+  /// the ghosts filled before them, so constant and linear fields interpolate exactly up to walls.
+  void setup_ghosts() {
     const auto n = grid_.counts();
-    for (Index k = -1; k <= n[2]; ++k)
-      for (Index j = -1; j <= n[1]; ++j)
-        for (Index i = -1; i <= n[0]; ++i) {
-          if (grid_.is_fluid(i, j, k)) continue;
-          Vec3 s = Vec3::Zero();
-          int cnt = 0;
-          const std::array<Index, 3> a{i, j, k};
-          for (int d = 0; d < 3; ++d)
-            for (int side = -1; side <= 1; side += 2) {
-              std::array<Index, 3> b = a;
-              b[static_cast<std::size_t>(d)] += side;
-              if (!grid_.is_fluid(b[0], b[1], b[2])) continue;
-              const Vec3 v = fld.col(pad(b[0], b[1], b[2]));
-              if (!velocity) {
-                s += v;
-              } else {
+    const Index np = (n[0] + 2) * (n[1] + 2) * (n[2] + 2);
+    std::vector<std::uint8_t> level(static_cast<std::size_t>(np), 255);
+    for (Index c = 0; c < grid_.size(); ++c)
+      if (grid_.is_fluid(c)) {
+        const auto a = grid_.ijk(c);
+        level[static_cast<std::size_t>(pad(a[0], a[1], a[2]))] = 0;
+      }
+    ghosts_.clear();
+    ghost_src_.clear();
+    ghost_begin_.assign(1, 0);
+    for (std::uint8_t lv = 1; lv <= 3; ++lv) {
+      std::vector<Index> now;
+      for (Index k = -1; k <= n[2]; ++k)
+        for (Index j = -1; j <= n[1]; ++j)
+          for (Index i = -1; i <= n[0]; ++i) {
+            const Index pc = pad(i, j, k);
+            if (level[static_cast<std::size_t>(pc)] != 255) continue;
+            const std::array<Index, 3> a{i, j, k};
+            const auto first = ghost_src_.size();
+            for (int d = 0; d < 3; ++d)
+              for (int side = -1; side <= 1; side += 2) {
+                std::array<Index, 3> b = a;
+                b[static_cast<std::size_t>(d)] += side;
+                if (b[static_cast<std::size_t>(d)] < -1 || b[static_cast<std::size_t>(d)] > n[static_cast<std::size_t>(d)]) continue;
+                const Index pb = pad(b[0], b[1], b[2]);
+                if (level[static_cast<std::size_t>(pb)] >= lv) continue;
+                // kind of the boundary crossed between a and b
                 const bool outside = a[static_cast<std::size_t>(d)] < 0 || a[static_cast<std::size_t>(d)] >= n[static_cast<std::size_t>(d)];
-                const auto fk = outside ? grid_.scene().faces[static_cast<std::size_t>(2 * d + (side < 0 ? 1 : 0))]
-                                        : geometry::FaceKind::wall;
-                if (fk == geometry::FaceKind::outlet) {
-                  s += v;
-                } else if (fk == geometry::FaceKind::inlet) {
-                  Vec3 ub = Vec3::Zero();
-                  const Index f = cell_face(d, b[0], b[1], b[2], side < 0 ? 1 : 0);
-                  ub[d] = u_[d][static_cast<std::size_t>(f)];
-                  s += 2.0 * ub - v;
-                } else {
-                  s -= v;
+                const bool b_inside = b[static_cast<std::size_t>(d)] >= 0 && b[static_cast<std::size_t>(d)] < n[static_cast<std::size_t>(d)];
+                std::uint8_t kind = 0;  // 0 wall mirror, 1 outlet copy, 2 inlet: 2 u_b - U
+                Index inlet_face = -1;
+                if (outside && b_inside) {
+                  const auto fk = grid_.scene().faces[static_cast<std::size_t>(2 * d + (side < 0 ? 1 : 0))];
+                  if (fk == geometry::FaceKind::outlet) kind = 1;
+                  if (fk == geometry::FaceKind::inlet && level[static_cast<std::size_t>(pb)] == 0) {
+                    kind = 2;
+                    inlet_face = cell_face(d, b[0], b[1], b[2], side < 0 ? 1 : 0);
+                  }
                 }
+                ghost_src_.push_back(GhostSource{pb, inlet_face, d, kind});
               }
-              ++cnt;
-            }
-          fld.col(pad(i, j, k)) = cnt > 0 ? Vec3(s / double(cnt)) : Vec3::Zero();
+            if (ghost_src_.size() == first) continue;
+            now.push_back(pc);
+            ghosts_.push_back(pc);
+            ghost_begin_.push_back(ghost_src_.size());
+          }
+      for (Index pc : now) level[static_cast<std::size_t>(pc)] = lv;
+    }
+    // anything unreachable (fully enclosed solids) stays 0
+  }
+
+  void fill_ghosts(Vec3Field& fld, bool velocity) const {
+    for (std::size_t g = 0; g < ghosts_.size(); ++g) {
+      Vec3 s = Vec3::Zero();
+      for (std::size_t q = ghost_begin_[g]; q < ghost_begin_[g + 1]; ++q) {
+        const auto& src = ghost_src_[q];
+        const Vec3 v = fld.col(src.cell);
+        if (!velocity || src.kind == 1) {
+          s += v;
+        } else if (src.kind == 2) {
+          Vec3 ub = Vec3::Zero();
+          ub[src.axis] = u_[src.axis][static_cast<std::size_t>(src.face)];
+          s += 2.0 * ub - v;
+        } else {
+          s -= v;
         }
+      }
+      fld.col(ghosts_[g]) = s / double(ghost_begin_[g + 1] - ghost_begin_[g]);
+    }
   }
 
   [[nodiscard]] Vec3 trilinear(const Vec3Field& fld, const Vec3& x) const noexcept {
@@ -967,6 +1014,15 @@ class Piso {
   std::vector<double> rhs_, pc_;
 
   Vec3Field uc_, uc_old_, gradp_, vort_, dudt_;
+  struct GhostSource {
+    Index cell;      ///< padded index of the source
+    Index face;      ///< inlet face (kind 2)
+    int axis;
+    std::uint8_t kind;
+  };
+  std::vector<Index> ghosts_;
+  std::vector<std::size_t> ghost_begin_;
+  std::vector<GhostSource> ghost_src_;
 };
 
 static_assert(FluidSolver<Piso>);
