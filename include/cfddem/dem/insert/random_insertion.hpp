@@ -53,8 +53,8 @@ struct InsertParams {
     require(velocity.allFinite(), "InsertParams", "velocity must be finite");
     for (int k = 0; k < 3; ++k)
       require(region.hi[k] - region.lo[k] > 2.0 * radius, "InsertParams",
-              "region is " + detail::format_value(region.hi[k] - region.lo[k]) + " m wide along axis " +
-                  std::to_string(k) + ", less than one diameter " + detail::format_value(2.0 * radius) +
+              "region is " + cfddem::detail::format_value(region.hi[k] - region.lo[k]) + " m wide along axis " +
+                  std::to_string(k) + ", less than one diameter " + cfddem::detail::format_value(2.0 * radius) +
                   " m; enlarge the region");
   }
   [[nodiscard]] std::int64_t attempt_limit() const noexcept {
@@ -96,7 +96,7 @@ struct InsertResult {
   const Vec3 hi = p.region.hi.cwiseMin(scene.domain.hi).array() - reff;
   require((lo.array() < hi.array()).all(), "find_insertion_positions",
           "the insertion region clipped to the domain leaves no room for a sphere of radius " +
-              detail::format_value(r) + " m; move or enlarge the region");
+              cfddem::detail::format_value(r) + " m; move or enlarge the region");
 
   // Grid over the region grown by the largest interaction reach. Cell edge >= the largest
   // (r_new + r_other + clearance), so only the 27 cells around a candidate need checking.

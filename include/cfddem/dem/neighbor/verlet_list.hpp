@@ -28,6 +28,7 @@
 #include <numeric>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #ifdef _OPENMP
@@ -46,6 +47,51 @@ struct ContactKey {
     return l.a < r.a || (l.a == r.a && l.b < r.b);
   }
 };
+
+namespace detail {
+/// Fills @p slots with 0..keys.size()-1 ordered by key. LSD radix sort on the packed 64-bit key
+/// (a << 32 | b) when every id fits in 32 bits (the usual case: O(P), a few passes, no comparator),
+/// std::sort otherwise. Runs at rebuild time only. @p scratch is reused between calls.
+struct SortScratch {
+  std::vector<std::pair<std::uint64_t, Index>> items;
+  std::vector<std::size_t> count;
+};
+inline void sort_slots_by_key(const std::vector<ContactKey>& keys, std::vector<Index>& slots, SortScratch& scratch) {
+  const std::size_t np = keys.size();
+  slots.resize(np);
+  bool packable = true;
+  for (const ContactKey& k : keys)
+    packable = packable && k.a >= 0 && k.b >= 0 && k.a < (std::int64_t{1} << 32) && k.b < (std::int64_t{1} << 32);
+  if (!packable) {
+    std::iota(slots.begin(), slots.end(), Index{0});
+    std::sort(slots.begin(), slots.end(), [&keys](Index l, Index r) {
+      return keys[static_cast<std::size_t>(l)] < keys[static_cast<std::size_t>(r)];
+    });
+    return;
+  }
+  scratch.items.resize(2 * np);
+  auto* a = scratch.items.data();
+  auto* b = scratch.items.data() + np;
+  std::uint64_t all_or = 0, all_and = ~std::uint64_t{0};
+  for (std::size_t k = 0; k < np; ++k) {
+    const std::uint64_t key = (static_cast<std::uint64_t>(keys[k].a) << 32) | static_cast<std::uint64_t>(keys[k].b);
+    a[k] = {key, static_cast<Index>(k)};
+    all_or |= key;
+    all_and &= key;
+  }
+  std::vector<std::size_t>& count = scratch.count;
+  count.resize(65537);
+  for (int shift = 0; shift < 64; shift += 16) {
+    if ((((all_or ^ all_and) >> shift) & 0xffffu) == 0) continue;  // this digit is the same everywhere
+    std::fill(count.begin(), count.end(), 0);
+    for (std::size_t k = 0; k < np; ++k) ++count[((a[k].first >> shift) & 0xffffu) + 1];
+    for (std::size_t d = 0; d < 65536; ++d) count[d + 1] += count[d];
+    for (std::size_t k = 0; k < np; ++k) b[count[(a[k].first >> shift) & 0xffffu]++] = a[k];  // stable
+    std::swap(a, b);
+  }
+  for (std::size_t k = 0; k < np; ++k) slots[k] = a[k].second;
+}
+}  // namespace detail
 
 class VerletList {
  public:
@@ -70,7 +116,7 @@ class VerletList {
     const Index n = std::min<Index>(x.cols(), x0_.cols());
     double m = 0.0;
 #ifdef _OPENMP
-#pragma omp parallel for schedule(static) reduction(max : m) if (n > 4096)
+#pragma omp parallel for schedule(static) reduction(max : m) if (n > 200000)
 #endif
     for (Index i = 0; i < n; ++i) m = std::max(m, (x.col(i) - x0_.col(i)).squaredNorm());
     return m;
@@ -90,7 +136,7 @@ class VerletList {
     for (Index i = 0; i < n; ++i) {
       if (!(radius[i] > 0.0))
         throw InvalidArgument("VerletList::build: radius[" + std::to_string(i) + "] = " +
-                              detail::format_value(radius[i]) + " m out of range (0, inf)");
+                              cfddem::detail::format_value(radius[i]) + " m out of range (0, inf)");
       r_max = std::max(r_max, radius[i]);
     }
     const double cell = std::max(2.0 * r_max + p_.skin, 1e-300);
@@ -168,11 +214,7 @@ class VerletList {
         const std::int64_t b = id[static_cast<std::size_t>(neighbors_[static_cast<std::size_t>(k)])];
         keys_[static_cast<std::size_t>(k)] = a < b ? ContactKey{a, b} : ContactKey{b, a};
       }
-    sorted_slots_.resize(np);
-    std::iota(sorted_slots_.begin(), sorted_slots_.end(), Index{0});
-    std::sort(sorted_slots_.begin(), sorted_slots_.end(), [this](Index l, Index r) {
-      return keys_[static_cast<std::size_t>(l)] < keys_[static_cast<std::size_t>(r)];
-    });
+    detail::sort_slots_by_key(keys_, sorted_slots_, sort_scratch_);
     x0_ = x;
     valid_ = true;
     ++build_count_;
@@ -204,6 +246,7 @@ class VerletList {
   std::vector<Index> offsets_, neighbors_, sorted_slots_;
   std::vector<ContactKey> keys_;
   std::vector<std::vector<Index>> local_;
+  detail::SortScratch sort_scratch_;
 };
 
 }  // namespace cfddem::dem

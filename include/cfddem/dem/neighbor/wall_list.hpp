@@ -18,6 +18,7 @@
 #include <numeric>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace cfddem::dem {
@@ -48,11 +49,7 @@ class WallList {
       }
       offsets_[static_cast<std::size_t>(i) + 1] = static_cast<Index>(walls_.size());
     }
-    sorted_slots_.resize(walls_.size());
-    std::iota(sorted_slots_.begin(), sorted_slots_.end(), Index{0});
-    std::sort(sorted_slots_.begin(), sorted_slots_.end(), [this](Index l, Index r) {
-      return keys_[static_cast<std::size_t>(l)] < keys_[static_cast<std::size_t>(r)];
-    });
+    detail::sort_slots_by_key(keys_, sorted_slots_, sort_scratch_);
     ++build_count_;
   }
 
@@ -71,6 +68,7 @@ class WallList {
   std::vector<Index> offsets_, sorted_slots_;
   std::vector<int> walls_;
   std::vector<ContactKey> keys_;
+  detail::SortScratch sort_scratch_;
 };
 
 }  // namespace cfddem::dem
