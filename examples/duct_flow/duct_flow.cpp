@@ -106,7 +106,7 @@ int main(int argc, char** argv) {
     p.n_correctors = std::atoi(get("correctors", "2").c_str());
     p.convection = get("convection", "upwind") == "tvd" ? fluid::Convection::limited_linear : fluid::Convection::upwind;
     p.wall = get("wall", "quadratic") == "half" ? fluid::WallClosure::half_cell : fluid::WallClosure::quadratic;
-    p.max_courant = std::max(10.0, 4.0 * courant);
+    p.max_courant = std::max(10.0, 10.0 * courant);  // cell Courant peaks near 4 U_avg-based Courant (slot under the block)
     const auto t_setup0 = std::chrono::steady_clock::now();
     fluid::Piso solver(scene, inlet, p);
     if (straight) {

@@ -141,14 +141,14 @@ class Engine {
     const std::int64_t pid = p_.add(type, radius, materials_.material(type).density, x, v, omega);
     const Index i = p_.size() - 1;
     p_.force.col(i) = p_.mass[i] * params_.gravity;
-    list_.invalidate();
+    invalidate_();
     return pid;
   }
 
   /// Removes the particle with @p id (the last particle takes its index; all ids stay valid).
   void remove_particle(std::int64_t id) {
     p_.remove(id);
-    list_.invalidate();
+    invalidate_();
   }
 
   // ---- time stepping ----
@@ -208,7 +208,7 @@ class Engine {
         p_.remove_at(i);
         ++k;
       }
-    if (k > 0) list_.invalidate();
+    if (k > 0) invalidate_();
     deleted_ += k;
     return k;
   }
@@ -260,8 +260,9 @@ class Engine {
   TimeStepLimits limits_;
   std::vector<Vec3Field> fbuf_, tbuf_;            // per thread > 0
   double time_ = 0.0;
+  Vec3Field x_build_;                             // positions at the last neighbour build
   std::int64_t steps_ = 0, deleted_ = 0, rebuilds_ = 0;
-  bool forces_valid_ = false;
+  bool forces_valid_ = false, list_valid_ = false;
 
   // ---- limits ----
   [[nodiscard]] TimeStepLimits compute_limits_(const std::vector<double>& min_r) const {
@@ -311,11 +312,11 @@ class Engine {
   void step_once_() {
     const double dt = params_.dt;
     if (!forces_valid_) {
-      maybe_rebuild_();
-      compute_forces_();
+      if (needs_rebuild_(0.0)) rebuild_();
+      forces_(false);
       forces_valid_ = true;
     }
-    integrate::kick_drift(p_, dt);
+    const double maxd2 = kick_drift_();
     if (!walls_.outlets().empty()) {
       Index k = 0;
       for (Index i = p_.size() - 1; i >= 0; --i)
@@ -323,29 +324,36 @@ class Engine {
           p_.remove_at(i);
           ++k;
         }
-      if (k > 0) list_.invalidate();
+      if (k > 0) invalidate_();
       deleted_ += k;
     }
     if (params_.reorder_every > 0 && steps_ > 0 && steps_ % params_.reorder_every == 0 && p_.size() > 1) {
       const std::vector<Index> perm = cell_order_permutation(p_.x, 2.0 * p_.radius.maxCoeff() + params_.skin);
       p_.apply_permutation(perm);
-      list_.invalidate();
+      invalidate_();
     }
-    maybe_rebuild_();
-    compute_forces_();
-    integrate::half_kick(p_, dt);
+    if (needs_rebuild_(maxd2)) rebuild_();
+    forces_(true);
     time_ += dt;
     ++steps_;
   }
 
-  void maybe_rebuild_() {
-    if (!list_.needs_rebuild(p_.x)) return;
+  void invalidate_() noexcept {
+    list_.invalidate();
+    list_valid_ = false;
+  }
+  [[nodiscard]] bool needs_rebuild_(double maxd2) const noexcept {
+    return !list_valid_ || x_build_.cols() != p_.size() || maxd2 > 0.25 * params_.skin * params_.skin;
+  }
+  void rebuild_() {
     const std::span<const std::int64_t> ids(p_.id.data(), p_.id.size());
     list_.build(p_.x, p_.radius, ids);
     pair_hist_.update(list_);
     wall_list_.build(p_.x, p_.radius, ids, walls_.size(), params_.skin,
                      [this](int w, const Vec3& q) { return walls_.gap(w, q); });
     wall_hist_.update(wall_list_);
+    x_build_ = p_.x;
+    list_valid_ = true;
     ++rebuilds_;
   }
 
@@ -357,12 +365,36 @@ class Engine {
 #endif
   }
 
-  void compute_forces_() {
-    integrate::body_and_coupling_forces(p_, params_.gravity);
+  /// First half of the step on all particles; returns the largest squared displacement since the
+  /// last neighbour build (0 when the list is stale anyway).
+  double kick_drift_() {
+    const Index n = p_.size();
+    const double* xr = (list_valid_ && x_build_.cols() == n) ? x_build_.data() : nullptr;
+    const int nt = threads_();
+    if (nt == 1) return integrate::kick_drift(p_, params_.dt, 0, n, xr);
+    double m2 = 0.0;
+#ifdef _OPENMP
+#pragma omp parallel num_threads(nt) reduction(max : m2)
+    {
+      const int t = omp_get_thread_num();
+      m2 = integrate::kick_drift(p_, params_.dt, n * t / nt, n * (t + 1) / nt, xr);
+    }
+#endif
+    return m2;
+  }
+
+  /// Body and coupling forces, contacts, and (with @p kick) the second half kick, in one parallel
+  /// region: each thread initialises its block, then (after a barrier) accumulates the contacts of
+  /// its rows, thread 0 into the particle arrays and thread t > 0 into buffer t - 1; after a second
+  /// barrier each thread adds the buffers in thread order to its block and kicks it.
+  void forces_(bool kick) {
     const Index n = p_.size();
     const int nt = threads_();
+    const double dt = params_.dt;
     if (nt == 1) {
+      integrate::body_and_coupling_forces(p_, params_.gravity, 0, n);
       contacts_rows_(0, n, p_.force, p_.torque);
+      if (kick) integrate::half_kick(p_, dt, 0, n);
       return;
     }
     if (static_cast<int>(fbuf_.size()) < nt - 1) {
@@ -379,54 +411,68 @@ class Engine {
     {
       const int t = omp_get_thread_num();
       const Index i0 = n * t / nt, i1 = n * (t + 1) / nt;
-      if (t == 0) {
-        contacts_rows_(i0, i1, p_.force, p_.torque);
-      } else {
-        Vec3Field& f = fbuf_[static_cast<std::size_t>(t - 1)];
-        Vec3Field& q = tbuf_[static_cast<std::size_t>(t - 1)];
-        f.setZero();
-        q.setZero();
-        contacts_rows_(i0, i1, f, q);
+      integrate::body_and_coupling_forces(p_, params_.gravity, i0, i1);
+      if (t > 0) {
+        fbuf_[static_cast<std::size_t>(t - 1)].setZero();
+        tbuf_[static_cast<std::size_t>(t - 1)].setZero();
       }
 #pragma omp barrier
-#pragma omp for schedule(static)
-      for (Index i = 0; i < n; ++i)
-        for (int s = 0; s < nt - 1; ++s) {
-          p_.force.col(i) += fbuf_[static_cast<std::size_t>(s)].col(i);
-          p_.torque.col(i) += tbuf_[static_cast<std::size_t>(s)].col(i);
+      if (t == 0)
+        contacts_rows_(i0, i1, p_.force, p_.torque);
+      else
+        contacts_rows_(i0, i1, fbuf_[static_cast<std::size_t>(t - 1)], tbuf_[static_cast<std::size_t>(t - 1)]);
+#pragma omp barrier
+      double* F = p_.force.data();
+      double* T = p_.torque.data();
+      for (int s = 0; s < nt - 1; ++s) {
+        const double* fb = fbuf_[static_cast<std::size_t>(s)].data();
+        const double* tb = tbuf_[static_cast<std::size_t>(s)].data();
+        for (Index k = 3 * i0; k < 3 * i1; ++k) {
+          F[k] += fb[k];
+          T[k] += tb[k];
         }
+      }
+      if (kick) integrate::half_kick(p_, dt, i0, i1);
     }
 #endif
   }
 
   static bool is_zero_(const History& h) noexcept {
     if constexpr (std::is_same_v<typename Rolling::History, rolling::NoHistory>)
-      return h.t[0] == 0.0 && h.t[1] == 0.0 && h.t[2] == 0.0;
+      return h.t.is_zero();
     else
-      return h.t[0] == 0.0 && h.t[1] == 0.0 && h.t[2] == 0.0 && h.r[0] == 0.0 && h.r[1] == 0.0 && h.r[2] == 0.0;
+      return h.t.is_zero() && h.r.is_zero();
   }
 
   /// Pair and wall contacts of rows [i0, i1): forces into F, torques into T (both bodies).
+  /// Raw pointers and V3 keep the kernel in registers (see contact/v3.hpp).
   void contacts_rows_(Index i0, Index i1, Vec3Field& F, Vec3Field& T) {
-    const auto& off = list_.offsets();
-    const auto& nb = list_.neighbors();
-    const auto& woff = wall_list_.offsets();
-    const auto& wl = wall_list_.walls();
+    const Index* off = list_.offsets().data();
+    const Index* nb = list_.neighbors().data();
+    const Index* woff = wall_list_.offsets().data();
+    const int* wl = wall_list_.walls().data();
     const int ntypes = materials_.type_count();
     const double dt = params_.dt;
     const History zero = pair_hist_.zero();
+    const double* X = p_.x.data();
+    const double* V = p_.v.data();
+    const double* W = p_.omega.data();
+    const double* R = p_.radius.data();
+    const double* M = p_.mass.data();
+    const int* type = p_.type.data();
+    double* Fp = F.data();
+    double* Tp = T.data();
     for (Index i = i0; i < i1; ++i) {
-      const Vec3 xi = p_.x.col(i);
-      const double ri = p_.radius[i], mi = p_.mass[i];
-      const int ti = p_.type[static_cast<std::size_t>(i)];
-      const contact::PairCoefficients* crow = coeff_.data() + static_cast<std::size_t>(ti * ntypes);
-      Vec3 fi = Vec3::Zero(), tqi = Vec3::Zero();
-      for (Index k = off[static_cast<std::size_t>(i)]; k < off[static_cast<std::size_t>(i) + 1]; ++k) {
-        const Index j = nb[static_cast<std::size_t>(k)];
-        const Vec3 d = xi - p_.x.col(j);
-        const double rj = p_.radius[j];
+      const V3 xi = V3::load(X + 3 * i);
+      const double ri = R[i], mi = M[i];
+      const contact::PairCoefficients* crow = coeff_.data() + static_cast<std::size_t>(type[i] * ntypes);
+      V3 fi{}, tqi{};
+      for (Index k = off[i], k1 = off[i + 1]; k < k1; ++k) {
+        const Index j = nb[k];
+        const V3 d = xi - V3::load(X + 3 * j);
+        const double rj = R[j];
         const double rs = ri + rj;
-        const double dsq = d.squaredNorm();
+        const double dsq = norm2(d);
         History& h = pair_hist_[k];
         if (dsq >= rs * rs) {
           if (!is_zero_(h)) h = zero;
@@ -434,30 +480,37 @@ class Engine {
         }
         const double dist = std::sqrt(dsq);
         const double delta = rs - dist;
-        const Vec3 nrm = d / dist;
-        const double mj = p_.mass[j];
+        const V3 nrm = (1.0 / dist) * d;
+        const double mj = M[j];
         const double ci = ri - 0.5 * delta, cj = rj - 0.5 * delta;
-        const contact::PairCoefficients& c = crow[p_.type[static_cast<std::size_t>(j)]];
-        const double r_eff = ri * rj / rs, m_eff = mi * mj / (mi + mj);
-        const contact::ContactInput in{nrm,   delta, r_eff, m_eff, ci, cj, p_.v.col(i) - p_.v.col(j),
-                                       ci * p_.omega.col(i) + cj * p_.omega.col(j)};
+        const contact::PairCoefficients& c = crow[type[j]];
+        const V3 wi = V3::load(W + 3 * i), wj = V3::load(W + 3 * j);
+        const contact::ContactInput in{nrm,
+                                       delta,
+                                       ri * rj / rs,
+                                       mi * mj / (mi + mj),
+                                       ci,
+                                       cj,
+                                       V3::load(V + 3 * i) - V3::load(V + 3 * j),
+                                       ci * wi + cj * wj};
         const contact::ContactOutput out = contact_.evaluate(c, in, h.t, dt);
         fi += out.force_i;
-        F.col(j) -= out.force_i;
+        out.force_i.sub_from(Fp + 3 * j);
         tqi -= ci * out.n_cross_ft;
-        T.col(j) -= cj * out.n_cross_ft;
+        (cj * out.n_cross_ft).sub_from(Tp + 3 * j);
         if constexpr (Rolling::enabled) {
-          const rolling::RollingInput rin{nrm, p_.omega.col(i) - p_.omega.col(j), out.k_n, delta, out.f_n, r_eff, ri, ci,
+          const rolling::RollingInput rin{nrm, wi - wj, out.k_n, delta, out.f_n, in.r_eff, ri, ci,
                                           mi * ri * ri, mj * rj * rj, c.mu_r, c.eta_r, dt};
-          const Vec3 tr = rolling_.template torque<false>(rin, h.r);
+          const V3 tr = rolling_.template torque<false>(rin, h.r);
           tqi -= tr;
-          T.col(j) += tr;
+          tr.add_to(Tp + 3 * j);
         }
       }
       // Walls.
       const contact::PairCoefficients& cw = crow[params_.wall_type];
-      for (Index k = woff[static_cast<std::size_t>(i)]; k < woff[static_cast<std::size_t>(i) + 1]; ++k) {
-        const WallContact wc = walls_.contact(wl[static_cast<std::size_t>(k)], xi);
+      const Index w1 = woff[i + 1];
+      for (Index k = woff[i]; k < w1; ++k) {
+        const WallContact wc = walls_.contact(wl[k], xi.eigen());
         History& h = wall_hist_[k];
         const double delta = ri - wc.gap;
         if (delta <= 0.0) {
@@ -465,18 +518,19 @@ class Engine {
           continue;
         }
         const double ci = ri - 0.5 * delta;
-        const contact::ContactInput in{wc.n, delta, ri, mi, ci, 0.0, p_.v.col(i), ci * p_.omega.col(i)};
+        const V3 wi = V3::load(W + 3 * i);
+        const V3 n(wc.n);
+        const contact::ContactInput in{n, delta, ri, mi, ci, 0.0, V3::load(V + 3 * i), ci * wi};
         const contact::ContactOutput out = contact_.evaluate(cw, in, h.t, dt);
         fi += out.force_i;
         tqi -= ci * out.n_cross_ft;
         if constexpr (Rolling::enabled) {
-          const rolling::RollingInput rin{wc.n, p_.omega.col(i), out.k_n, delta, out.f_n, ri, ri, ci,
-                                          mi * ri * ri, 0.0, cw.mu_r, cw.eta_r, dt};
+          const rolling::RollingInput rin{n, wi, out.k_n, delta, out.f_n, ri, ri, ci, mi * ri * ri, 0.0, cw.mu_r, cw.eta_r, dt};
           tqi -= rolling_.template torque<true>(rin, h.r);
         }
       }
-      F.col(i) += fi;
-      T.col(i) += tqi;
+      fi.add_to(Fp + 3 * i);
+      tqi.add_to(Tp + 3 * i);
     }
   }
 
@@ -485,7 +539,7 @@ class Engine {
   template <class Fn>
   void for_each_touching_(Fn&& f) const {
     const Index n = p_.size();
-    const bool fresh = list_.size() == n && !list_.needs_rebuild(p_.x);
+    const bool fresh = list_valid_ && list_.size() == n && !list_.needs_rebuild(p_.x);
     if (fresh) {
       const auto& off = list_.offsets();
       const auto& nb = list_.neighbors();

@@ -25,9 +25,8 @@
 #include <cfddem/core/material.hpp>
 #include <cfddem/core/types.hpp>
 #include <cfddem/core/validate.hpp>
+#include <cfddem/dem/contact/v3.hpp>
 #include <cfddem/dem/material_table.hpp>
-
-#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
@@ -41,6 +40,8 @@ struct PairCoefficients {
   double g_eff = 0.0;   ///< G* [Pa]
   double damp_n = 0.0;  ///< gamma_n = damp_n sqrt(S_n m*) [-] (LIGGGHTS: -2 sqrt(5/6) beta)
   double damp_t = 0.0;  ///< gamma_t = damp_t sqrt(k_t m*) [-] (always -2 sqrt(5/6) beta, as LIGGGHTS)
+  double gn_s = 0.0;    ///< damp_n sqrt(2 Y*): gamma_n = gn_s sqrt(sqrt(R* delta) m*)
+  double gt_s = 0.0;    ///< damp_t sqrt(8 G*): gamma_t = gt_s sqrt(sqrt(R* delta) m*)
   double mu = 0.0;      ///< sliding friction [-]
   double mu_r = 0.0;    ///< rolling friction [-]
   double eta_r = 0.0;   ///< rolling viscous damping [-]
@@ -48,20 +49,20 @@ struct PairCoefficients {
 
 /// Geometry and kinematics of one contact; body j is the other particle or the wall.
 struct ContactInput {
-  Vec3 n;          ///< unit normal from j to i
+  V3 n;            ///< unit normal from j to i
   double delta;    ///< overlap [m], > 0
   double r_eff;    ///< R* [m] (r_i for a wall)
   double m_eff;    ///< m* [kg] (m_i for a wall)
   double c_i;      ///< lever r_i - delta/2 [m]
   double c_j;      ///< lever r_j - delta/2 [m] (0 for a wall)
-  Vec3 v_rel;      ///< v_i - v_j [m/s]
-  Vec3 omega_sum;  ///< c_i omega_i + c_j omega_j [m rad/s] (c_i omega_i for a wall)
+  V3 v_rel;        ///< v_i - v_j [m/s]
+  V3 omega_sum;    ///< c_i omega_i + c_j omega_j [m rad/s] (c_i omega_i for a wall)
 };
 
 /// What a contact does to its two bodies.
 struct ContactOutput {
-  Vec3 force_i;     ///< on i [N]; -force_i on j
-  Vec3 n_cross_ft;  ///< n x F_t [N]: torque on i is -c_i n x F_t, on j -c_j n x F_t
+  V3 force_i;       ///< on i [N]; -force_i on j
+  V3 n_cross_ft;    ///< n x F_t [N]: torque on i is -c_i n x F_t, on j -c_j n x F_t
   double f_n;       ///< normal force (after clipping) [N]
   double k_n;       ///< normal stiffness (4/3) Y* sqrt(R* delta) [N/m]
 };
@@ -118,7 +119,7 @@ namespace detail {
 struct HertzMindlin {
   static constexpr std::string_view name = "hertz_mindlin";
   /// Per-contact history: the tangential spring displacement xi [m].
-  using History = Vec3;
+  using History = V3;
 
   struct Params {
     /// Allow the tensile end of a damped contact (LIGGGHTS default, `limitForce off`); cfddem
@@ -151,6 +152,8 @@ struct HertzMindlin {
     const double liggghts = -2.0 * std::sqrt(5.0 / 6.0) * restitution_damping_factor(in.restitution);
     c.damp_t = liggghts;
     c.damp_n = (!p_.tensile && p_.calibrate_clipped) ? detail::clipped_damping_coefficient(in.restitution) : liggghts;
+    c.gn_s = c.damp_n * std::sqrt(2.0 * c.y_eff);
+    c.gt_s = c.damp_t * std::sqrt(8.0 * c.g_eff);
     c.mu = in.friction;
     c.mu_r = in.rolling_friction;
     c.eta_r = in.rolling_damping;
@@ -162,29 +165,28 @@ struct HertzMindlin {
                                        double dt) const noexcept {
     const double sq = std::sqrt(in.r_eff * in.delta);
     const double k_n = (4.0 / 3.0) * c.y_eff * sq;
-    const double gamma_n = c.damp_n * std::sqrt(2.0 * c.y_eff * sq * in.m_eff);
-    const double v_n = in.v_rel.dot(in.n);
+    const double sqm = std::sqrt(sq * in.m_eff);
+    const double gamma_n = c.gn_s * sqm;
+    const double v_n = dot(in.v_rel, in.n);
     double f_n = k_n * in.delta - gamma_n * v_n;
-    if (p_.damping == NormalDamping::pair_implicit) f_n /= 1.0 + 0.5 * dt * gamma_n / in.m_eff;
+    if (p_.damping == NormalDamping::pair_implicit) f_n *= in.m_eff / (in.m_eff + 0.5 * dt * gamma_n);
     if (!p_.tensile) f_n = std::max(f_n, 0.0);
 
     // Tangential spring with history and Coulomb cap.
     const double k_t = 8.0 * c.g_eff * sq;
-    const Vec3 v_t = in.v_rel - v_n * in.n + in.n.cross(in.omega_sum);
-    xi += v_t * dt;
-    xi -= xi.dot(in.n) * in.n;
-    Vec3 f_t = -k_t * xi;
+    const V3 v_t = in.v_rel - v_n * in.n + cross(in.n, in.omega_sum);
+    xi += dt * v_t;
+    xi -= dot(xi, in.n) * in.n;
+    V3 f_t = -k_t * xi;
     const double f_cap = c.mu * std::abs(f_n);
-    const double ft2 = f_t.squaredNorm();
+    const double ft2 = norm2(f_t);
     if (ft2 > f_cap * f_cap) {
-      const double ft = std::sqrt(ft2);
-      f_t *= f_cap / ft;
-      xi = f_t * (-1.0 / k_t);
+      f_t *= f_cap / std::sqrt(ft2);
+      xi = (-1.0 / k_t) * f_t;
     } else {
-      const double gamma_t = c.damp_t * std::sqrt(k_t * in.m_eff);
-      f_t -= gamma_t * v_t;
+      f_t -= (c.gt_s * sqm) * v_t;
     }
-    return ContactOutput{f_n * in.n + f_t, in.n.cross(f_t), f_n, k_n};
+    return ContactOutput{f_n * in.n + f_t, cross(in.n, f_t), f_n, k_n};
   }
 
  private:

@@ -26,12 +26,12 @@ struct Cdt {
 
   /// Torque T_r: applied as -T_r on i and +T_r on j [N m].
   template <bool Wall>
-  [[nodiscard]] Vec3 torque(const RollingInput& in, History&) const noexcept {
-    const double w2 = in.omega_rel.squaredNorm();
-    if (!(w2 > 0.0)) return Vec3::Zero();
+  [[nodiscard]] V3 torque(const RollingInput& in, History&) const noexcept {
+    const double w2 = norm2(in.omega_rel);
+    if (!(w2 > 0.0)) return V3{};
     const double lever = Wall ? in.c_i : in.r_eff;
-    Vec3 t = (in.mu_r * in.k_n * in.delta * lever / std::sqrt(w2)) * in.omega_rel;
-    t -= t.dot(in.n) * in.n;
+    V3 t = (in.mu_r * in.k_n * in.delta * lever / std::sqrt(w2)) * in.omega_rel;
+    t -= dot(t, in.n) * in.n;
     return t;
   }
 };

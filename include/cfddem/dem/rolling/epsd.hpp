@@ -18,7 +18,7 @@ namespace cfddem::dem::rolling {
 struct Epsd {
   static constexpr std::string_view name = "epsd";
   static constexpr bool enabled = true;
-  using History = Vec3;  ///< the spring torque M [N m]
+  using History = V3;  ///< the spring torque M [N m]
   struct Params {
     void validate() const {}
   };
@@ -26,14 +26,14 @@ struct Epsd {
   explicit Epsd(const Params&) {}
 
   template <bool Wall>
-  [[nodiscard]] Vec3 torque(const RollingInput& in, History& m_hist) const noexcept {
-    Vec3 w = in.omega_rel;
+  [[nodiscard]] V3 torque(const RollingInput& in, History& m_hist) const noexcept {
+    V3 w = in.omega_rel;
     if constexpr (Wall) w *= in.c_i / (in.r_i - in.delta);
-    w -= w.dot(in.n) * in.n;
+    w -= dot(w, in.n) * in.n;
     const double k_r = 2.25 * in.k_n * in.mu_r * in.mu_r * in.r_eff * in.r_eff;
-    Vec3 m = m_hist + k_r * in.dt * w;
+    V3 m = m_hist + k_r * in.dt * w;
     const double m_max = in.mu_r * std::abs(in.f_n) * in.r_eff;
-    const double m2 = m.squaredNorm();
+    const double m2 = norm2(m);
     if (m2 > m_max * m_max) {
       m *= m_max / std::sqrt(m2);
       m_hist = m;

@@ -20,8 +20,8 @@ struct None {
   explicit None(const Params&) {}
   /// Never called by the engine (enabled == false); zero torque for completeness.
   template <bool Wall>
-  [[nodiscard]] Vec3 torque(const RollingInput&, History&) const noexcept {
-    return Vec3::Zero();
+  [[nodiscard]] V3 torque(const RollingInput&, History&) const noexcept {
+    return V3{};
   }
 };
 

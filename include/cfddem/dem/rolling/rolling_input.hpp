@@ -2,14 +2,14 @@
 /// @file rolling_input.hpp  What a rolling-resistance policy receives for one touching contact.
 #pragma once
 
-#include <cfddem/core/types.hpp>
+#include <cfddem/dem/contact/v3.hpp>
 
 namespace cfddem::dem::rolling {
 
 /// Inputs of a rolling-resistance torque (MODEL.md section 11). Body j is a particle or a wall.
 struct RollingInput {
-  Vec3 n;            ///< unit normal from j to i
-  Vec3 omega_rel;    ///< omega_i - omega_j (omega_i for a wall) [rad/s]
+  V3 n;              ///< unit normal from j to i
+  V3 omega_rel;      ///< omega_i - omega_j (omega_i for a wall) [rad/s]
   double k_n;        ///< normal stiffness (4/3) Y* sqrt(R* delta) [N/m]
   double delta;      ///< overlap [m]
   double f_n;        ///< normal force incl. damping [N]

@@ -77,8 +77,8 @@ class Piso {
     double max_courant = 10.0;     ///< user limit on the cell Courant number; step() refuses larger dt
     int momentum_max_sweeps = 40;  ///< Gauss-Seidel sweeps of the momentum predictor at most
     double momentum_tol = 1e-7;    ///< predictor stops when the largest change per sweep < tol * U_scale
-    double pressure_tol = 1e-12;   ///< last corrector: largest cell divergence < tol * U_scale * h^2
-    double pressure_rel_tol = 0.01;///< other correctors: residual reduction factor
+    double pressure_tol = 2e-11;   ///< last corrector: largest cell divergence < tol * U_scale * h^2
+    double pressure_rel_tol = 0.05;///< other correctors: residual reduction factor (OpenFOAM relTol)
     bool ddt_void_fraction = true; ///< include d eps/dt in continuity (CFDEMcoupling's default is off)
     int min_cells_across = 4;      ///< refuse inlets narrower than this many cells
 
@@ -539,7 +539,7 @@ class Piso {
     for (int d = 0; d < 3; ++d) {
       const auto na = act_[d].size();
 #ifdef _OPENMP
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(static_cast<Index>(na) >= parallel_min_work)
 #endif
       for (std::size_t q = 0; q < na; ++q)
         epsf_[d][static_cast<std::size_t>(act_[d][q])] =
@@ -558,7 +558,7 @@ class Piso {
       const auto na = act_[d].size();
       const auto& ud = u_[d];
 #ifdef _OPENMP
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(static_cast<Index>(na) >= parallel_min_work)
 #endif
       for (std::size_t q = 0; q < na; ++q) {
         const auto f = static_cast<std::size_t>(act_[d][q]);
@@ -660,7 +660,7 @@ class Piso {
           const std::size_t q1 = colour == 0 ? static_cast<std::size_t>(nred_[d]) : act_[d].size();
           auto& ud = u_[d];
 #ifdef _OPENMP
-#pragma omp parallel for reduction(max : change) schedule(static)
+#pragma omp parallel for reduction(max : change) schedule(static) if(static_cast<Index>(q1) >= parallel_min_work)
 #endif
           for (std::size_t q = q0; q < q1; ++q) {
             const double* cf = &coef_[d][6 * q];
@@ -685,7 +685,7 @@ class Piso {
       const auto& ud = u_[d];
       auto& hd = hf_[d];
 #ifdef _OPENMP
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(static_cast<Index>(na) >= parallel_min_work)
 #endif
       for (std::size_t q = 0; q < na; ++q) {
         const double* cf = &coef_[d][6 * q];
@@ -738,7 +738,7 @@ class Piso {
     const bool ddt = prm_.ddt_void_fraction;
     const double vdt = h / dt;  // (eps - eps_old) h^3 / dt divided by h^2
 #ifdef _OPENMP
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(static_cast<Index>(m) >= parallel_min_work)
 #endif
     for (Index q = 0; q < m; ++q) {
       const auto c = static_cast<std::size_t>(cells_[static_cast<std::size_t>(q)]);
@@ -763,7 +763,7 @@ class Piso {
     for (int d = 0; d < 3; ++d) {
       const auto na = act_[d].size();
 #ifdef _OPENMP
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(static_cast<Index>(na) >= parallel_min_work)
 #endif
       for (std::size_t q = 0; q < na; ++q) {
         const auto f = static_cast<std::size_t>(act_[d][q]);
@@ -783,7 +783,7 @@ class Piso {
     const Index m = static_cast<Index>(cells_.size());
     double mx = 0.0;
 #ifdef _OPENMP
-#pragma omp parallel for reduction(max : mx) schedule(static)
+#pragma omp parallel for reduction(max : mx) schedule(static) if(static_cast<Index>(m) >= parallel_min_work)
 #endif
     for (Index q = 0; q < m; ++q) {
       const auto c = static_cast<std::size_t>(cells_[static_cast<std::size_t>(q)]);
@@ -829,7 +829,7 @@ class Piso {
     std::swap(uc_, uc_old_);
     const Index nc = grid_.size();
 #ifdef _OPENMP
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(static_cast<Index>(nc) >= parallel_min_work)
 #endif
     for (Index c = 0; c < nc; ++c) {
       if (!grid_.is_fluid(c)) continue;
@@ -862,7 +862,7 @@ class Piso {
     fill_ghosts(uc_, true);
     fill_ghosts(gradp_, false);
 #ifdef _OPENMP
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(static_cast<Index>(nc) >= parallel_min_work)
 #endif
     for (Index c = 0; c < nc; ++c) {
       if (!grid_.is_fluid(c)) continue;

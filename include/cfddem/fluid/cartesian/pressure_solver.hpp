@@ -20,6 +20,12 @@
 
 namespace cfddem::fluid {
 
+/// Loops over fewer cells or faces than this run serially: below it OpenMP's fork/join and barrier
+/// cost exceeds the work. Measured on the shared 2-core machine: on the 16k-cell duct-cavity grid
+/// two threads per loop ran 2.7x slower than one (duct_flow --threads 1 vs 2), so the fluid
+/// stencils go parallel only on grids of roughly 50k cells and more.
+inline constexpr Index parallel_min_work = 50000;
+
 /// Symmetric positive (semi-)definite 7-point matrix on n unknowns numbered so that every
 /// "upper" neighbour (+x, +y, +z) has a larger index than its cell (lexicographic order).
 /// Row c: diag[c] p_c + sum_a upper_coef[3c+a] p_{upper[3c+a]} + (same for lower neighbours).
@@ -110,7 +116,7 @@ class PcgMic {
       const double alpha = rz / dq;
       double rmax = 0.0;
 #ifdef _OPENMP
-#pragma omp parallel for reduction(max : rmax) schedule(static)
+#pragma omp parallel for reduction(max : rmax) schedule(static) if(static_cast<Index>(n) >= parallel_min_work)
 #endif
       for (Index c = 0; c < n; ++c) {
         const auto s = static_cast<std::size_t>(c);
@@ -124,7 +130,7 @@ class PcgMic {
       const double beta = rz_new / rz;
       rz = rz_new;
 #ifdef _OPENMP
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(static_cast<Index>(n) >= parallel_min_work)
 #endif
       for (Index c = 0; c < n; ++c) {
         const auto s = static_cast<std::size_t>(c);
@@ -141,7 +147,7 @@ class PcgMic {
     // Row form needs the lower neighbours too; scatter would race, so gather through both links:
     // y_c = diag x_c + sum_upper a_cu x_u, then add the transposed part in a second pass.
 #ifdef _OPENMP
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(static_cast<Index>(n) >= parallel_min_work)
 #endif
     for (Index c = 0; c < n; ++c) {
       const auto s = static_cast<std::size_t>(c);
@@ -189,7 +195,7 @@ class PcgMic {
   static double dot(const double* x, const double* y, Index n) {
     double s = 0.0;
 #ifdef _OPENMP
-#pragma omp parallel for reduction(+ : s) schedule(static)
+#pragma omp parallel for reduction(+ : s) schedule(static) if(static_cast<Index>(n) >= parallel_min_work)
 #endif
     for (Index c = 0; c < n; ++c) s += x[c] * y[c];
     return s;

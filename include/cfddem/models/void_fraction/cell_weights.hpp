@@ -10,7 +10,22 @@
 #include <algorithm>
 #include <vector>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace cfddem::void_fraction {
+
+namespace detail {
+/// Whether parallel loops run on more than one thread (scatter then needs atomics).
+inline bool use_threads() noexcept {
+#ifdef _OPENMP
+  return omp_get_max_threads() > 1;
+#else
+  return false;
+#endif
+}
+}  // namespace detail
 
 /// Stencils of n particles in fixed-stride storage (stride = the model's max_cells). Storage grows
 /// only when n or the stride grows, so a time loop with a steady particle count does not allocate.
@@ -30,10 +45,17 @@ class CellWeights {
       weights_.resize(need);
     }
     if (count_.size() < static_cast<std::size_t>(n_)) count_.resize(static_cast<std::size_t>(n_));
+    // Locals, not members, inside the parallel loop: lets the compiler keep them in registers.
+    Index* const cells = cells_.data();
+    double* const weights = weights_.data();
+    Index* const count = count_.data();
+    const Index n = n_, stride = stride_;
+    const double* const xd = x.data();
+    const double* const rd = r.data();
 #pragma omp parallel for schedule(static)
-    for (Index p = 0; p < n_; ++p) {
-      const auto off = static_cast<std::size_t>(p * stride_);
-      count_[static_cast<std::size_t>(p)] = model.stencil(g, x.col(p), r[p], cells_.data() + off, weights_.data() + off);
+    for (Index p = 0; p < n; ++p) {
+      const Vec3 xp(xd[3 * p], xd[3 * p + 1], xd[3 * p + 2]);
+      count[p] = model.stencil(g, xp, rd[p], cells + p * stride, weights + p * stride);
     }
   }
 
@@ -62,6 +84,11 @@ class CellWeights {
   void spread(const Vec3Field& per_particle, Vec3Field& per_cell) const {
     CFDDEM_ASSERT(per_particle.cols() == n_);
     per_cell.setZero(3, grid_size_);
+    if (!detail::use_threads()) {  // atomics cost ~5x on one thread
+      for (Index p = 0; p < n_; ++p)
+        for (Index k = 0; k < count(p); ++k) per_cell.col(cells(p)[k]) += weights(p)[k] * per_particle.col(p);
+      return;
+    }
 #pragma omp parallel for schedule(static)
     for (Index p = 0; p < n_; ++p) {
       for (Index k = 0; k < count(p); ++k) {
@@ -77,6 +104,11 @@ class CellWeights {
   void spread(const ScalarField& per_particle, ScalarField& per_cell) const {
     CFDDEM_ASSERT(per_particle.size() == n_);
     per_cell.setZero(grid_size_);
+    if (!detail::use_threads()) {
+      for (Index p = 0; p < n_; ++p)
+        for (Index k = 0; k < count(p); ++k) per_cell[cells(p)[k]] += weights(p)[k] * per_particle[p];
+      return;
+    }
 #pragma omp parallel for schedule(static)
     for (Index p = 0; p < n_; ++p) {
       for (Index k = 0; k < count(p); ++k) {

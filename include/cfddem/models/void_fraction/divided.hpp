@@ -57,13 +57,21 @@ struct Divided {
     const Index c0 = g.locate(x);
     if (c0 < 0) return 0;
     const double big_r = std::cbrt(p_.porosity) * r;
+    // Work in cell units: one division per axis per particle instead of per point.
+    const Vec3 inv_h = g.h.cwiseInverse();
+    const Vec3 s0 = (x - g.origin).cwiseProduct(inv_h);
+    const Vec3 scale = big_r * inv_h;
     cells[0] = c0;
     w[0] = 0.0;
     Index count = 1;
     Index found = 0;
     for (std::size_t m = 1; m < 29; ++m) {
-      const Index c = g.locate(x + big_r * points_[m]);
-      if (c < 0) continue;
+      const Vec3 s = s0 + points_[m].cwiseProduct(scale);
+      const Index i = static_cast<Index>(std::floor(s[0])), j = static_cast<Index>(std::floor(s[1])),
+                  k = static_cast<Index>(std::floor(s[2]));
+      if (!g.inside(i, j, k)) continue;
+      const Index c = g.flat(i, j, k);
+      if (!g.is_fluid(c)) continue;
       ++found;
       count = detail::add_to_stencil(c, 1.0 / 29.0, cells, w, count);
     }
