@@ -19,7 +19,11 @@
 ///    in its elastic part and dissipative in its damping part, so it cannot add energy in a
 ///    many-body bed; for e = 1 it is identical to LIGGGHTS. docs/dem.md has the e-versus-dt table.
 ///
-/// Params::liggghts() reproduces LIGGGHTS exactly (tensile end, standard beta, half-step dashpot).
+/// 3. The Coulomb cap applies to the whole tangential force (spring + dashpot), as LAMMPS does, so
+///    |F_t| <= mu |F_n| holds at every step; LIGGGHTS tests the spring force only.
+///
+/// Params::liggghts() reproduces LIGGGHTS exactly (tensile end, standard beta, half-step dashpot,
+/// spring-only Coulomb test).
 #pragma once
 
 #include <cfddem/core/material.hpp>
@@ -64,7 +68,7 @@ struct ContactOutput {
   V3 force_i;       ///< on i [N]; -force_i on j
   V3 n_cross_ft;    ///< n x F_t [N]: torque on i is -c_i n x F_t, on j -c_j n x F_t
   double f_n;       ///< normal force (after clipping) [N]
-  double k_n;       ///< normal stiffness (4/3) Y* sqrt(R* delta) [N/m]
+  double k_n;       ///< normal stiffness (4/3) Y* sqrt(R* delta) [N/m] (divided by 1 + a when pair-implicit)
 };
 
 /// How the normal dashpot is evaluated in the time integration.
@@ -130,10 +134,14 @@ struct HertzMindlin {
     /// With clipping: choose the normal damping so that the clipped law returns the requested e
     /// (true, default) or use LIGGGHTS' beta(e) unchanged (false; then e comes out higher).
     bool calibrate_clipped = true;
+    /// Coulomb cap on the whole tangential force, spring plus dashpot (true, default: |F_t| <=
+    /// mu |F_n| always), or LIGGGHTS' test on the spring force only (false: while sticking, the
+    /// dashpot may push |F_t| above mu |F_n|).
+    bool cap_total_tangential = true;
 
     void validate() const {}  // every combination is valid
-    /// LIGGGHTS 3.8 exactly: tensile end, beta(e), half-step dashpot.
-    [[nodiscard]] static Params liggghts() { return Params{true, NormalDamping::half_step, false}; }
+    /// LIGGGHTS 3.8 exactly: tensile end, beta(e), half-step dashpot, spring-only Coulomb test.
+    [[nodiscard]] static Params liggghts() { return Params{true, NormalDamping::half_step, false, false}; }
   };
 
   HertzMindlin() : HertzMindlin(Params{}) {}
@@ -169,7 +177,14 @@ struct HertzMindlin {
     const double gamma_n = c.gn_s * sqm;
     const double v_n = dot(in.v_rel, in.n);
     double f_n = k_n * in.delta - gamma_n * v_n;
-    if (p_.damping == NormalDamping::pair_implicit) f_n *= in.m_eff / (in.m_eff + 0.5 * dt * gamma_n);
+    double k_n_eff = k_n;
+    if (p_.damping == NormalDamping::pair_implicit) {
+      // The pair-implicit law is the explicit one with stiffness and damping both divided by 1 + a;
+      // report that stiffness (rolling laws read k_n delta as the elastic normal force).
+      const double s = in.m_eff / (in.m_eff + 0.5 * dt * gamma_n);
+      f_n *= s;
+      k_n_eff *= s;
+    }
     if (!p_.tensile) f_n = std::max(f_n, 0.0);
 
     // Tangential spring with history and Coulomb cap.
@@ -180,13 +195,23 @@ struct HertzMindlin {
     V3 f_t = -k_t * xi;
     const double f_cap = c.mu * std::abs(f_n);
     const double ft2 = norm2(f_t);
-    if (ft2 > f_cap * f_cap) {
+    const double gamma_t = c.gt_s * sqm;
+    if (p_.cap_total_tangential) {
+      // Cap spring + dashpot together (LAMMPS-style), so |F_t| <= mu |F_n| always holds; the spring
+      // is shortened to carry what the dashpot does not.
+      f_t -= gamma_t * v_t;
+      const double f2 = norm2(f_t);
+      if (f2 > f_cap * f_cap) {
+        f_t *= f_cap / std::sqrt(f2);
+        xi = (-1.0 / k_t) * (f_t + gamma_t * v_t);
+      }
+    } else if (ft2 > f_cap * f_cap) {  // LIGGGHTS: spring-only cap test, no dashpot while sliding
       f_t *= f_cap / std::sqrt(ft2);
       xi = (-1.0 / k_t) * f_t;
     } else {
-      f_t -= (c.gt_s * sqm) * v_t;
+      f_t -= gamma_t * v_t;
     }
-    return ContactOutput{f_n * in.n + f_t, cross(in.n, f_t), f_n, k_n};
+    return ContactOutput{f_n * in.n + f_t, cross(in.n, f_t), f_n, k_n_eff};
   }
 
  private:

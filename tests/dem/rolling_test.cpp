@@ -1,0 +1,87 @@
+// SPDX-License-Identifier: MIT
+// Rolling resistance on a wall: CDT (LIGGGHTS anchor case A2) and EPSD.
+// References:
+//  - CDT, mu = 0.4, mu_r(pw) = 0.7, sphere set rolling at v = 0.1 m/s: the CDT wall torque
+//    mu_r m g r would need a friction force 0.5 m g > mu m g, so the sphere slides:
+//    dv/dt = -mu g = -3.924 m/s^2, d(omega_z r)/dt = (mu_r - mu) g / 0.4 = 7.3575 m/s^2
+//    (RESULTS.md section 4b prediction; LIGGGHTS measured -3.9240 and 7.3576).
+//  - Rolling without slip against a resisting torque M (I = 0.4 m r^2): F (1/m + r^2/I) = -M r/I, so
+//    dv/dt = -M / (1.4 m r). EPSD saturates at M_max = mu_r |F_n| R* with R* = r at a wall and
+//    |F_n| = m g at rest, so dv/dt = -mu_r g / 1.4 = -0.700714 m/s^2 for mu_r = 0.1 (mu = 0.4 is
+//    enough: the friction needed is mu_r m g / 1.4 = 0.071 m g).
+#include "contact_setup.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace dem_test;
+using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
+
+static_assert(sizeof(Engine<contact::HertzMindlin, rolling::None>::History) == sizeof(V3),
+              "rolling::None must add no history storage");
+static_assert(sizeof(Engine<contact::HertzMindlin, rolling::Cdt>::History) == sizeof(V3),
+              "rolling::Cdt keeps no history");
+static_assert(sizeof(Engine<contact::HertzMindlin, rolling::Epsd>::History) == 2 * sizeof(V3));
+static_assert(!rolling::None::enabled && rolling::Cdt::enabled && rolling::Epsd::enabled);
+
+namespace {
+template <class Rolling>
+Engine<contact::HertzMindlin, Rolling> resting_sphere(const Interaction& pw, double dt = 1e-6) {
+  EngineParams p = params(dt);
+  p.gravity = Vec3(0, -9.81, 0);
+  MaterialTable mt({glass, wall_mat}, Interaction{0.69, 0.4, 0.0, 0.0});
+  mt.set_interaction(0, 1, pw);
+  Engine<contact::HertzMindlin, Rolling> eng(box_scene(), mt, p, {});
+  const double y_pw = effective_youngs_modulus(glass, wall_mat);
+  const double d0 = std::pow(mass * 9.81 / (4.0 / 3.0 * y_pw * std::sqrt(r)), 2.0 / 3.0);
+  eng.add_particle(0, r, Vec3(0, -0.01 + r - d0, 0));
+  eng.step(3000);
+  return eng;
+}
+}  // namespace
+
+TEST_CASE("CDT on a wall: the sphere slides, dv/dt = -mu g, d(omega r)/dt = (mu_r - mu) g / 0.4", "[dem][rolling]") {
+  auto eng = resting_sphere<rolling::Cdt>(Interaction{0.69, 0.4, 0.7, 0.0});
+  eng.state().v.col(0) = Vec3(0.1, 0, 0);
+  eng.state().omega.col(0) = Vec3(0, 0, -0.1 / r);
+  eng.step(1000);  // let the contact settle into sliding
+  const auto& P = eng.particles();
+  const double v1 = P.v(0, 0), w1 = P.omega(2, 0) * r, t1 = eng.time();
+  eng.step(5000);
+  const double dt = eng.time() - t1;
+  CHECK_THAT((P.v(0, 0) - v1) / dt, WithinRel(-3.924, 0.003));
+  CHECK_THAT((P.omega(2, 0) * r - w1) / dt, WithinRel(7.3575, 0.003));
+}
+
+TEST_CASE("EPSD on a wall: saturated spring decelerates rolling at mu_r g / 1.4", "[dem][rolling]") {
+  auto eng = resting_sphere<rolling::Epsd>(Interaction{0.69, 0.4, 0.1, 0.3});
+  eng.state().v.col(0) = Vec3(0.1, 0, 0);
+  eng.state().omega.col(0) = Vec3(0, 0, -0.1 / r);
+  eng.step(2000);  // the spring saturates within k_r-limited time (M_max / (k_r omega) ~ 1e-5 s)
+  const auto& P = eng.particles();
+  const double v1 = P.v(0, 0), t1 = eng.time();
+  eng.step(10000);
+  const double dt = eng.time() - t1;
+  CHECK_THAT((P.v(0, 0) - v1) / dt, WithinRel(-0.1 * 9.81 / 1.4, 0.01));
+  // Still rolling without slip.
+  CHECK_THAT(-P.omega(2, 0) * r, WithinRel(P.v(0, 0), 1e-3));
+}
+
+TEST_CASE("a small spin at rest: EPSD stops it, CDT keeps chattering", "[dem][rolling]") {
+  auto epsd = resting_sphere<rolling::Epsd>(Interaction{0.69, 0.4, 0.3, 0.3});
+  auto cdt = resting_sphere<rolling::Cdt>(Interaction{0.69, 0.4, 0.3, 0.0});
+  epsd.state().omega.col(0) = Vec3(0, 0, 1e-2);
+  cdt.state().omega.col(0) = Vec3(0, 0, 1e-2);
+  double w_epsd = 0.0, w_cdt = 0.0;
+  for (int k = 0; k < 20; ++k) {
+    epsd.step(1000);
+    cdt.step(1000);
+    if (k >= 10) {
+      w_epsd = std::max(w_epsd, epsd.particles().omega.col(0).norm());
+      w_cdt = std::max(w_cdt, cdt.particles().omega.col(0).norm());
+    }
+  }
+  CHECK(w_epsd < 1e-4);
+  CHECK(w_cdt > 10.0 * w_epsd);  // CDT has no stick state (RESULTS.md section 4b: residual ~1e-3 rad/s)
+  CHECK(epsd.particles().v.col(0).norm() < 1e-6);
+}
