@@ -34,7 +34,8 @@ struct Gaussian {
     const double reach = p_.cutoff * p_.sigma_factor * r;
     Index m = 1;
     for (int a = 0; a < 3; ++a) {
-      const Index span = 2 * static_cast<Index>(std::ceil(reach / g.h[a])) + 2;
+      // An interval of length 2 reach meets at most ceil(2 reach / h) + 1 cells.
+      const Index span = static_cast<Index>(std::ceil(2.0 * reach / g.h[a])) + 1;
       m *= std::min(span, g.n[static_cast<std::size_t>(a)]);
     }
     return m;
