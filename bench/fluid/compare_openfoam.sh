@@ -7,14 +7,14 @@
 #
 # Usage: bench/fluid/compare_openfoam.sh [path/to/duct_flow]
 #   env: SCRATCH (default /tmp/cfddem_fluid_compare), REUSE_OPENFOAM=1 reuses finished anchor runs,
-#        COURANT (duct_flow's dt = COURANT dx / U_avg, default 2), THREADS (duct_flow OpenMP threads, default 1)
+#        COURANT (duct_flow dt = COURANT dx / U_avg, default 4), THREADS (duct_flow OpenMP threads, default 1)
 set -e
 HERE=$(dirname "$(readlink -f "$0")")
 DUCT_FLOW=${1:-$HERE/../../build/fluid/bin/duct_flow}
 DUCT_FLOW=$(readlink -f "$DUCT_FLOW")
 [ -x "$DUCT_FLOW" ] || { echo "duct_flow not found at $DUCT_FLOW (build the duct_flow target first)"; exit 2; }
 SCRATCH=${SCRATCH:-/tmp/cfddem_fluid_compare}
-COURANT=${COURANT:-2}
+COURANT=${COURANT:-4}
 THREADS=${THREADS:-1}
 mkdir -p "$SCRATCH"
 if [ ! -d "$SCRATCH/shared" ]; then cp -r /work/shared "$SCRATCH/shared"; chmod -R u+w "$SCRATCH/shared"; fi

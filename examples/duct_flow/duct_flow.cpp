@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -34,7 +35,7 @@ void usage() {
       "  --cells-per-dh N         cubic cells per hydraulic diameter (>= 4)\n"
       "  --re R                   Reynolds number U_avg Dh / nu\n"
       "options:\n"
-      "  --courant C              dt = C dx / U_avg (default 1.0)\n"
+      "  --courant C              dt = C dx / U_avg (default 4: steady-state runs; use <= 0.5 for accurate transients)\n"
       "  --t-end T                stop at T seconds at the latest (default 15 straight, 40 cavity)\n"
       "  --steady-tol E           stop when dP changed by < E (relative) over 1 flow time Dh/U * 5 (default 1e-7)\n"
       "  --correctors K           PISO correctors (default 2)\n"
@@ -78,7 +79,7 @@ int main(int argc, char** argv) {
   if (!opt.count("re")) fail("--re is required");
   const int n = std::atoi(opt["cells-per-dh"].c_str());
   const double re = std::atof(opt["re"].c_str());
-  const double courant = std::atof(get("courant", "1.0").c_str());
+  const double courant = std::atof(get("courant", "4").c_str());
   const double nu = std::atof(get("nu", "1.0023e-6").c_str());
   const bool straight = kase == "straight";
   const double t_end = std::atof(get("t-end", straight ? "15" : "40").c_str());
@@ -131,13 +132,14 @@ int main(int argc, char** argv) {
               << " s)\n";
 
     analysis::SteadyStateDetector det(analysis::SteadyStateDetector::Params{5.0 * dh / u_avg, steady_tol});
-    std::vector<double> wall_at;
+    std::vector<double> wall_at, cpu_at;
     double max_div = 0.0, max_co = 0.0;
     bool steady = false;
     long piters = 0;
     std::ofstream hist;
     if (opt.count("history")) hist.open(opt["history"]);
     const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
     while (solver.time() < t_end - 0.5 * dt) {
       max_co = std::max(max_co, solver.courant_number(dt));
       solver.step(dt);
@@ -146,6 +148,7 @@ int main(int argc, char** argv) {
       const double dp = analysis::pressure_drop(solver, 2, z_in, z_out);
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       wall_at.push_back(wall);
+      cpu_at.push_back(double(std::clock() - c0) / CLOCKS_PER_SEC);
       if (hist) hist << solver.time() << ' ' << dp << ' ' << wall << '\n';
       if (solver.steps() % 50 == 0)
         std::cout << "  step " << solver.steps() << " t " << solver.time() << " dP " << dp << " p-iters "
@@ -162,6 +165,7 @@ int main(int argc, char** argv) {
     const std::size_t iss3 = analysis::steady_index(dps, 1e-3);
     const double t_ss = iss < dps.size() ? det.times()[iss] : -1.0;
     const double wall_ss = iss < dps.size() ? wall_at[iss] : -1.0;
+    const double cpu_ss = iss < dps.size() ? cpu_at[iss] : -1.0;
     const double f = analysis::friction_factor(dp_end, dh, length, u_avg);
     const double dp_first_cell = [&] {
       // the anchor's definition: first-cell layer mean at the inlet (zero-gradient p)
@@ -177,7 +181,7 @@ int main(int argc, char** argv) {
       extra << ", \"csv_points\": " << cmp.points << ", \"csv_max_diff_over_uavg\": " << cmp.max_diff
             << ", \"csv_mean_diff_over_uavg\": " << cmp.mean_diff;
       std::cout << "centre-plane |U| vs " << opt["compare-csv"] << ": " << cmp.points << " points, max diff "
-                << cmp.max_diff << " U_avg, mean diff " << cmp.mean_diff << " U_avg\n";
+                << cmp.max_diff << " U_avg at anchor (x, y, z) = (" << cmp.max_at.transpose() << ") Dh, mean diff " << cmp.mean_diff << " U_avg\n";
     }
 
     std::ostringstream js;
@@ -192,7 +196,8 @@ int main(int argc, char** argv) {
        << ", \"steady\": " << (steady ? "true" : "false") << ", \"t_ss_1e-4_s\": " << t_ss
        << ", \"t_ss_1e-3_s\": " << (iss3 < dps.size() ? det.times()[iss3] : -1.0)
        << ", \"steps_to_steady\": " << (iss < dps.size() ? long(iss) + 1 : -1)
-       << ", \"wall_time_to_steady_s\": " << wall_ss << ", \"max_divergence\": " << max_div
+       << ", \"wall_time_to_steady_s\": " << wall_ss << ", \"cpu_time_to_steady_s\": " << cpu_ss
+       << ", \"cpu_time_s\": " << cpu_at.back() << ", \"max_divergence\": " << max_div
        << ", \"max_courant\": " << max_co << ", \"pressure_iterations\": " << piters
        << ", \"setup_s\": " << setup_s << extra.str() << "}";
     std::cout << js.str() << std::endl;

@@ -89,6 +89,10 @@ class Engine {
   struct History {
     typename Contact::History t;
     [[no_unique_address]] typename Rolling::History r;
+    /// Force evaluation at which the contact last touched. A contact found touching whose stamp is
+    /// not the previous evaluation is new and starts from zero history; this replaces LIGGGHTS'
+    /// reset on opening and keeps the overlap scan free of branches on the history.
+    std::int64_t touched = -2;
   };
 
   /// Builds walls from @p scene and the pair constants from @p materials. Throws InvalidArgument on
@@ -102,8 +106,8 @@ class Engine {
         rolling_(rolling_params),
         walls_(scene_),
         list_(VerletList::Params{params.skin}),
-        pair_hist_(History{history_zero<typename Contact::History>(), history_zero<typename Rolling::History>()}),
-        wall_hist_(History{history_zero<typename Contact::History>(), history_zero<typename Rolling::History>()}) {
+        pair_hist_(History{history_zero<typename Contact::History>(), history_zero<typename Rolling::History>(), -2}),
+        wall_hist_(History{history_zero<typename Contact::History>(), history_zero<typename Rolling::History>(), -2}) {
     params_.validate();
     require(materials_.type_count() > 0, "Engine", "the material table is empty");
     materials_.check_type(params_.wall_type, "EngineParams: wall_type");
@@ -261,6 +265,9 @@ class Engine {
   std::vector<Vec3Field> fbuf_, tbuf_;            // per thread > 0
   double time_ = 0.0;
   Vec3Field x_build_;                             // positions at the last neighbour build
+  std::size_t row_cap_ = 1;                       // longest neighbour row seen
+  std::vector<Index> touch_;                      // per-thread scratch, row_cap_ each
+  std::int64_t eval_ = 0;                         // force evaluations so far (history stamps)
   std::int64_t steps_ = 0, deleted_ = 0, rebuilds_ = 0;
   bool forces_valid_ = false, list_valid_ = false;
 
@@ -353,6 +360,10 @@ class Engine {
                      [this](int w, const Vec3& q) { return walls_.gap(w, q); });
     wall_hist_.update(wall_list_);
     x_build_ = p_.x;
+    const auto& off = list_.offsets();
+    Index longest = 1;
+    for (std::size_t i = 0; i + 1 < off.size(); ++i) longest = std::max(longest, off[i + 1] - off[i]);
+    row_cap_ = std::max(row_cap_, static_cast<std::size_t>(longest));
     list_valid_ = true;
     ++rebuilds_;
   }
@@ -391,9 +402,12 @@ class Engine {
     const Index n = p_.size();
     const int nt = threads_();
     const double dt = params_.dt;
+    ++eval_;
+    // Per-thread scratch for one row's touching slots (grows only after a rebuild lengthened a row).
+    if (touch_.size() < static_cast<std::size_t>(nt) * row_cap_) touch_.resize(static_cast<std::size_t>(nt) * row_cap_);
     if (nt == 1) {
       integrate::body_and_coupling_forces(p_, params_.gravity, 0, n);
-      contacts_rows_(0, n, p_.force, p_.torque);
+      contacts_rows_(0, n, p_.force, p_.torque, touch_.data());
       if (kick) integrate::half_kick(p_, dt, 0, n);
       return;
     }
@@ -418,9 +432,10 @@ class Engine {
       }
 #pragma omp barrier
       if (t == 0)
-        contacts_rows_(i0, i1, p_.force, p_.torque);
+        contacts_rows_(i0, i1, p_.force, p_.torque, touch_.data() + static_cast<std::size_t>(t) * row_cap_);
       else
-        contacts_rows_(i0, i1, fbuf_[static_cast<std::size_t>(t - 1)], tbuf_[static_cast<std::size_t>(t - 1)]);
+        contacts_rows_(i0, i1, fbuf_[static_cast<std::size_t>(t - 1)], tbuf_[static_cast<std::size_t>(t - 1)],
+                       touch_.data() + static_cast<std::size_t>(t) * row_cap_);
 #pragma omp barrier
       double* F = p_.force.data();
       double* T = p_.torque.data();
@@ -437,16 +452,9 @@ class Engine {
 #endif
   }
 
-  static bool is_zero_(const History& h) noexcept {
-    if constexpr (std::is_same_v<typename Rolling::History, rolling::NoHistory>)
-      return h.t.is_zero();
-    else
-      return h.t.is_zero() && h.r.is_zero();
-  }
-
   /// Pair and wall contacts of rows [i0, i1): forces into F, torques into T (both bodies).
   /// Raw pointers and V3 keep the kernel in registers (see contact/v3.hpp).
-  void contacts_rows_(Index i0, Index i1, Vec3Field& F, Vec3Field& T) {
+  void contacts_rows_(Index i0, Index i1, Vec3Field& F, Vec3Field& T, Index* touch) {
     const Index* off = list_.offsets().data();
     const Index* nb = list_.neighbors().data();
     const Index* woff = wall_list_.offsets().data();
@@ -467,17 +475,27 @@ class Engine {
       const double ri = R[i], mi = M[i];
       const contact::PairCoefficients* crow = coeff_.data() + static_cast<std::size_t>(type[i] * ntypes);
       V3 fi{}, tqi{};
+      // Pass 1, branch-free: compact the touching slots of row i (two thirds of the listed pairs of a
+      // settled bed do not touch, and an unpredictable branch per pair cost more than the test).
+      Index nt_row = 0;
       for (Index k = off[i], k1 = off[i + 1]; k < k1; ++k) {
+        const Index j = nb[k];
+        const V3 d = xi - V3::load(X + 3 * j);
+        const double rs = ri + R[j];
+        touch[nt_row] = k;
+        nt_row += norm2(d) < rs * rs ? 1 : 0;
+      }
+      // Pass 2: the contact kernels of the touching pairs.
+      for (Index q = 0; q < nt_row; ++q) {
+        const Index k = touch[q];
         const Index j = nb[k];
         const V3 d = xi - V3::load(X + 3 * j);
         const double rj = R[j];
         const double rs = ri + rj;
         const double dsq = norm2(d);
         History& h = pair_hist_[k];
-        if (dsq >= rs * rs) {
-          if (!is_zero_(h)) h = zero;
-          continue;
-        }
+        if (h.touched != eval_ - 1) h = zero;
+        h.touched = eval_;
         const double dist = std::sqrt(dsq);
         const double delta = rs - dist;
         const V3 nrm = (1.0 / dist) * d;
@@ -511,12 +529,11 @@ class Engine {
       const Index w1 = woff[i + 1];
       for (Index k = woff[i]; k < w1; ++k) {
         const WallContact wc = walls_.contact(wl[k], xi.eigen());
-        History& h = wall_hist_[k];
         const double delta = ri - wc.gap;
-        if (delta <= 0.0) {
-          if (!is_zero_(h)) h = zero;
-          continue;
-        }
+        if (delta <= 0.0) continue;
+        History& h = wall_hist_[k];
+        if (h.touched != eval_ - 1) h = zero;
+        h.touched = eval_;
         const double ci = ri - 0.5 * delta;
         const V3 wi = V3::load(W + 3 * i);
         const V3 n(wc.n);

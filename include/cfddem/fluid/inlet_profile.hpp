@@ -37,7 +37,7 @@ namespace cfddem::fluid {
 /// O(max_term^2 / 4): build it once and sample it at the inlet faces during setup.
 class DuctProfile {
  public:
-  explicit DuctProfile(int max_term = 999) : max_term_(max_term) {
+  explicit DuctProfile(int max_term = 999) {
     require_in_range("DuctProfile", "max_term", max_term, "", 1, Bound::closed, 1e5, Bound::closed,
                      "use at least a few hundred terms: the series converges slowly near the walls");
     mean_ = duct_series_mean(max_term);
@@ -71,7 +71,6 @@ class DuctProfile {
   [[nodiscard]] double operator()(double xi, double eta) const { return unscaled(xi, eta) / mean_; }
 
  private:
-  int max_term_;
   double mean_ = 0.0;
   mutable std::vector<double> sn_, sm_;  // setup-time scratch (not thread safe; setup only)
 };

@@ -48,6 +48,7 @@ struct CsvComparison {
   long points = 0;
   double max_diff = 0.0;   ///< largest | |U|/U_avg (ours) - magU_over_Uavg (anchor) |
   double mean_diff = 0.0;  ///< mean of the same
+  Vec3 max_at = Vec3::Zero();  ///< anchor coordinates (Dh units) of the largest difference
 };
 
 /// Reads an anchor CSV (columns line,x_Dh,y_Dh,z_Dh,...,magU_over_Uavg,p; '#' comments), maps its
@@ -70,7 +71,10 @@ template <class Solver>
     const Vec3 x = offset + dh * Vec3(std::stod(f[1]), std::stod(f[2]), std::stod(f[3]));
     const double ref = std::stod(f[8]);
     const double d = std::abs(s.velocity_at(x).norm() / u_avg - ref);
-    r.max_diff = std::max(r.max_diff, d);
+    if (d > r.max_diff) {
+      r.max_diff = d;
+      r.max_at = Vec3(std::stod(f[1]), std::stod(f[2]), std::stod(f[3]));
+    }
     sum += d;
     ++r.points;
   }

@@ -253,6 +253,17 @@ class Piso {
     for (const auto& b : inlets_) q += u_[b.d][static_cast<std::size_t>(b.f)] * double(b.sign) * eps_[static_cast<std::size_t>(b.cell)];
     return q * grid_.cell_size() * grid_.cell_size();
   }
+  /// The pressure system of the last corrector: matrix on the fluid cells (lexicographic order) and
+  /// right-hand side (benchmark and solver-comparison hook).
+  [[nodiscard]] const SevenPointMatrix& pressure_matrix() const noexcept { return pmat_; }
+  [[nodiscard]] std::span<const double> pressure_rhs() const noexcept { return rhs_; }
+  /// Assembles the pressure system of the current state without solving it (benchmark hook).
+  void assemble_pressure_system(double dt) {
+    assemble_momentum(dt);
+    build_pressure_matrix(dt);
+    compute_h();
+    pressure_rhs(dt);
+  }
   /// Solves only the pressure equation of the current state once (benchmark hook).
   int benchmark_pressure_solve(double dt) {
     std::fill(pc_.begin(), pc_.end(), 0.0);

@@ -1,0 +1,4 @@
+# SPDX-License-Identifier: MIT
+add_executable(fluid_bench piso_bench.cpp)
+cfddem_target(fluid_bench)
+target_link_libraries(fluid_bench PRIVATE benchmark::benchmark_main)

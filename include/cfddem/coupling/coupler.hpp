@@ -1,0 +1,518 @@
+// SPDX-License-Identifier: MIT
+/// @file coupler.hpp  Coupler<Fluid, Dem, Forces, VoidFraction, Smoothing, MomentumCoupling,
+/// Correction>: the generic CFD-DEM coupling loop over any FluidSolver and any DemEngine.
+///
+/// One coupling step (DESIGN.md "The coupling loop", CFDEMcoupling's order, MODEL.md 9.2):
+///  1. the DEM runs `interval` = dt_fluid / dt_dem steps over [t, t + T_c] with the coupling data
+///     of the previous coupling: implicit drag beta (u_f - v_now) recomputed with the particle's
+///     current velocity every DEM step (beta and u_f frozen), explicit forces frozen, the
+///     particle-inertia part of added mass as the effective mass m (1 + X);
+///  2. locate the particles in cells, void fraction (the model's stencils), smoothing of eps_f;
+///  3. per particle: the fluid velocity interpolated with the same stencils (consistent transfer;
+///     optionally the undisturbed-velocity correction subtracts the particle's own disturbance),
+///     eps_f at the particle, the inputs the force models declare, the forces (drag -> beta, the
+///     rest explicit; the Basset history if enabled) and the new DEM coupling data;
+///  4. the fluid-side fields: K_sl and U_s (implicit coupling) and the explicit force density,
+///     spread with the same stencils (conservative transfer), then smoothed;
+///  5. the fluid advances one step with the new eps_f, K_sl, U_s and force density.
+/// So the DEM interval [t, t + T_c] uses fluid data from t (explicit, lagged one interval) and the
+/// fluid uses particle data at t + T_c, as in CFDEMcoupling.
+///
+/// Which forces the fluid feels back (model A momentum balance): drag (through K_sl), and every
+/// explicit force whose model neither provides buoyancy nor reads the pressure gradient or the
+/// viscous stress (those are the fluid's own stresses, already in its -eps grad p and viscous
+/// terms): lift, virtual mass (its fluid-acceleration part plus the reaction m_add dv/dt of the
+/// particle-inertia part), Basset history.
+///
+/// Data are structure-of-arrays held by the coupler and sized when the particle count changes; a
+/// steady loop does not allocate. Per-particle state (Basset history, correction memory, previous
+/// velocity for the added-mass reaction) follows the DEM's particle index: with a DEM that reorders
+/// its particles (dem::Engine with reorder_every > 0) those states are mixed up at a reordering;
+/// use reorder_every = 0 with them.
+#pragma once
+
+#include <cfddem/core/error.hpp>
+#include <cfddem/core/types.hpp>
+#include <cfddem/core/validate.hpp>
+#include <cfddem/coupling/force_set.hpp>
+#include <cfddem/coupling/momentum.hpp>
+#include <cfddem/coupling/time_step_advice.hpp>
+#include <cfddem/coupling/transfer.hpp>
+#include <cfddem/coupling/undisturbed_velocity.hpp>
+#include <cfddem/dem/concepts.hpp>
+#include <cfddem/fluid/concepts.hpp>
+#include <cfddem/models/drag/concepts.hpp>
+#include <cfddem/models/force/basset.hpp>
+#include <cfddem/models/force/concepts.hpp>
+#include <cfddem/models/smoothing/concepts.hpp>
+#include <cfddem/models/smoothing/none.hpp>
+#include <cfddem/models/void_fraction/concepts.hpp>
+#include <cfddem/models/void_fraction/divided.hpp>
+#include <cfddem/models/void_fraction/void_fraction_field.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <tuple>
+#include <type_traits>
+#include <utility>
+
+namespace cfddem::coupling {
+
+/// How the fluid velocity (and eps_f) reach a particle.
+enum class Interpolation {
+  stencil,  ///< sum_c w_pc U_c with the void-fraction weights (consistent; pairs with the spreading, so momentum is conserved to round-off)
+  point,    ///< the fluid's own velocity_at(x) (trilinear for fluid::Piso; CFDEMcoupling's interpolation on)
+};
+/// How the DEM applies the implicit drag within the interval.
+enum class DragUpdate {
+  current_velocity,  ///< F = beta (u_f - v_now) every DEM step (LIGGGHTS fix couple/cfd/force/implicit)
+  crank_nicolson,    ///< LIGGGHTS' CrankNicolson alpha form (MODEL.md 9.3), applied through the same hook
+};
+
+/// Coupler settings (SI).
+struct CouplerParams {
+  double dt_fluid = 1e-4;       ///< fluid step = coupling time T_c [s]; an integer multiple of the DEM step
+  Interpolation interpolation = Interpolation::stencil;
+  DragUpdate drag_update = DragUpdate::current_velocity;
+  /// CN weight alpha in [0, 1]. The CN drag of MODEL.md 9.3, k = beta dt / (2 m (1 + X)),
+  ///   f = beta (u_f - [(1 - alpha) v + alpha v^{N+1/2}]),  v^{N+1/2} = (v + k (u_f - (1 - alpha) v)) / (1 + alpha k),
+  /// simplifies to f = beta / (1 + alpha k) (u_f - v): the coupler hands the DEM beta / (1 + alpha k).
+  double crank_nicolson_alpha = 0.5;
+  double eps_min = 0.1;         ///< void-fraction floor (CFDEMcoupling alphaMin)
+  bool history = false;         ///< add the Basset history force (explicit, frozen over the interval)
+  double history_window = 0.0;  ///< exact window of the history [s] (0: 10 coupling steps)
+  /// Slip speed for the particle response time of the advice [m/s]; 0 uses each particle's slip at
+  /// initialisation (at rest that is the Stokes time, which is optimistic for fast particles).
+  double expected_slip = 0.0;
+  bool override_advice = false;  ///< run even when the time-step advice refuses (experts)
+  AdviceBounds advice_bounds{};
+  double interval_tolerance = 1e-9;  ///< allowed relative mismatch of dt_fluid / dt_dem from an integer
+
+  void validate() const {
+    constexpr std::string_view o = "Coupler::Params";
+    require_positive(o, "dt_fluid", dt_fluid, "s");
+    require_in_range(o, "crank_nicolson_alpha", crank_nicolson_alpha, "", 0.0, Bound::closed, 1.0, Bound::closed);
+    require_in_range(o, "eps_min", eps_min, "", 0.0, Bound::open, 1.0, Bound::open, "the usual floor is 0.1");
+    require_non_negative(o, "history_window", history_window, "s");
+    require_non_negative(o, "expected_slip", expected_slip, "m/s");
+    require_in_range(o, "interval_tolerance", interval_tolerance, "", 0.0, Bound::open, 1e-3, Bound::closed);
+  }
+};
+
+/// Conservation bookkeeping of the last coupling (exposed to observers and tests).
+struct CouplingBalance {
+  double time = 0.0;                    ///< coupling instant [s]
+  long step = 0;                        ///< coupling steps done
+  /// Sum over coupled particles of the coupling forces the fluid feels back (drag with the DEM's
+  /// beta and the frozen u_f at the particles' velocities at the coupling instant, plus the reacted
+  /// explicit forces) [N].
+  Vec3 particle_force = Vec3::Zero();
+  /// sum_c V_c (K_sl,c (U_s,c - U_c) + f_c) with the fluid's cell velocities U_c at the same
+  /// instant: the force the fluid receives [N]. Equals -particle_force to round-off with stencil
+  /// interpolation and without smoothing (smoothing conserves sum V K_sl U_s and sum V f, not
+  /// sum V K_sl U_c for a non-uniform U).
+  Vec3 fluid_force = Vec3::Zero();
+  /// Momentum given to the fluid and taken from the particles over the coming step, (fluid_force,
+  /// -particle_force) times T_c [N s].
+  Vec3 fluid_impulse = Vec3::Zero(), particle_impulse = Vec3::Zero();
+  double particle_volume = 0.0;        ///< sum of the particle volumes [m^3]
+  double deposited_volume = 0.0;       ///< sum_c (1 - eps_f) V_c after the floor [m^3]
+  double lost_to_floor = 0.0;          ///< removed by eps_min [m^3]
+  double lost_outside = 0.0;           ///< particles outside every fluid cell [m^3]
+  Index uncoupled_particles = 0;
+  /// |fluid_force + particle_force| / max(|particle_force|, 1e-300).
+  [[nodiscard]] double momentum_error() const noexcept {
+    return (fluid_force + particle_force).norm() / std::max(particle_force.norm(), 1e-300);
+  }
+  /// (particle_volume - deposited - lost_to_floor - lost_outside) / particle_volume.
+  [[nodiscard]] double volume_error() const noexcept {
+    return particle_volume > 0.0
+               ? std::abs(particle_volume - deposited_volume - lost_to_floor - lost_outside) / particle_volume
+               : 0.0;
+  }
+};
+
+namespace detail {
+template <class FS>
+struct ForceSetModels;
+template <class... Ms>
+struct ForceSetModels<ForceSet<Ms...>> {
+  using type = std::tuple<Ms...>;
+  static constexpr std::size_t size = sizeof...(Ms);
+};
+/// Whether the fluid feels the reaction of model M (see the file comment).
+template <class M>
+inline constexpr bool reacts_on_fluid_v = !drag::DragLaw<M> && !force::provides_buoyancy_v<M> &&
+                                          !force::needs_pressure_gradient_v<M> && !force::needs_viscous_stress_v<M> &&
+                                          !force::is_noop_v<M>;
+template <class MC>
+inline constexpr bool is_implicit_coupling_v =
+    requires(MC m, const StructuredCells& g, const CellWeights& w, const ScalarField& b, const Vec3Field& v,
+             ScalarField& k, Vec3Field& u) { m.assemble(g, w, b, v, k, u); };
+template <class MC>
+inline constexpr bool is_explicit_coupling_v =
+    requires(const MC m, const StructuredCells& g, const CellWeights& w, const Vec3Field& f, Vec3Field& fd) {
+      m.assemble(g, w, f, fd);
+    };
+/// One particle's forces split by where they go.
+struct SplitForces {
+  double beta = 0.0;               ///< implicit drag coefficient [kg/s]
+  Vec3 force = Vec3::Zero();       ///< all explicit forces (to the DEM) [N]
+  Vec3 reacted = Vec3::Zero();     ///< the explicit forces the fluid feels back [N]
+  double added_mass = 0.0;         ///< [kg]
+};
+}  // namespace detail
+
+template <fluid::FluidSolver Fluid, dem::DemEngine Dem, class Forces,
+          void_fraction::VoidFractionModel VoidFraction = void_fraction::Divided,
+          smoothing::SmoothingModel Smoothing = smoothing::None, class MomentumCoupling = ImplicitCoupling,
+          correction::UndisturbedVelocityCorrection Correction = correction::None>
+class Coupler {
+  using Models = detail::ForceSetModels<Forces>;
+  static_assert(!Forces::needs_viscous_stress,
+                "Coupler: the FluidSolver concept gives no viscous-stress divergence at a particle; drop "
+                "force::Viscous from the ForceSet (model B needs none)");
+  static_assert(detail::is_implicit_coupling_v<MomentumCoupling> || detail::is_explicit_coupling_v<MomentumCoupling>,
+                "Coupler: MomentumCoupling must be coupling::ImplicitCoupling or coupling::ExplicitCoupling (or "
+                "provide the same assemble())");
+
+ public:
+  using Params = CouplerParams;
+  using FluidType = Fluid;
+  using DemType = Dem;
+  using ForcesType = Forces;
+  using CorrectionType = Correction;
+  static constexpr bool implicit_momentum = detail::is_implicit_coupling_v<MomentumCoupling>;
+
+  /// The coupler drives @p fluid and @p dem, which must outlive it (the user keeps them and may read
+  /// them between steps). Throws InvalidArgument on bad parameters or a non-integer dt_fluid / dt_dem
+  /// (naming both steps).
+  Coupler(Fluid& fluid, Dem& dem, const Params& p = Params{}, const Forces& forces = Forces{},
+          const VoidFraction& vf = VoidFraction{}, const Smoothing& smoothing = Smoothing{},
+          const Correction& correction = Correction{})
+      : fluid_(fluid),
+        dem_(dem),
+        p_((p.validate(), p)),
+        forces_(forces),
+        vff_(typename void_fraction::VoidFractionField<VoidFraction>::Params{p.eps_min}, vf),
+        smoothing_(smoothing),
+        correction_(correction) {
+    const double ddem = static_cast<double>(dem_.dt());
+    require_positive("Coupler", "DEM dt", ddem, "s");
+    const double ratio = p_.dt_fluid / ddem;
+    const double n = std::round(ratio);
+    if (n < 1.0 || std::abs(ratio - n) > p_.interval_tolerance * std::max(1.0, ratio))
+      throw InvalidArgument("Coupler::Params: dt_fluid = " + cfddem::detail::format_value(p_.dt_fluid) +
+                            " s is not an integer multiple of the DEM step dt = " + cfddem::detail::format_value(ddem) +
+                            " s (ratio " + cfddem::detail::format_value(ratio) + "); choose dt_fluid = n * " +
+                            cfddem::detail::format_value(ddem) + " s with an integer n >= 1");
+    interval_ = static_cast<int>(n);
+    t_ = static_cast<double>(fluid_.time());
+    if (p_.history) {
+      force::BassetHistory::Params hp;
+      hp.dt = p_.dt_fluid;
+      hp.window = p_.history_window > 0.0 ? p_.history_window : 10.0 * p_.dt_fluid;
+      hp.memory = std::max(10.0, hp.window);
+      basset_.emplace(hp);
+    }
+  }
+
+  // ---- the loop ----
+
+  /// Computes the coupling data for the initial state (steps 2-4 without a fluid step), gathers the
+  /// time-step advice and refuses out-of-bounds settings (unless override_advice). Called by the
+  /// first step() if the user did not. Postcondition: initialized().
+  void initialize() {
+    couple_();
+    build_advice_();
+    enforce(advice_, p_.override_advice);
+    initialized_ = true;
+  }
+  /// Largest fluid step the fluid admits now [s] (the coupler's dt() must not exceed it).
+  [[nodiscard]] double max_dt() const { return static_cast<double>(fluid_.max_dt()); }
+  /// One coupling step: DEM interval, coupling data, one fluid step. Precondition (checked): dt() <=
+  /// max_dt() (the fluid throws otherwise).
+  void step() {
+    if (!initialized_) initialize();
+    dem_.step(interval_);
+    t_ += p_.dt_fluid;
+    couple_();
+    fluid_.step(p_.dt_fluid);
+    ++steps_;
+  }
+
+  // ---- state ----
+  [[nodiscard]] bool initialized() const noexcept { return initialized_; }
+  [[nodiscard]] double time() const noexcept { return t_; }
+  [[nodiscard]] double dt() const noexcept { return p_.dt_fluid; }
+  [[nodiscard]] long steps() const noexcept { return steps_; }
+  /// DEM steps per coupling step.
+  [[nodiscard]] int interval() const noexcept { return interval_; }
+  [[nodiscard]] const Params& params() const noexcept { return p_; }
+  [[nodiscard]] Fluid& fluid() noexcept { return fluid_; }
+  [[nodiscard]] const Fluid& fluid() const noexcept { return fluid_; }
+  [[nodiscard]] Dem& dem() noexcept { return dem_; }
+  [[nodiscard]] const Dem& dem() const noexcept { return dem_; }
+  [[nodiscard]] const Forces& forces() const noexcept { return forces_; }
+  [[nodiscard]] const Correction& correction() const noexcept { return correction_; }
+  [[nodiscard]] const CouplingBalance& balance() const noexcept { return balance_; }
+  [[nodiscard]] const TimeStepAdvice& advice() const noexcept { return advice_; }
+  /// Per-particle data of the last coupling (index = DEM index then).
+  [[nodiscard]] const ScalarField& beta() const noexcept { return beta_; }                 ///< drag coefficient [kg/s]
+  [[nodiscard]] const Vec3Field& fluid_velocity() const noexcept { return u_f_; }          ///< u_f handed to the DEM [m/s]
+  [[nodiscard]] const Vec3Field& interpolated_velocity() const noexcept { return u_int_; } ///< before correction [m/s]
+  [[nodiscard]] const Vec3Field& self_velocity() const noexcept { return u_self_; }        ///< correction estimate [m/s]
+  [[nodiscard]] const Vec3Field& explicit_force() const noexcept { return f_exp_; }        ///< [N]
+  [[nodiscard]] const ScalarField& particle_void_fraction() const noexcept { return eps_p_; }
+  /// Cell fields of the last coupling (before the copy into the fluid).
+  [[nodiscard]] const ScalarField& void_fraction() const noexcept { return eps_; }
+  [[nodiscard]] const ScalarField& exchange_coefficient() const noexcept { return ksl_; }
+  [[nodiscard]] const Vec3Field& force_density() const noexcept { return fdens_; }
+
+ private:
+  Fluid& fluid_;
+  Dem& dem_;
+  Params p_;
+  Forces forces_;
+  void_fraction::VoidFractionField<VoidFraction> vff_;
+  [[no_unique_address]] Smoothing smoothing_;
+  [[no_unique_address]] Correction correction_;
+  [[no_unique_address]] MomentumCoupling momentum_;
+  ExplicitCoupling explicit_;
+  std::optional<force::BassetHistory> basset_;
+  force::BassetHistory::State basset_state_;
+  int interval_ = 1;
+  double t_ = 0.0;
+  long steps_ = 0;
+  bool initialized_ = false, have_v_prev_ = false;
+  CouplingBalance balance_;
+  TimeStepAdvice advice_;
+  // cell fields
+  ScalarField eps_, ksl_;
+  Vec3Field u_cells_, us_, fdens_, ksl_us_;
+  // particle fields
+  ScalarField d_, vol_, eps_p_, beta_, beta_dem_, m_add_;
+  Vec3Field u_int_, u_self_, u_f_, f_exp_, f_react_, v_fs_, v_prev_;
+
+  void resize_(Index n) {
+    if (beta_.size() == n) return;
+    for (ScalarField* f : {&d_, &vol_, &eps_p_, &beta_, &beta_dem_, &m_add_}) f->setZero(n);
+    for (Vec3Field* f : {&u_int_, &u_self_, &u_f_, &f_exp_, &f_react_, &v_fs_, &v_prev_}) f->setZero(3, n);
+    have_v_prev_ = false;
+    if (basset_) basset_state_ = basset_->make_state(n);
+  }
+
+  template <std::size_t I>
+  void add_model_(const force::ForceInput& in, detail::SplitForces& out) const noexcept {
+    using M = std::tuple_element_t<I, typename Models::type>;
+    const M& m = forces_.template get<I>();
+    if constexpr (force::is_noop_v<M>) {
+      (void)m;
+    } else if constexpr (drag::DragLaw<M>) {
+      drag::DragInput di;
+      di.d = in.d;
+      di.u_r = in.u_r;
+      di.eps_f = in.eps_f;
+      di.rho_f = in.rho_f;
+      di.nu = in.nu;
+      out.beta += m.beta(di);
+    } else {
+      const Vec3 f = m.force(in);
+      out.force += f;
+      if constexpr (detail::reacts_on_fluid_v<M>) out.reacted += f;
+      if constexpr (force::has_added_mass_v<M>) out.added_mass += m.added_mass(in);
+    }
+  }
+  [[nodiscard]] detail::SplitForces evaluate_(const force::ForceInput& in) const noexcept {
+    detail::SplitForces out;
+    [&]<std::size_t... I>(std::index_sequence<I...>) { (add_model_<I>(in, out), ...); }(
+        std::make_index_sequence<Models::size>{});
+    return out;
+  }
+
+  /// The force-model input of particle p for slip u_r (fluid fields sampled at its centre x).
+  [[nodiscard]] force::ForceInput input_(Index p, const Vec3& x, const Vec3& u_r) const {
+    force::ForceInput in;
+    in.d = d_[p];
+    in.volume = vol_[p];
+    in.u_r = u_r;
+    in.eps_f = eps_p_[p];
+    in.rho_f = static_cast<double>(fluid_.density());
+    in.nu = static_cast<double>(fluid_.viscosity());
+    if constexpr (Forces::needs_vorticity) in.vorticity = fluid_.vorticity_at(x);
+    if constexpr (Forces::needs_spin) in.spin = dem_.angular_velocities().col(p);
+    if constexpr (Forces::needs_pressure_gradient) in.grad_p = in.rho_f * fluid_.pressure_gradient_at(x);
+    if constexpr (Forces::needs_fluid_acceleration) in.fluid_acceleration = fluid_.acceleration_at(x);
+    return in;
+  }
+
+  void couple_() {
+    const void_fraction::StructuredCells g = structured_cells(fluid_.cells());
+    const Index n = static_cast<Index>(dem_.particle_count());
+    resize_(n);
+    const Vec3Field& x = dem_.positions();
+    const Vec3Field& v = dem_.velocities();
+    const ScalarField& r = dem_.radii();
+    const ScalarField& m = dem_.masses();
+    const double rho = static_cast<double>(fluid_.density());
+    const double nu = static_cast<double>(fluid_.viscosity());
+    const double tc = p_.dt_fluid;
+
+    // 2. void fraction (+ smoothing)
+    const void_fraction::VoidFractionReport rep = vff_.update(g, x, r, eps_);
+    if constexpr (!smoothing::is_noop_v<Smoothing>) smoothing_.smooth_bounded(g, eps_, p_.eps_min, 1.0);
+    const void_fraction::CellWeights& w = vff_.weights();
+    sample_cell_velocity(fluid_, g, u_cells_);  // the stencil interpolation and the bookkeeping read it
+    interpolate_to_particles(w, eps_, eps_p_, 1.0);
+
+    // 3. forces
+    if constexpr (!correction::is_noop_v<Correction>)
+      correction_.begin(correction::Context{rho, nu, g.h[0], tc, static_cast<double>(fluid_.time())}, n);
+    const bool cn = p_.drag_update == DragUpdate::crank_nicolson;
+    const double ddem = static_cast<double>(dem_.dt());
+    const bool vprev = have_v_prev_;
+#pragma omp parallel for schedule(static)
+    for (Index p = 0; p < n; ++p) {
+      d_[p] = 2.0 * r[p];
+      vol_[p] = 4.0 / 3.0 * pi * r[p] * r[p] * r[p];
+      if (!w.coupled(p)) {
+        beta_[p] = beta_dem_[p] = m_add_[p] = 0.0;
+        u_int_.col(p).setZero();
+        u_self_.col(p).setZero();
+        u_f_.col(p).setZero();
+        f_exp_.col(p).setZero();
+        f_react_.col(p).setZero();
+        v_fs_.col(p) = v.col(p);
+        continue;
+      }
+      const Vec3 xp = x.col(p), vp = v.col(p);
+      const Vec3 ui = p_.interpolation == Interpolation::stencil ? w.interpolate(p, u_cells_) : Vec3(fluid_.velocity_at(xp));
+      u_int_.col(p) = ui;
+      Vec3 us = Vec3::Zero();
+      if constexpr (!correction::is_noop_v<Correction>) us = correction_.self_velocity(p, (vp - ui) * tc);
+      u_self_.col(p) = us;
+      const Vec3 uf = ui - us;
+      u_f_.col(p) = uf;
+      const force::ForceInput in = input_(p, xp, uf - vp);
+      detail::SplitForces s = evaluate_(in);
+      if (basset_) {
+        const Vec3 fb = basset_->advance(basset_state_, p, in.u_r, in.d, in.rho_f, in.nu);
+        s.force += fb;
+        s.reacted += fb;
+      }
+      const double x_add = s.added_mass / m[p];
+      beta_[p] = s.beta;
+      beta_dem_[p] = cn ? s.beta / (1.0 + p_.crank_nicolson_alpha * s.beta * ddem / (2.0 * m[p] * (1.0 + x_add)))
+                        : s.beta;
+      m_add_[p] = s.added_mass;
+      f_exp_.col(p) = s.force;
+      Vec3 react = s.reacted;
+      if (vprev) react += s.added_mass * (vp - v_prev_.col(p)) / tc;  // reaction of -m_add dv/dt
+      f_react_.col(p) = react;
+      v_fs_.col(p) = vp + us;  // beta (u_i - (v + u_self)) = beta (u_f - v): exact balance with the correction
+      if constexpr (!correction::is_noop_v<Correction>)
+        correction_.record(p, -(beta_dem_[p] * (uf - vp) + react) * tc);
+    }
+    // DEM coupling data for the next interval
+    {
+      ScalarField& b = dem_.coupling_beta();
+      Vec3Field& uf = dem_.coupling_fluid_velocity();
+      Vec3Field& fe = dem_.coupling_force();
+      Vec3Field& te = dem_.coupling_torque();
+      ScalarField& xa = dem_.added_mass_coefficient();
+      require(b.size() == n && uf.cols() == n && fe.cols() == n && te.cols() == n && xa.size() == n, "Coupler",
+              "the DEM's coupling arrays must hold particle_count() entries");
+      for (Index p = 0; p < n; ++p) {
+        b[p] = beta_dem_[p];
+        uf.col(p) = u_f_.col(p);
+        fe.col(p) = f_exp_.col(p);
+        te.col(p).setZero();
+        xa[p] = m_add_[p] / m[p];
+      }
+    }
+    v_prev_ = v;
+    have_v_prev_ = true;
+
+    // bookkeeping, particle side: what the fluid must get back (drag with the DEM's coefficient)
+    CouplingBalance bal;
+    bal.time = t_;
+    bal.step = steps_;
+    for (Index p = 0; p < n; ++p)
+      if (w.coupled(p)) bal.particle_force += beta_dem_[p] * (u_f_.col(p) - v.col(p)) + f_react_.col(p);
+
+    // 4. fluid-side fields
+    if constexpr (implicit_momentum) {
+      momentum_.assemble(g, w, beta_dem_, v_fs_, ksl_, us_);
+      explicit_.assemble(g, w, f_react_, fdens_);
+    } else {
+      for (Index p = 0; p < n; ++p) f_react_.col(p) += beta_dem_[p] * (u_f_.col(p) - v.col(p));
+      momentum_.assemble(g, w, f_react_, fdens_);
+      ksl_.setZero(g.size());
+      us_.setZero(3, g.size());
+    }
+    if constexpr (!smoothing::is_noop_v<Smoothing>) {
+      ksl_us_.resize(3, g.size());
+      for (Index c = 0; c < g.size(); ++c) ksl_us_.col(c) = ksl_[c] * us_.col(c);
+      smoothing_.smooth(g, ksl_);
+      smoothing_.smooth(g, ksl_us_);
+      smoothing_.smooth(g, fdens_);
+      for (Index c = 0; c < g.size(); ++c) us_.col(c) = ksl_[c] > 0.0 ? Vec3(ksl_us_.col(c) / ksl_[c]) : Vec3::Zero();
+    }
+
+    // bookkeeping, fluid side (before the fluid step, with the same U_c the particles saw)
+    for (Index c = 0; c < g.size(); ++c) {
+      if (!g.is_fluid(c)) continue;
+      bal.fluid_force += g.cell_volume(c) * (ksl_[c] * (us_.col(c) - u_cells_.col(c)) + fdens_.col(c));
+    }
+    bal.fluid_impulse = bal.fluid_force * tc;
+    bal.particle_impulse = -bal.particle_force * tc;
+    bal.particle_volume = rep.particle_volume;
+    bal.deposited_volume = rep.deposited;
+    bal.lost_to_floor = rep.lost_to_floor;
+    bal.lost_outside = rep.lost_outside;
+    bal.uncoupled_particles = rep.uncoupled_particles;
+    balance_ = bal;
+
+    // 5. hand the fields to the fluid (its step follows)
+    copy_to(eps_, fluid_.void_fraction());
+    copy_to(ksl_, fluid_.exchange_coefficient());
+    fluid_.particle_velocity() = us_;
+    fluid_.force_density() = fdens_;
+  }
+
+  void build_advice_() {
+    AdviceInput in;
+    const auto lim = dem_.limits();
+    const dem::TimeStepLimits L = lim;
+    in.dt_dem = static_cast<double>(dem_.dt());
+    in.dem_limit = L.smallest;
+    in.dem_limit_name = L.smallest_name;
+    in.dt_fluid = p_.dt_fluid;
+    in.fluid_max_dt = static_cast<double>(fluid_.max_dt());
+    const Index n = static_cast<Index>(dem_.particle_count());
+    const fluid::CellGridView cv = fluid_.cells();
+    double vmin = INFINITY;
+    for (std::size_t c = 0; c < cv.volume.size(); ++c)
+      if (cv.volume[c] > 0.0) vmin = std::min(vmin, cv.volume[c]);
+    in.cell_volume_min = std::isfinite(vmin) ? vmin : 0.0;
+    double tau = INFINITY, vpmax = 0.0, dsum = 0.0;
+    const Vec3Field& x = dem_.positions();
+    for (Index p = 0; p < n; ++p) {
+      vpmax = std::max(vpmax, vol_[p]);
+      dsum += d_[p];
+      double b = beta_[p];
+      if (p_.expected_slip > 0.0) b = evaluate_(input_(p, x.col(p), Vec3(p_.expected_slip, 0.0, 0.0))).beta;
+      if (b > 0.0) tau = std::min(tau, (dem_.masses()[p] + m_add_[p]) / b);
+    }
+    in.tau_p_min = tau;
+    in.particle_volume_max = vpmax;
+    in.d_mean = n > 0 ? dsum / static_cast<double>(n) : 0.0;
+    if constexpr (requires { smoothing_.params().length; }) in.smoothing_length = smoothing_.params().length;
+    advice_ = advise(in, p_.advice_bounds);
+  }
+};
+
+}  // namespace cfddem::coupling

@@ -1,0 +1,14 @@
+// SPDX-License-Identifier: MIT
+/// @file coupling.hpp  Umbrella of the coupling layer: force sets, momentum coupling, transfers,
+/// undisturbed-velocity corrections, time-step advice, the Coupler loop, run() and observers, and
+/// the isolated-particle reference.
+#pragma once
+
+#include <cfddem/coupling/coupler.hpp>
+#include <cfddem/coupling/force_set.hpp>
+#include <cfddem/coupling/isolated_particle.hpp>
+#include <cfddem/coupling/momentum.hpp>
+#include <cfddem/coupling/observer.hpp>
+#include <cfddem/coupling/time_step_advice.hpp>
+#include <cfddem/coupling/transfer.hpp>
+#include <cfddem/coupling/undisturbed_velocity.hpp>

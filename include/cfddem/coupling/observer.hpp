@@ -1,0 +1,196 @@
+// SPDX-License-Identifier: MIT
+/// @file observer.hpp  run(coupler, t_end, observer, stop) and the observers: a null observer that
+/// costs nothing (odeint's null_observer: run() detects it and drops the call), a progress observer
+/// (io::Progress: bar with elapsed time and ETA on a terminal, plain periodic lines otherwise), a CSV
+/// time-series writer and a VTK series writer (.vtp particles, legacy .vtk fluid, .pvd collections).
+///
+/// An observer is anything callable as obs(const Coupler&) after each coupling step (and once after
+/// initialisation); declare `static constexpr bool is_noop = true` to be skipped at compile time.
+#pragma once
+
+#include <cfddem/core/error.hpp>
+#include <cfddem/core/types.hpp>
+#include <cfddem/io/grid_vtk.hpp>
+#include <cfddem/io/particles_csv.hpp>
+#include <cfddem/io/particles_vtk.hpp>
+#include <cfddem/io/progress.hpp>
+
+#include <cstdio>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace cfddem::coupling {
+
+template <class O> inline constexpr bool is_noop_observer_v = requires { requires std::remove_cvref_t<O>::is_noop; };
+
+/// Does nothing; run() removes the call.
+struct NullObserver {
+  static constexpr bool is_noop = true;
+  template <class C>
+  void operator()(const C&) const noexcept {}
+};
+/// Never stops (run() removes the test).
+struct NeverStop {
+  static constexpr bool is_noop = true;
+  template <class C>
+  bool operator()(const C&) const noexcept { return false; }
+};
+
+/// Several observers called in order.
+template <class... Os>
+struct Observers {
+  std::tuple<Os...> list;
+  explicit Observers(Os... os) : list(std::move(os)...) {}
+  template <class C>
+  void operator()(const C& c) {
+    std::apply([&](auto&... o) { (o(c), ...); }, list);
+  }
+};
+
+/// What run() did.
+struct RunResult {
+  long steps = 0;         ///< coupling steps taken
+  double time = 0.0;      ///< simulated time at the end [s]
+  bool stopped = false;   ///< the stop predicate ended the run before t_end
+};
+
+/// Initialises @p c if needed and steps it until time() >= t_end (within 1e-9 of a step) or until
+/// @p stop(c) returns true after a step; @p obs(c) is called after initialisation and after every
+/// step. The user who wants to own the loop calls c.initialize(), c.max_dt(), c.step() instead.
+template <class C, class Observer = NullObserver, class Stop = NeverStop>
+RunResult run(C& c, double t_end, Observer&& obs = Observer{}, Stop&& stop = Stop{}) {
+  RunResult r;
+  if (!c.initialized()) {
+    c.initialize();
+    if constexpr (!is_noop_observer_v<Observer>) obs(std::as_const(c));
+  }
+  const long n0 = c.steps();
+  while (c.time() < t_end - 1e-9 * c.dt()) {
+    c.step();
+    if constexpr (!is_noop_observer_v<Observer>) obs(std::as_const(c));
+    if constexpr (!is_noop_observer_v<Stop>) {
+      if (stop(std::as_const(c))) {
+        r.stopped = true;
+        break;
+      }
+    }
+  }
+  r.steps = c.steps() - n0;
+  r.time = c.time();
+  return r;
+}
+
+/// Progress of a run to t_end (bar with elapsed time and ETA on a terminal, lines every
+/// line_every_percent otherwise), noting the particle count and the momentum balance.
+class ProgressObserver {
+ public:
+  ProgressObserver(std::string label, double t_end, double line_every_percent = 10.0)
+      : progress_(std::move(label), t_end, stderr, line_every_percent) {}
+  template <class C>
+  void operator()(const C& c) {
+    char note[96];
+    std::snprintf(note, sizeof note, "t = %.4g s, %lld particles", c.time(),
+                  static_cast<long long>(c.dem().particle_count()));
+    progress_.update(c.time(), note);
+  }
+
+ private:
+  io::Progress progress_;
+};
+
+/// CSV time series: one row per tracked particle every `every` coupling steps with time, index,
+/// position, velocity, interpolated and corrected fluid velocity, drag coefficient, then the
+/// coupling balance (particle and fluid forces, momentum error, volumes).
+class CsvTimeSeries {
+ public:
+  /// @p tracked particle indices (default: particle 0). Throws InvalidArgument when @p path cannot
+  /// be opened.
+  explicit CsvTimeSeries(const std::string& path, std::vector<Index> tracked = {0}, int every = 1)
+      : f_(std::fopen(path.c_str(), "w")), tracked_(std::move(tracked)), every_(every < 1 ? 1 : every) {
+    if (f_ == nullptr) throw InvalidArgument("CsvTimeSeries: cannot open '" + path + "' for writing");
+    std::fprintf(f_,
+                 "time_s,particle,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,ufx_m_s,ufy_m_s,ufz_m_s,uselfx_m_s,uselfy_m_s,"
+                 "uselfz_m_s,beta_kg_s,particle_force_x_N,particle_force_y_N,particle_force_z_N,fluid_force_x_N,"
+                 "fluid_force_y_N,fluid_force_z_N,momentum_error,particle_volume_m3,deposited_volume_m3\n");
+  }
+  CsvTimeSeries(const CsvTimeSeries&) = delete;
+  CsvTimeSeries& operator=(const CsvTimeSeries&) = delete;
+  CsvTimeSeries(CsvTimeSeries&& o) noexcept : f_(o.f_), tracked_(std::move(o.tracked_)), every_(o.every_), calls_(o.calls_) {
+    o.f_ = nullptr;
+  }
+  ~CsvTimeSeries() {
+    if (f_) std::fclose(f_);
+  }
+  template <class C>
+  void operator()(const C& c) {
+    if (calls_++ % every_ != 0) return;
+    const auto& b = c.balance();
+    const Index n = static_cast<Index>(c.dem().particle_count());
+    for (Index p : tracked_) {
+      if (p < 0 || p >= n || c.beta().size() != n) continue;
+      const Vec3 x = c.dem().positions().col(p), v = c.dem().velocities().col(p);
+      const Vec3 uf = c.fluid_velocity().col(p), us = c.self_velocity().col(p);
+      std::fprintf(f_, "%.10g,%lld,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.3g,%.8g,%.8g\n",
+                   c.time(), static_cast<long long>(p), x[0], x[1], x[2], v[0], v[1], v[2], uf[0], uf[1], uf[2], us[0],
+                   us[1], us[2], c.beta()[p], b.particle_force[0], b.particle_force[1], b.particle_force[2],
+                   b.fluid_force[0], b.fluid_force[1], b.fluid_force[2], b.momentum_error(), b.particle_volume,
+                   b.deposited_volume);
+    }
+  }
+
+ private:
+  std::FILE* f_;
+  std::vector<Index> tracked_;
+  int every_;
+  long calls_ = 0;
+};
+
+/// VTK series for ParaView: every `every` coupling steps, particles as <dir>/<prefix>_particles_<k>.vtp
+/// (radius, velocity, omega, index as id) and, when the fluid can be written by io::write_grid_vtk
+/// (grid(), cell_velocity(c), pressure(), ... as fluid::Piso), the fluid as <prefix>_fluid_<k>.vtk;
+/// <prefix>_particles.pvd and <prefix>_fluid.pvd collect them (rewritten after each write).
+class VtkSeries {
+ public:
+  VtkSeries(std::string dir, std::string prefix = "coupled", int every = 100)
+      : dir_(std::move(dir)), prefix_(std::move(prefix)), every_(every < 1 ? 1 : every),
+        particles_(dir_ + "/" + prefix_ + "_particles.pvd"), fluid_(dir_ + "/" + prefix_ + "_fluid.pvd") {}
+  template <class C>
+  void operator()(const C& c) {
+    if (calls_++ % every_ != 0) return;
+    const auto& d = c.dem();
+    io::ParticleTable t;
+    const Index n = static_cast<Index>(d.particle_count());
+    t.id.resize(static_cast<std::size_t>(n));
+    for (Index i = 0; i < n; ++i) t.id[static_cast<std::size_t>(i)] = i;
+    t.x = d.positions();
+    t.radius = d.radii();
+    t.v = d.velocities();
+    t.omega = d.angular_velocities();
+    t.has_velocity = true;
+    const std::string k = std::to_string(written_);
+    const std::string pf = prefix_ + "_particles_" + k + ".vtp";
+    io::write_particles_vtp(dir_ + "/" + pf, t);
+    particles_.add(c.time(), pf);
+    using F = std::remove_cvref_t<decltype(c.fluid())>;
+    if constexpr (requires(const F& f) {
+                    f.grid();
+                    f.pressure();
+                    f.cell_velocity(Index{0});
+                  }) {
+      const std::string ff = prefix_ + "_fluid_" + k + ".vtk";
+      io::write_grid_vtk(dir_ + "/" + ff, c.fluid());
+      fluid_.add(c.time(), ff);
+    }
+    ++written_;
+  }
+  [[nodiscard]] long written() const noexcept { return written_; }
+
+ private:
+  std::string dir_, prefix_;
+  int every_;
+  io::PvdSeries particles_, fluid_;
+  long calls_ = 0, written_ = 0;
+};
+
+}  // namespace cfddem::coupling

@@ -1,0 +1,129 @@
+// SPDX-License-Identifier: MIT
+/// @file time_step_advice.hpp  Time-step advice before a coupled run: the DEM limits, the fluid's
+/// Courant limit, the acceleration number (coupling time over particle response time), the
+/// cell-to-particle volume ratio and the smoothing length over the particle size, as a short table;
+/// settings out of bounds are refused unless an expert overrides (CFDEMcoupling's
+/// checkCouplingInterval, MODEL.md 9.4, with its criteria and without its tau_p bug).
+#pragma once
+
+#include <cfddem/core/error.hpp>
+#include <cfddem/core/validate.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace cfddem::coupling {
+
+/// The quantities the advice judges (SI). NaN or a non-positive limit means "not available".
+struct AdviceInput {
+  double dt_dem = 0.0;                ///< DEM step [s]
+  double dem_limit = 0.0;             ///< smallest DEM time-step limit (Rayleigh / Hertz / collision) [s]
+  std::string dem_limit_name = "none";
+  double dt_fluid = 0.0;              ///< fluid (coupling) step [s]
+  double fluid_max_dt = INFINITY;     ///< the fluid's largest admissible dt now (Courant) [s]
+  double tau_p_min = INFINITY;        ///< smallest particle response time m_eff / beta [s]
+  double cell_volume_min = 0.0;       ///< smallest fluid cell volume [m^3]
+  double particle_volume_max = 0.0;   ///< largest particle volume [m^3]
+  double smoothing_length = 0.0;      ///< smoothing length [m] (0 without smoothing)
+  double d_mean = 0.0;                ///< mean particle diameter [m]
+};
+
+/// Where "ok" ends ("warn") and where the coupler refuses ("refuse"). Defaults: CFDEMcoupling's
+/// checkCouplingInterval criteria as warnings (maxAccNr 0.005, V_cell / V_p >= 3, L <= d), and refusals
+/// where the scheme is known to break (explicit drag unstable for T_c / tau_p above about 1; at
+/// V_cell / V_p < 1 one particle fills its cell; the DEM and fluid limits themselves).
+struct AdviceBounds {
+  double dem_fraction_warn = 0.2;       ///< dt_dem / DEM limit
+  double dem_fraction_refuse = 1.0;
+  double acceleration_warn = 0.005;     ///< T_c / tau_p
+  double acceleration_refuse = 0.5;
+  double volume_ratio_warn = 3.0;       ///< V_cell / V_p below this warns
+  double volume_ratio_refuse = 1.0;     ///< and below this refuses
+  double smoothing_warn = 1.0;          ///< L / d above this warns
+  double smoothing_refuse = 10.0;
+};
+
+enum class AdviceLevel { ok, warn, refuse };
+
+/// One line of the table.
+struct AdviceRow {
+  std::string name;
+  double value = 0.0;
+  double warn = 0.0, refuse = 0.0;  ///< the bounds used
+  bool upper = true;                ///< true: larger values are worse
+  AdviceLevel level = AdviceLevel::ok;
+  std::string remedy;
+};
+
+/// The advice table.
+struct TimeStepAdvice {
+  std::vector<AdviceRow> rows;
+  [[nodiscard]] bool refused() const noexcept {
+    for (const auto& r : rows)
+      if (r.level == AdviceLevel::refuse) return true;
+    return false;
+  }
+  [[nodiscard]] bool warned() const noexcept {
+    for (const auto& r : rows)
+      if (r.level == AdviceLevel::warn) return true;
+    return false;
+  }
+  /// Fixed-width text table, one row per criterion.
+  [[nodiscard]] std::string table() const {
+    std::string s = "criterion                          value       warn      refuse    verdict\n";
+    char buf[256];
+    for (const auto& r : rows) {
+      const char* v = r.level == AdviceLevel::ok ? "ok" : (r.level == AdviceLevel::warn ? "WARN" : "REFUSED");
+      std::snprintf(buf, sizeof buf, "%-32s %10.4g %s%9.3g %s%9.3g  %s%s%s\n", r.name.c_str(), r.value,
+                    r.upper ? ">" : "<", r.warn, r.upper ? ">" : "<", r.refuse, v,
+                    r.level == AdviceLevel::ok ? "" : ": ", r.level == AdviceLevel::ok ? "" : r.remedy.c_str());
+      s += buf;
+    }
+    return s;
+  }
+};
+
+namespace detail {
+inline AdviceRow judge(std::string name, double value, double warn, double refuse, bool upper, std::string remedy) {
+  AdviceRow r{std::move(name), value, warn, refuse, upper, AdviceLevel::ok, std::move(remedy)};
+  if (!std::isfinite(value)) return r;
+  const bool bad_r = upper ? value > refuse : value < refuse;
+  const bool bad_w = upper ? value > warn : value < warn;
+  r.level = bad_r ? AdviceLevel::refuse : (bad_w ? AdviceLevel::warn : AdviceLevel::ok);
+  return r;
+}
+}  // namespace detail
+
+/// Builds the table. Criteria without data (limit 0 or infinite) are listed with value NaN and pass.
+[[nodiscard]] inline TimeStepAdvice advise(const AdviceInput& in, const AdviceBounds& b = {}) {
+  TimeStepAdvice a;
+  const double nan = std::nan("");
+  a.rows.push_back(detail::judge("DEM dt / " + in.dem_limit_name + " time", in.dem_limit > 0.0 ? in.dt_dem / in.dem_limit : nan,
+                                 b.dem_fraction_warn, b.dem_fraction_refuse, true, "lower the DEM step"));
+  a.rows.push_back(detail::judge("fluid dt / fluid max dt (Courant)",
+                                 std::isfinite(in.fluid_max_dt) && in.fluid_max_dt > 0.0 ? in.dt_fluid / in.fluid_max_dt : nan,
+                                 1.0, 1.0, true, "lower the fluid step"));
+  a.rows.push_back(detail::judge("acceleration number T_c / tau_p",
+                                 std::isfinite(in.tau_p_min) && in.tau_p_min > 0.0 ? in.dt_fluid / in.tau_p_min : nan,
+                                 b.acceleration_warn, b.acceleration_refuse, true,
+                                 "lower the fluid step (the coupling interval must resolve the particle response time)"));
+  a.rows.push_back(detail::judge("V_cell / V_particle",
+                                 in.particle_volume_max > 0.0 ? in.cell_volume_min / in.particle_volume_max : nan,
+                                 b.volume_ratio_warn, b.volume_ratio_refuse, false,
+                                 "coarsen the grid or use a spreading void-fraction model (divided, gaussian)"));
+  a.rows.push_back(detail::judge("smoothing length / d_mean",
+                                 in.d_mean > 0.0 ? in.smoothing_length / in.d_mean : nan, b.smoothing_warn,
+                                 b.smoothing_refuse, true, "shorten the smoothing length"));
+  return a;
+}
+
+/// Throws InvalidArgument with the table when @p a refuses and @p override_refusal is false.
+inline void enforce(const TimeStepAdvice& a, bool override_refusal) {
+  if (!a.refused() || override_refusal) return;
+  throw InvalidArgument("Coupler: time-step advice refuses these settings (set Coupler::Params::"
+                        "override_advice = true to run anyway, at your own risk):\n" + a.table());
+}
+
+}  // namespace cfddem::coupling

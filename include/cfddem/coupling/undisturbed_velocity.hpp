@@ -1,0 +1,172 @@
+// SPDX-License-Identifier: MIT
+/// @file undisturbed_velocity.hpp  Undisturbed-velocity corrections: estimates of the fluid velocity a
+/// particle would see without its own disturbance, subtracted from the interpolated velocity before
+/// the force laws are evaluated (the laws assume the undisturbed velocity).
+///
+/// In two-way coupled unresolved CFD-DEM a particle's reaction force accelerates the fluid of the
+/// cells it sits in, so the interpolated fluid velocity contains the particle's own wake; the slip and
+/// the drag come out too small and a settling sphere falls too fast, more so the larger d_p / dx.
+#pragma once
+
+#include <cfddem/core/constants.hpp>
+#include <cfddem/core/types.hpp>
+#include <cfddem/core/validate.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <concepts>
+#include <string_view>
+#include <vector>
+
+namespace cfddem::correction {
+
+/// What a correction is told once per coupling step (before any particle call).
+struct Context {
+  double rho_f = 1000.0;  ///< fluid density [kg/m^3]
+  double nu = 1e-6;       ///< kinematic viscosity [m^2/s]
+  double h = 1e-3;        ///< cell size [m]
+  double dt = 1e-4;       ///< coupling step [s]
+  double time = 0.0;      ///< fluid time at which the interpolated velocities hold [s]
+};
+
+/// An undisturbed-velocity correction. The coupler calls, per coupling step: begin(ctx, n) once;
+/// then per particle p (in any order, possibly from several threads for distinct p):
+/// self_velocity(p, rel_step) with the particle's displacement relative to the local fluid over the
+/// last coupling step, and after the forces record(p, J) with the impulse J the particle gives the
+/// fluid during the coming fluid step.
+///
+/// Requirements (one per line):
+template <class C>
+concept UndisturbedVelocityCorrection = requires(C c, const Context& ctx, Index n, Index p, const Vec3& v) {
+  { C::name } -> std::convertible_to<std::string_view>;  // for logs and output headers
+  { c.begin(ctx, n) };                                    // new coupling step with n particles (may size storage)
+  { c.self_velocity(p, v) } -> std::same_as<Vec3>;        // estimated self-induced velocity at p [m/s]
+  { c.record(p, v) };                                     // impulse [N s] p gives the fluid in the coming step
+};
+/// A correction that does nothing declares is_noop; the coupler removes its calls at compile time.
+template <class C> inline constexpr bool is_noop_v = requires { requires C::is_noop; };
+
+/// No correction (the default): the interpolated velocity is used as is.
+struct None {
+  static constexpr std::string_view name = "none";
+  static constexpr bool is_noop = true;
+  void begin(const Context&, Index) noexcept {}
+  [[nodiscard]] Vec3 self_velocity(Index, const Vec3&) const noexcept { return Vec3::Zero(); }
+  void record(Index, const Vec3&) noexcept {}
+};
+static_assert(UndisturbedVelocityCorrection<None>);
+
+/// Velocity [m/s] at offset @p s from the centre of a Gaussian-regularised impulse @p J [N s] of
+/// width @p sigma [m] in an incompressible fluid of density @p rho, after the pressure projection
+/// (its solenoidal part). With g the Gaussian and psi the potential with lap psi = g,
+///   u = (1/rho) [ (g - psi'/r) J - (psi'' - psi'/r) (rhat . J) rhat ],
+///   psi'(r)  = erf(a r) / (4 pi r^2) - (2a/sqrt(pi)) exp(-a^2 r^2) / (4 pi r),           a = 1/(sqrt(2) sigma)
+///   psi''(r) = (2a/sqrt(pi)) exp(-a^2 r^2) (2/r^2 + 2 a^2) / (4 pi) - 2 erf(a r) / (4 pi r^3).
+/// At the centre u = (2/3) g(0) J / rho. Diffusion commutes with the projection, so the unsteady-Stokes
+/// field of the impulse after a time tau is this field with sigma^2 -> sigma^2 + 2 nu tau.
+[[nodiscard]] inline Vec3 regularised_impulse_velocity(const Vec3& J, const Vec3& s, double sigma, double rho) noexcept {
+  const double r = s.norm();
+  const double a = 1.0 / (std::sqrt(2.0) * sigma);
+  const double g0 = 1.0 / (std::pow(2.0 * pi, 1.5) * sigma * sigma * sigma);
+  if (a * r < 1e-3) return (2.0 / 3.0) * g0 / rho * J;
+  const double ar = a * r, e = std::exp(-ar * ar), erf_ar = std::erf(ar);
+  const double c = 2.0 * a / std::sqrt(pi);
+  const double four_pi = 4.0 * pi;
+  const double dpsi = erf_ar / (four_pi * r * r) - c * e / (four_pi * r);
+  const double d2psi = c * e * (2.0 / (r * r) + 2.0 * a * a) / four_pi - 2.0 * erf_ar / (four_pi * r * r * r);
+  const double g = g0 * e;
+  const Vec3 rh = s / r;
+  return ((g - dpsi / r) * J - (d2psi - dpsi / r) * rh.dot(J) * rh) / rho;
+}
+
+/// Self-induced velocity of a regularised point force, following Balachandar, Liu & Lakhote (2019,
+/// J. Comput. Phys. 376, 160-185, "Self-induced velocity correction for improved drag estimation in
+/// Euler-Lagrange point-particle simulations"): the disturbance a particle creates is the response
+/// of the fluid to its own regularised force, so it can be computed from the particle's force history
+/// and subtracted. Here each coupling step's reaction impulse J_k is a Gaussian blob of width
+/// sigma_0 = sigma_over_h * h (the effective width of the spread-then-interpolate stencil), projected
+/// to be divergence free and diffused by unsteady Stokes (sigma_k^2 = sigma_0^2 + 2 nu tau_k); the
+/// particle has moved s_k relative to the fluid since it deposited J_k, and
+///   u_self = sum_k u_blob(J_k, s_k, sigma_k)        (regularised_impulse_velocity)
+/// over the deposits of the last `memory` seconds. For a particle at rest this sums to the steady
+/// regularised Stokeslet u = sqrt(2/pi) F / (6 pi mu sigma_0) (the paper's Stokes limit); for a
+/// moving particle it gives the swept-volume limit u ~ F / (rho sigma^2 |u_r|) at large cell Reynolds
+/// numbers. What it approximates: convection of the wake by the flow is represented only by the
+/// particle's motion relative to the local fluid (no Oseen wake asymmetry, no finite-Re fits of the
+/// paper), the discrete solver's stencil is modelled by one Gaussian width (sigma_over_h = 0.4 makes
+/// the blob's peak equal the mean of a one-cell deposit: (2 pi)^(-3/2) sigma^-3 = h^-3), and void
+/// fraction is taken as 1 in the fluid's inertia. Cost: O(memory / dt) per particle per coupling step.
+class RegularisedStokeslet {
+ public:
+  static constexpr std::string_view name = "regularised_stokeslet";
+  struct Params {
+    double sigma_over_h = 0.4;  ///< regularisation width / cell size [-]
+    double memory = 1.0;        ///< deposits older than this are forgotten [s]
+    void validate() const {
+      require_in_range("RegularisedStokeslet::Params", "sigma_over_h", sigma_over_h, "", 0.05, Bound::closed, 5.0,
+                       Bound::closed, "0.4 matches a one-cell deposit");
+      require_positive("RegularisedStokeslet::Params", "memory", memory, "s",
+                       "a few times the time a particle takes to cross a cell");
+    }
+  };
+  RegularisedStokeslet() : RegularisedStokeslet(Params{}) {}
+  explicit RegularisedStokeslet(const Params& p) : p_(p) { p_.validate(); }
+  [[nodiscard]] const Params& params() const noexcept { return p_; }
+
+  /// Sizes the ring buffers on the first call and when n or the coupling step changes (allocation
+  /// only then). A change of n resets every particle's memory (indices no longer match).
+  void begin(const Context& ctx, Index n) {
+    ctx_ = ctx;
+    const auto m = static_cast<Index>(std::ceil(p_.memory / ctx.dt - 1e-9)) + 1;
+    if (n != n_ || m != m_) {
+      n_ = n;
+      m_ = m;
+      const auto sz = static_cast<std::size_t>(n_ * m_);
+      j_.assign(3 * sz, 0.0);
+      xk_.assign(3 * sz, 0.0);
+      tk_.assign(sz, -INFINITY);
+      x_.assign(static_cast<std::size_t>(3 * n_), 0.0);
+      head_.assign(static_cast<std::size_t>(n_), 0);
+    }
+  }
+  /// Moves particle p by @p rel_step relative to the fluid and returns its self-induced velocity.
+  [[nodiscard]] Vec3 self_velocity(Index p, const Vec3& rel_step) noexcept {
+    double* x = x_.data() + 3 * p;
+    for (int a = 0; a < 3; ++a) x[a] += rel_step[a];
+    const Vec3 xp(x[0], x[1], x[2]);
+    const double s0 = p_.sigma_over_h * ctx_.h;
+    Vec3 u = Vec3::Zero();
+    for (Index k = 0; k < m_; ++k) {
+      const auto q = static_cast<std::size_t>(p * m_ + k);
+      const double tau = ctx_.time - tk_[q];
+      if (!(tau > 0.0) || tau > p_.memory) continue;  // not yet applied, empty (-inf) or forgotten
+      const Vec3 J(j_[3 * q], j_[3 * q + 1], j_[3 * q + 2]);
+      const Vec3 s = xp - Vec3(xk_[3 * q], xk_[3 * q + 1], xk_[3 * q + 2]);
+      const double sigma = std::sqrt(s0 * s0 + 2.0 * ctx_.nu * tau);
+      u += regularised_impulse_velocity(J, s, sigma, ctx_.rho_f);
+    }
+    return u;
+  }
+  /// Stores the impulse @p J [N s] particle p gives the fluid over the coming fluid step (applied at
+  /// the step's middle, ctx.time + dt / 2, for the age of the blob).
+  void record(Index p, const Vec3& J) noexcept {
+    auto& h = head_[static_cast<std::size_t>(p)];
+    const auto q = static_cast<std::size_t>(p * m_ + h);
+    for (int a = 0; a < 3; ++a) {
+      j_[3 * q + static_cast<std::size_t>(a)] = J[a];
+      xk_[3 * q + static_cast<std::size_t>(a)] = x_[static_cast<std::size_t>(3 * p + a)];
+    }
+    tk_[q] = ctx_.time + 0.5 * ctx_.dt;
+    h = (h + 1) % m_;
+  }
+
+ private:
+  Params p_;
+  Context ctx_;
+  Index n_ = -1, m_ = 0;
+  std::vector<double> j_, xk_, tk_, x_;
+  std::vector<Index> head_;
+};
+static_assert(UndisturbedVelocityCorrection<RegularisedStokeslet>);
+
+}  // namespace cfddem::correction
