@@ -15,6 +15,8 @@
 #include <exception>
 #include <string>
 
+#include <unistd.h>
+
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -22,6 +24,16 @@
 using namespace cfddem;
 
 namespace {
+
+// On a shared machine, OpenMP threads that spin at barriers while their partner is descheduled make
+// 2 threads up to 10x slower than 1 (measured here). Passive waiting avoids that and costs little on
+// an idle machine (the OpenMP runtime reads OMP_WAIT_POLICY before main, so re-execute once with it
+// set, unless the user chose a policy).
+void prefer_passive_omp_wait(char** argv) {
+  if (std::getenv("OMP_WAIT_POLICY") != nullptr) return;
+  ::setenv("OMP_WAIT_POLICY", "passive", 1);
+  ::execv("/proc/self/exe", argv);  // returns only on failure: then continue as we are
+}
 
 void usage() {
   std::printf(
@@ -39,6 +51,7 @@ void usage() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  prefer_passive_omp_wait(argv);
   std::string bed;
   long long steps = 10000;
   int threads = 1;
@@ -120,13 +133,14 @@ int main(int argc, char** argv) {
         "\"seconds_per_particle_step\": %.6g, \"contacts_per_particle\": %.6g, \"all_contacts_per_particle\": %.6g, "
         "\"pp_contacts\": %lld, \"wall_contacts\": %lld, \"pp_contacts_end\": %lld, \"wall_contacts_end\": %lld, "
         "\"neighbor_pairs\": %lld, \"rebuilds_timed\": %lld, \"kinetic_energy_start_J\": %.6g, "
-        "\"kinetic_energy_end_J\": %.6g}\n",
+        "\"kinetic_energy_end_J\": %.6g, \"omp_wait_policy\": \"%s\"}\n",
         bed.c_str(), contact_name.c_str(), static_cast<long long>(n), steps, threads, wall, ps, 1.0 / ps,
         2.0 * static_cast<double>(g0.pairs) / static_cast<double>(n),
         (2.0 * static_cast<double>(g0.pairs) + static_cast<double>(g0.walls)) / static_cast<double>(n),
         static_cast<long long>(g0.pairs), static_cast<long long>(g0.walls), static_cast<long long>(c1.particle_pairs),
         static_cast<long long>(c1.wall), static_cast<long long>(listed),
-        static_cast<long long>(engine.rebuild_count() - rebuilds0), ke0, engine.kinetic_energy());
+        static_cast<long long>(engine.rebuild_count() - rebuilds0), ke0, engine.kinetic_energy(),
+        std::getenv("OMP_WAIT_POLICY") != nullptr ? std::getenv("OMP_WAIT_POLICY") : "default");
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "dem_throughput: error: %s\n", e.what());
