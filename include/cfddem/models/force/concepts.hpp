@@ -2,6 +2,7 @@
 /// @file concepts.hpp  The ForceLaw concept (explicit fluid forces on a particle) and its input.
 #pragma once
 
+#include <cfddem/core/constants.hpp>
 #include <cfddem/core/types.hpp>
 
 #include <concepts>
@@ -28,7 +29,7 @@ struct ForceInput {
 
   /// The particle volume the forces use.
   [[nodiscard]] double particle_volume() const noexcept {
-    return volume > 0.0 ? volume : 3.14159265358979323846 * d * d * d / 6.0;
+    return volume > 0.0 ? volume : pi * d * d * d / 6.0;
   }
 };
 

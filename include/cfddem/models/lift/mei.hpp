@@ -59,7 +59,7 @@ struct Mei {
   }
 
   [[nodiscard]] Vec3 force(const ForceInput& in) const noexcept {
-    constexpr double k = 0.125 * 3.14159265358979323846;
+    constexpr double k = 0.125 * pi;
     const double u = in.u_r.norm();
     if (!(u > 0.0)) return Vec3::Zero();
     const double re_p = in.d * u / in.nu;

@@ -2,6 +2,7 @@
 /// @file divided.hpp  Divided void fraction: 29 equal-volume marker points (CFDEMcoupling "divided").
 #pragma once
 
+#include <cfddem/core/constants.hpp>
 #include <cfddem/core/validate.hpp>
 #include <cfddem/models/void_fraction/concepts.hpp>
 
@@ -32,13 +33,12 @@ struct Divided {
     const double r1 = std::cbrt(1.0 / 29.0), r2 = std::cbrt(15.0 / 29.0);
     const double ra = 0.75 * (std::pow(r2, 4) - std::pow(r1, 4)) / (r2 * r2 * r2 - r1 * r1 * r1);
     const double rb = 0.75 * (1.0 - std::pow(r2, 4)) / (1.0 - r2 * r2 * r2);
-    const double pi_ = 3.14159265358979323846;
     Index m = 1;
     for (const double rs : {ra, rb}) {
       for (int iz = 0; iz < 4; ++iz) {
-        const double zeta = pi_ / 4.0 + iz * pi_ / 2.0;
+        const double zeta = pi / 4.0 + iz * pi / 2.0;
         for (int it = 0; it < 2; ++it) {
-          const double theta = pi_ / 4.0 + it * pi_ / 2.0;
+          const double theta = pi / 4.0 + it * pi / 2.0;
           points_[static_cast<std::size_t>(m++)] =
               rs * Vec3(std::sin(theta) * std::cos(zeta), std::sin(theta) * std::sin(zeta), std::cos(theta));
         }
