@@ -92,9 +92,10 @@ TEST_CASE("bitwise reproducible run to run on 2 threads", "[dem][engine]") {
   EngineParams p = params(1e-6);
   p.gravity = Vec3(0, -9.81, 0);
   p.reorder_every = 100;
+  p.particles_per_thread = 100;  // thread 800 particles
   auto run = [&] {
     Engine<contact::HertzMindlin, rolling::Cdt> eng(box_scene(), table(Interaction{0.69, 0.4, 0.3, 0.0}), p);
-    fill(eng, 800);  // above the engine's 512-particle threshold for threading
+    fill(eng, 800);
     eng.step(300);
     return eng;
   };

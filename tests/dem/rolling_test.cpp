@@ -17,11 +17,13 @@ using namespace dem_test;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
-static_assert(sizeof(Engine<contact::HertzMindlin, rolling::None>::History) == sizeof(V3),
+// History = tangential spring + rolling history + a touch stamp; None and Cdt add nothing.
+static_assert(sizeof(Engine<contact::HertzMindlin, rolling::None>::History) == sizeof(V3) + sizeof(std::int64_t),
               "rolling::None must add no history storage");
-static_assert(sizeof(Engine<contact::HertzMindlin, rolling::Cdt>::History) == sizeof(V3),
+static_assert(sizeof(Engine<contact::HertzMindlin, rolling::Cdt>::History) == sizeof(V3) + sizeof(std::int64_t),
               "rolling::Cdt keeps no history");
-static_assert(sizeof(Engine<contact::HertzMindlin, rolling::Epsd>::History) == 2 * sizeof(V3));
+static_assert(sizeof(Engine<contact::HertzMindlin, rolling::Epsd>::History) ==
+              2 * sizeof(V3) + sizeof(std::int64_t));
 static_assert(!rolling::None::enabled && rolling::Cdt::enabled && rolling::Epsd::enabled);
 
 namespace {

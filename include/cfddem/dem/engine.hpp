@@ -61,6 +61,10 @@ struct EngineParams {
   /// Radius [m] for a time-step check of every particle type at construction (0 = check only when
   /// particles are added; the check is always repeated for each new smallest radius).
   double reference_radius = 0.0;
+  /// OpenMP threads used = min(omp_get_max_threads(), max(1, particles / particles_per_thread)):
+  /// below a few thousand particles a step is too short to pay for the barriers (and on a loaded
+  /// machine every barrier can wait a scheduler time slice).
+  int particles_per_thread = 2000;
 
   void validate() const {
     constexpr std::string_view o = "EngineParams";
@@ -71,6 +75,7 @@ struct EngineParams {
     require_in_range(o, "max_dt_fraction", max_dt_fraction, "", 0.0, Bound::open, 1.0, Bound::closed);
     require_in_range(o, "reorder_every", reorder_every, "steps", 0.0, Bound::closed, INFINITY, Bound::open);
     require_non_negative(o, "reference_radius", reference_radius, "m");
+    require_in_range(o, "particles_per_thread", particles_per_thread, "", 1.0, Bound::closed, INFINITY, Bound::open);
   }
 };
 
@@ -370,7 +375,8 @@ class Engine {
 
   [[nodiscard]] int threads_() const noexcept {
 #ifdef _OPENMP
-    return p_.size() >= 512 ? omp_get_max_threads() : 1;
+    const Index by_size = std::max<Index>(1, p_.size() / params_.particles_per_thread);
+    return static_cast<int>(std::min<Index>(omp_get_max_threads(), by_size));
 #else
     return 1;
 #endif
