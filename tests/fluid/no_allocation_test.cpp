@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: MIT
+// Piso::step must not allocate (COMMON performance rule): count global operator new calls around
+// steps of a developed duct-cavity flow (the throwing paths, which build messages, are not taken),
+// and forbid Eigen's own heap allocations (EIGEN_RUNTIME_NO_MALLOC, with eigen_assert throwing so
+// it works in optimised builds too).
+#include <stdexcept>
+#define EIGEN_RUNTIME_NO_MALLOC
+#define eigen_assert(x) \
+  do {                  \
+    if (!(x)) throw std::runtime_error("Eigen assertion: " #x); \
+  } while (false)
+#include <cfddem/fluid/cartesian/piso.hpp>
+#include <cfddem/geometry/duct_cavity.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+namespace {
+std::atomic<long> g_news{0};
+}
+void* operator new(std::size_t n) {
+  ++g_news;
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"  // malloc/free pair of the replacement
+#endif
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace cfddem;
+
+TEST_CASE("a PISO step does not allocate", "[fluid][piso][performance]") {
+  fluid::Piso::Params p;
+  p.cell_size = 0.02 / 8;
+  p.nu = 1.0023e-6;
+  p.convection = fluid::Convection::limited_linear;
+  fluid::Inlet in;
+  in.u_mean = 0.025;
+  fluid::Piso s(geometry::duct_cavity(), in, p);
+  const double dt = 2.0 * p.cell_size / in.u_mean;
+  s.step(dt);  // first step outside the count
+  const long before = g_news.load();
+  Eigen::internal::set_is_malloc_allowed(false);
+  for (int k = 0; k < 5; ++k) s.step(dt);
+  Eigen::internal::set_is_malloc_allowed(true);
+  CHECK(g_news.load() == before);
+  CHECK(s.velocity_at(Vec3(0.0, 0.01, -0.02)).z() > 0.0);
+}
