@@ -8,3 +8,5 @@ cfddem_add_test(models_lift_test
 cfddem_add_test(models_force_test force/explicit_forces_test.cpp force/basset_test.cpp)
 cfddem_add_test(models_void_fraction_test void_fraction/void_fraction_test.cpp)
 cfddem_add_test(models_smoothing_test smoothing/constant_diffusion_test.cpp)
+# Counts heap allocations globally, so it is its own executable.
+cfddem_add_test(models_no_allocation_test no_allocation_test.cpp)

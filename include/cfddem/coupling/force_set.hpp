@@ -170,8 +170,8 @@ class ForceSet : private detail::Slots<std::index_sequence_for<Ms...>, Ms...> {
 
  private:
   static void check(const Vec3Field* f, Index n, bool needed, const char* what) {
-    if (!needed) return;
-    require(f != nullptr && f->cols() == n, "ForceSet::compute",
+    if (!needed || (f != nullptr && f->cols() == n)) return;  // the message is built only on failure
+    require(false, "ForceSet::compute",
             std::string("a model of the set needs ParticleInputs::") + what + " (missing or wrong size)");
   }
   template <std::size_t I>
