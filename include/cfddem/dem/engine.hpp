@@ -504,15 +504,17 @@ class Engine {
         h.touched = eval_;
         const double dist = std::sqrt(dsq);
         const double delta = rs - dist;
-        const V3 nrm = (1.0 / dist) * d;
-        const double mj = M[j];
+        const double mj = M[j], ms = mi + mj;
+        // One division for 1/dist, R* = r_i r_j / (r_i + r_j) and m* = m_i m_j / (m_i + m_j).
+        const double inv = 1.0 / (dist * rs * ms);
+        const V3 nrm = (rs * ms * inv) * d;
         const double ci = ri - 0.5 * delta, cj = rj - 0.5 * delta;
         const contact::PairCoefficients& c = crow[type[j]];
         const V3 wi = V3::load(W + 3 * i), wj = V3::load(W + 3 * j);
         const contact::ContactInput in{nrm,
                                        delta,
-                                       ri * rj / rs,
-                                       mi * mj / (mi + mj),
+                                       ri * rj * dist * ms * inv,
+                                       mi * mj * dist * rs * inv,
                                        ci,
                                        cj,
                                        V3::load(V + 3 * i) - V3::load(V + 3 * j),
