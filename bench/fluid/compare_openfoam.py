@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: MIT
 """Prints cfddem duct_flow and the OpenFOAM anchor side by side.
-Usage: compare_openfoam.py OPENFOAM_SUMMARY_JSON DUCT_FLOW_LOG_DIR"""
+Usage: compare_openfoam.py OPENFOAM_SUMMARY_JSON DUCT_FLOW_LOG_DIR [OPENFOAM_RE50_RUN_DIR]"""
 import json
 import math
 import os
@@ -100,6 +100,19 @@ def main():
             print("\n## Re 1241, N 12, centre plane |U|/U_avg vs the anchor's symmetric t = 15 s sample (%d points)" % r["csv_points"])
             print("largest difference %.4f U_avg, mean difference %.4f U_avg; cfddem f/f0 at t = %.1f s: %.3f (OpenFOAM symmetric: 18.52)" % (
                 r["csv_max_diff_over_uavg"], r["csv_mean_diff_over_uavg"], r["physical_time_s"], r["f_over_f0"]))
+
+    if len(sys.argv) > 3 and os.path.isdir(sys.argv[3]):
+        f = os.path.join(sys.argv[3], "postProcessing", "pInlet", "0", "surfaceFieldValue.dat")
+        rows = [l.split() for l in open(f) if l.strip() and not l.startswith("#")]
+        dp = float(rows[-1][1])
+        u = 50 * 1.0023e-6 / 0.02
+        of50 = 2 * dp * 0.02 / (8.5 * 0.02 * u * u) * 50 / FRE
+        print("\n## Wall-closure diagnostic: cavity Re 50, N 8 (viscous flow), f/f0 (analytic f0)")
+        print("| OpenFOAM | cfddem --wall half | (first-cell dP) | cfddem --wall quadratic |")
+        print("|---|---|---|---|")
+        h = last_json(os.path.join(d, "cavity_re50_half.log"))
+        q = last_json(os.path.join(d, "cavity_re50_quadratic.log"))
+        print("| %.4f | %.4f | %.4f | %.4f |" % (of50, h["f_over_f0"], h["f_over_f0_first_cell"], q["f_over_f0"]))
 
 
 if __name__ == "__main__":

@@ -30,7 +30,22 @@ else
   RUNROOT=$RUNROOT "$ANCHOR/run.sh" cases duct cav > "$SCRATCH/openfoam.log" 2>&1
   python3 "$ANCHOR/tools/analyse.py" "$RUNROOT" > "$SCRATCH/openfoam_tables.md"
 fi
+# Diagnostic: viscous-dominated cavity (Re 50, N = 8), where convection hardly matters, so that the
+# wall closures can be compared alone (OpenFOAM's cell-centred wall gradient ~ cfddem --wall half).
+if [ ! -f "$SCRATCH/ofruns_extra/cav_Re50_N08/log.icoFoam" ] || [ "${REUSE_OPENFOAM:-0}" != 1 ]; then
+  echo "[$(date +%T)] OpenFOAM cavity Re 50 N=8 (wall-closure diagnostic)"
+  (cd "$ANCHOR/tools" && python3 -c "
+import sys; sys.path.insert(0, '.')
+from gen_cases import write_case, DH, NU
+U = 50 * NU / DH; dt = 0.5 * (DH / 8) / U
+write_case('../cases', 'cav_Re50_N08', 'cavity', 8, 50, float('%.6g' % dt), 200.0, 0.5, 'GAMG', 2, None)")
+  "$ANCHOR/tools/run_case.sh" cav_Re50_N08 "$SCRATCH/ofruns_extra/cav_Re50_N08" 1 > "$SCRATCH/openfoam_re50.log" 2>&1
+fi
 OURS=$SCRATCH/duct_flow; mkdir -p "$OURS"
+for w in half quadratic; do
+  echo "[$(date +%T)] duct_flow cavity Re 50 N=8 --wall $w"
+  "$DUCT_FLOW" --case cavity --cells-per-dh 8 --re 50 --courant 0.5 --threads "$THREADS" --t-end 200 --wall $w > "$OURS/cavity_re50_$w.log"
+done
 for n in 8 10 12; do
   echo "[$(date +%T)] duct_flow straight N=$n"
   "$DUCT_FLOW" --case straight --cells-per-dh $n --re 500 --courant "$COURANT" --threads "$THREADS" --t-end 15 > "$OURS/straight_$n.log"
@@ -41,4 +56,4 @@ done
 echo "[$(date +%T)] duct_flow cavity Re 1241 N=12 (centre plane vs the anchor's symmetric t = 15 s sample)"
 "$DUCT_FLOW" --case cavity --cells-per-dh 12 --re 1241 --courant 1 --threads "$THREADS" --t-end 15 --steady-tol 1e-12 \
     --compare-csv "$ANCHOR/cav_Re1241_N12_t15_symmetric_centreplane.csv" > "$OURS/cavity_re1241.log"
-python3 "$HERE/compare_openfoam.py" "$RUNROOT/summary.json" "$OURS"
+python3 "$HERE/compare_openfoam.py" "$RUNROOT/summary.json" "$OURS" "$SCRATCH/ofruns_extra/cav_Re50_N08"

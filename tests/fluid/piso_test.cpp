@@ -230,3 +230,27 @@ TEST_CASE("bad input gives clear errors", "[fluid][piso]") {
   CHECK(s.max_dt() > 0.0);
   CHECK_NOTHROW(s.step(0.9 * s.max_dt()));
 }
+
+TEST_CASE("limited-linear convection stays bounded on the duct-cavity start-up", "[fluid][piso]") {
+  // Sudden start at Re 500, 8 cells per Dh, dt = 2 dx / U. The converged fields (docs/fluid.md)
+  // peak near 2.7 U_avg on the centre plane; an unbounded scheme overshoots far beyond the
+  // inlet-to-slot acceleration. Bound checked: every face speed below 4 U_avg at every step.
+  fluid::Piso::Params p;
+  p.cell_size = 0.02 / 8;
+  p.nu = 1.0023e-6;
+  p.convection = fluid::Convection::limited_linear;
+  p.max_courant = 100.0;
+  const double u = 500.0 * p.nu / 0.02;
+  fluid::Inlet in = duct_inlet(u);
+  in.start = fluid::StartUp::sudden;
+  fluid::Piso s(geometry::duct_cavity(), in, p);
+  for (int k = 0; k < 30; ++k) {
+    s.step(2.0 * p.cell_size / u);
+    double m = 0.0;
+    for (int d = 0; d < 3; ++d)
+      for (double v : s.face_velocity(d)) m = std::max(m, std::abs(v));
+    INFO("step " << k);
+    REQUIRE(m < 4.0 * u);
+    REQUIRE(s.last_divergence() < 1e-10);
+  }
+}
