@@ -64,6 +64,10 @@ TEST_CASE("constant diffusion in 3D: conservative and bounded with solid cells",
     for (Index j = 3; j < 7; ++j)
       for (Index i = 4; i < 6; ++i) mask[static_cast<std::size_t>(g.flat(i, j, k))] = 0;
   g.fluid = mask.data();
+  std::vector<double> vol(static_cast<std::size_t>(g.size()), 3e-9);  // h product, with one cut layer
+  for (Index j = 0; j < 10; ++j)
+    for (Index i = 0; i < 12; ++i) vol[static_cast<std::size_t>(g.flat(i, j, 0))] = 0.5 * 3e-9;
+  g.volume = vol.data();
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(0.1, 1.0);
   ScalarField eps(g.size());
@@ -84,11 +88,14 @@ TEST_CASE("constant diffusion in 3D: conservative and bounded with solid cells",
   SECTION("vector fields, per component") {
     Vec3Field v(3, g.size());
     for (Index c = 0; c < g.size(); ++c) v.col(c) = g.is_fluid(c) ? Vec3(u(rng), -u(rng), 0.0) : Vec3::Zero();
-    const Vec3 total = v.rowwise().sum();
+    ScalarField vw(g.size());
+    for (Index c = 0; c < g.size(); ++c) vw[c] = g.cell_volume(c);
+    const Vec3 total = v * vw;
     cd.smooth(g, v);
-    CHECK_THAT(v.row(0).sum(), WithinRel(total.x(), 1e-10));
-    CHECK_THAT(v.row(1).sum(), WithinRel(total.y(), 1e-10));
-    CHECK_THAT(v.row(2).sum(), WithinAbs(0.0, 1e-14));
+    const Vec3 after = v * vw;
+    CHECK_THAT(after.x(), WithinRel(total.x(), 1e-10));
+    CHECK_THAT(after.y(), WithinRel(total.y(), 1e-10));
+    CHECK_THAT(after.z(), WithinAbs(0.0, 1e-20));
   }
   SECTION("a very long length gives the fluid-cell mean") {
     ConstantDiffusion wide(ConstantDiffusion::Params{1.0});

@@ -95,6 +95,11 @@ TEMPLATE_TEST_CASE("void fraction conserves the particle volume", "[models][void
     for (Index j = 0; j < 2; ++j)
       for (Index i = 0; i < 2; ++i) mask[static_cast<std::size_t>(g.flat(i, j, k))] = 0;
   g.fluid = mask.data();
+  // Cut cells: the top layer holds only 60 % fluid volume (the denominator of eps_f there).
+  std::vector<double> vol(static_cast<std::size_t>(g.size()), 8e-9);
+  for (Index j = 0; j < 6; ++j)
+    for (Index i = 0; i < 6; ++i) vol[static_cast<std::size_t>(g.flat(i, j, 5))] = 0.6 * 8e-9;
+  g.volume = vol.data();
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> pos(0.0, 12e-3), rad(0.2e-3, 0.9e-3);
   const Index n = 300;
@@ -109,12 +114,19 @@ TEMPLATE_TEST_CASE("void fraction conserves the particle volume", "[models][void
   const auto rep = vf.update(g, x, r, eps);
   INFO(TestType::name << ": uncoupled " << rep.uncoupled_particles << ", floored cells " << rep.floored_cells);
   CHECK(rep.uncoupled_particles > 0);  // the solid block holds some centres
-  CHECK(rep.floored_cells == 0);
-  CHECK_THAT(total_solid(g, eps), WithinRel(rep.particle_volume - rep.lost_outside, 1e-13));
-  CHECK_THAT(rep.deposited, WithinRel(rep.particle_volume - rep.lost_outside, 1e-13));
+  // Whatever the floor removes (cut cells overfill for some models) is reported, so the books balance.
+  CHECK((rep.floored_cells == 0) == (rep.lost_to_floor == 0.0));
+  CHECK_THAT(total_solid(g, eps), WithinRel(rep.particle_volume - rep.lost_outside - rep.lost_to_floor, 1e-13));
+  CHECK_THAT(rep.deposited, WithinRel(total_solid(g, eps), 1e-13));
   for (Index c = 0; c < g.size(); ++c) {
     CHECK(eps[c] <= 1.0);
     if (!g.is_fluid(c)) CHECK(eps[c] == 1.0);
+  }
+  SECTION("without cut cells nothing hits the floor and the volume is conserved exactly") {
+    g.volume = nullptr;
+    const auto full = vf.update(g, x, r, eps);
+    CHECK(full.floored_cells == 0);
+    CHECK_THAT(total_solid(g, eps), WithinRel(full.particle_volume - full.lost_outside, 1e-13));
   }
   SECTION("stencils: fluid cells, weights sum to 1, constant fields interpolate exactly, spreading conserves") {
     const CellWeights& w = vf.weights();
