@@ -50,7 +50,7 @@ for n in 8 10 12; do
   echo "[$(date +%T)] duct_flow straight N=$n"
   "$DUCT_FLOW" --case straight --cells-per-dh $n --re 500 --courant "$COURANT" --threads "$THREADS" --t-end 15 > "$OURS/straight_$n.log"
   echo "[$(date +%T)] duct_flow cavity N=$n"
-  "$DUCT_FLOW" --case cavity --cells-per-dh $n --re 500 --courant "$COURANT" --threads "$THREADS" --t-end 30 \
+  "$DUCT_FLOW" --case cavity --cells-per-dh $n --re 500 --courant "$COURANT" --threads "$THREADS" --t-end 40 \
       --csv "$OURS/cavity_$n.csv" > "$OURS/cavity_$n.log"
 done
 echo "[$(date +%T)] duct_flow cavity Re 1241 N=12 (centre plane vs the anchor's symmetric t = 15 s sample)"

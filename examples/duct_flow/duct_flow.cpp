@@ -37,11 +37,12 @@ void usage() {
       "options:\n"
       "  --courant C              dt = C dx / U_avg (default 4: steady-state runs; use <= 0.5 for accurate transients)\n"
       "  --t-end T                stop at T seconds at the latest (default 15 straight, 40 cavity)\n"
-      "  --steady-tol E           stop when dP changed by < E (relative) over 1 flow time Dh/U * 5 (default 1e-7)\n"
+      "  --steady-tol E           steady (and stop) once dP stayed within E (relative) over 5 Dh/U (default 1e-6)\n"
       "  --correctors K           PISO correctors (default 2)\n"
       "  --convection upwind|tvd  convection scheme (default upwind)\n"
       "  --wall quadratic|half    wall closure (default quadratic)\n"
       "  --start sudden|exponential  inlet start-up (default sudden)\n"
+      "  --inlet developed|uniform   inlet shape (default developed; uniform: plug flow, straight case from rest)\n"
       "  --nu NU                  kinematic viscosity (default 1.0023e-6, the OpenFOAM anchor's)\n"
       "  --threads T              OpenMP threads (default: OpenMP's)\n"
       "  --vtk FILE               write the final fields as VTK rectilinear grid\n"
@@ -83,7 +84,7 @@ int main(int argc, char** argv) {
   const double nu = std::atof(get("nu", "1.0023e-6").c_str());
   const bool straight = kase == "straight";
   const double t_end = std::atof(get("t-end", straight ? "15" : "40").c_str());
-  const double steady_tol = std::atof(get("steady-tol", "1e-7").c_str());
+  const double steady_tol = std::atof(get("steady-tol", "1e-6").c_str());
 #ifdef _OPENMP
   if (opt.count("threads")) omp_set_num_threads(std::atoi(opt["threads"].c_str()));
 #endif
@@ -98,7 +99,8 @@ int main(int argc, char** argv) {
     const double z_in = scene.domain.lo.z(), z_out = scene.domain.hi.z();
 
     fluid::Inlet inlet;
-    inlet.shape = fluid::InletShape::fully_developed_duct;
+    const bool plug = get("inlet", "developed") == "uniform";
+    inlet.shape = plug ? fluid::InletShape::uniform : fluid::InletShape::fully_developed_duct;
     inlet.u_mean = u_avg;
     inlet.start = get("start", "sudden") == "exponential" ? fluid::StartUp::exponential : fluid::StartUp::sudden;
     fluid::Piso::Params p;
@@ -110,7 +112,7 @@ int main(int argc, char** argv) {
     p.max_courant = std::max(10.0, 10.0 * courant);  // cell Courant peaks near 4 U_avg-based Courant (slot under the block)
     const auto t_setup0 = std::chrono::steady_clock::now();
     fluid::Piso solver(scene, inlet, p);
-    if (straight) {
+    if (straight && !plug) {
       // start from the developed profile everywhere (the anchor does the same): copy the inlet faces
       const auto w_in = solver.face_velocity(2);
       const auto fd = solver.face_counts(2);
