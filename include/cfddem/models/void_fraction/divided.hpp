@@ -62,6 +62,13 @@ struct Divided {
     const Vec3 s0 = (x - g.origin).cwiseProduct(inv_h);
     const Vec3 scale = big_r * inv_h;
     cells[0] = c0;
+    // Fast path, same result: every marker point lies within R, so a sphere whose bounding box is
+    // inside the centre cell puts all 29 points there.
+    const auto lo = g.coords(x - Vec3::Constant(big_r)), hi = g.coords(x + Vec3::Constant(big_r));
+    if (lo == hi) {
+      w[0] = 1.0;
+      return 1;
+    }
     w[0] = 0.0;
     Index count = 1;
     Index found = 0;
