@@ -93,18 +93,22 @@ static_assert(UndisturbedVelocityCorrection<None>);
 /// moving particle it gives the swept-volume limit u ~ F / (rho sigma^2 |u_r|) at large cell Reynolds
 /// numbers. What it approximates: convection of the wake by the flow is represented only by the
 /// particle's motion relative to the local fluid (no Oseen wake asymmetry, no finite-Re fits of the
-/// paper), the discrete solver's stencil is modelled by one Gaussian width (sigma_over_h = 0.4 makes
-/// the blob's peak equal the mean of a one-cell deposit: (2 pi)^(-3/2) sigma^-3 = h^-3), and void
-/// fraction is taken as 1 in the fluid's inertia. Cost: O(memory / dt) per particle per coupling step.
+/// paper), the discrete solver's stencil is modelled by one Gaussian width, and void fraction is taken
+/// as 1 in the fluid's inertia. The width: 0.4 h makes the blob's peak equal the mean of a one-cell
+/// deposit ((2 pi)^(-3/2) sigma^-3 = h^-3); fluid::Piso's MAC grid averages the cell force onto the
+/// two faces and back, which widens it along the force to about 0.76 h (variance h^2/12 + h^2/2). The
+/// default 0.7 was set by comparing u_self with the disturbance the solver itself produces in a still
+/// column (d/h = 0.5, fluid velocity at the particle, not the fall time); other fluid solvers need
+/// their own value (docs/coupling.md). Cost: O(memory / dt) per particle per coupling step.
 class RegularisedStokeslet {
  public:
   static constexpr std::string_view name = "regularised_stokeslet";
   struct Params {
-    double sigma_over_h = 0.4;  ///< regularisation width / cell size [-]
+    double sigma_over_h = 0.7;  ///< regularisation width / cell size [-] (fluid::Piso: 0.7)
     double memory = 1.0;        ///< deposits older than this are forgotten [s]
     void validate() const {
       require_in_range("RegularisedStokeslet::Params", "sigma_over_h", sigma_over_h, "", 0.05, Bound::closed, 5.0,
-                       Bound::closed, "0.4 matches a one-cell deposit");
+                       Bound::closed, "0.7 for fluid::Piso");
       require_positive("RegularisedStokeslet::Params", "memory", memory, "s",
                        "a few times the time a particle takes to cross a cell");
     }

@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: MIT
+// Shared set-up of the coupler tests: one 1.4 mm glass sphere settling in water
+// (scenes/settling-sphere.md) in a column with an open top, with short fall heights.
+#pragma once
+
+#include <cfddem/coupling/coupling.hpp>
+#include <cfddem/dem/engine.hpp>
+#include <cfddem/fluid/cartesian/piso.hpp>
+#include <cfddem/fluid/quiescent.hpp>
+#include <cfddem/models/models.hpp>
+
+#include <cmath>
+#include <vector>
+
+namespace settling {
+using namespace cfddem;
+
+inline constexpr double d = 1.4e-3, rho_p = 2500.0, rho_f = 1000.0, nu = 1.002e-6, g = 9.81;
+inline const Vec3 gravity(0.0, -g, 0.0);
+
+/// Column of n_cross x n_cross cells of edge h and height >= height + 0.02 m, open top.
+inline geometry::Scene column(double h, int n_cross, double height) {
+  geometry::Scene s;
+  const int ny = static_cast<int>(std::ceil((height + 0.02) / h));
+  s.domain = geometry::Box{Vec3::Zero(), Vec3(n_cross * h, ny * h, n_cross * h)};
+  s.faces[3] = geometry::FaceKind::outlet;
+  return s;
+}
+
+/// A soft glass sphere engine (Young's modulus 5 MPa: no contacts happen before the sphere has fallen
+/// the timed height, and the soft material lets dt = 1e-5 s pass the Rayleigh check).
+inline dem::Engine<> engine(const geometry::Scene& s, double dt_dem = 1e-5) {
+  dem::EngineParams ep;
+  ep.dt = dt_dem;
+  ep.gravity = gravity;
+  ep.skin = 0.35e-3;
+  ep.reorder_every = 0;
+  return dem::Engine<>(s, dem::MaterialTable({Material{rho_p, 5e6, 0.25}}), ep);
+}
+
+/// Release point: 0.01 m below the top, slightly off the cell centres.
+inline Vec3 release(const geometry::Scene& s, double h) {
+  const Vec3 hi = s.domain.hi;
+  return Vec3(0.5 * hi[0] + 0.13 * h, hi[1] - 0.01, 0.5 * hi[2] + 0.21 * h);
+}
+
+/// Runs @p c until the sphere (index 0) has fallen @p height; returns its fall measures.
+template <class C>
+coupling::FallMeasures fall(C& c, double height) {
+  const double y0 = c.dem().positions()(1, 0);
+  std::vector<double> t{0.0}, dist{0.0}, speed{0.0};
+  auto rec = [&](const auto& cc) {
+    t.push_back(cc.time());
+    dist.push_back(y0 - cc.dem().positions()(1, 0));
+    speed.push_back(-cc.dem().velocities()(1, 0));
+  };
+  auto stop = [&](const auto& cc) { return y0 - cc.dem().positions()(1, 0) > height; };
+  c.initialize();
+  coupling::run(c, 100.0, rec, stop);
+  return coupling::fall_measures(t, dist, speed, height);
+}
+
+inline coupling::SettlingSetup ode_setup(double height) {
+  coupling::SettlingSetup s;
+  s.d = d;
+  s.rho_p = rho_p;
+  s.rho_f = rho_f;
+  s.nu = nu;
+  s.gravity = gravity;
+  s.fall_height = height;
+  return s;
+}
+
+inline force::Buoyancy buoyancy() {
+  force::Buoyancy::Params p;
+  p.gravity = gravity;
+  return force::Buoyancy(p);
+}
+
+}  // namespace settling
