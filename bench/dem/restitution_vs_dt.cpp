@@ -8,9 +8,12 @@
 // for e in {0.05, 0.0501, 0.69, 0.9}, at dt = t_c / N (t_c = damped contact time from
 // integrate_hertz_collision) and at the anchor's absolute dt values. The anchor's own LIGGGHTS
 // figures (RESULTS.md section 4) are printed next to the liggghts column where they exist.
+// At coarse dt the result depends on where the first touch falls inside a step; a last table
+// sweeps that phase (10 gaps 20 um + k v dt / 10) and prints the range of e per treatment.
 // Usage: restitution_vs_dt   (prints Markdown tables)
 #include <cfddem/dem.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -25,7 +28,7 @@ struct Out {
   double e = NAN, tc = NAN;
 };
 
-Out collide(double e, double dt, const contact::HertzMindlin::Params& cp) {
+Out collide(double e, double dt, const contact::HertzMindlin::Params& cp, double extra_gap = 0.0) {
   geometry::Scene s;
   s.domain = geometry::Box{Vec3(-0.01, -0.01, -0.01), Vec3(0.01, 0.01, 0.01)};
   const double y = youngs_modulus_for_self_effective(3.3e8, 0.23);
@@ -37,8 +40,8 @@ Out collide(double e, double dt, const contact::HertzMindlin::Params& cp) {
   p.expected_impact_speed = 0.26;
   p.max_dt_fraction = 1.0;
   Engine<> eng(s, mt, p, cp);
-  eng.add_particle(0, 7e-4, Vec3(-0.71e-3, 0, 0), Vec3(0.13, 0, 0));
-  eng.add_particle(0, 7e-4, Vec3(0.71e-3, 0, 0), Vec3(-0.13, 0, 0));
+  eng.add_particle(0, 7e-4, Vec3(-0.71e-3 - 0.5 * extra_gap, 0, 0), Vec3(0.13, 0, 0));
+  eng.add_particle(0, 7e-4, Vec3(0.71e-3 + 0.5 * extra_gap, 0, 0), Vec3(-0.13, 0, 0));
   const auto& P = eng.particles();
   // Contact time from the linearly interpolated zero crossings of the overlap (as the anchor).
   auto overlap = [&] { return 1.4e-3 - (P.x.col(1) - P.x.col(0)).norm(); };
@@ -84,6 +87,26 @@ int main() {
       }
       std::printf("| %.3g | %.1f | %.4f | %+.1f%% | %.4f | %+.1f%% | %.4f | %+.1f%% | %s |\n", dt, tc / dt, a.e,
                   100 * (a.e / e - 1), b.e, 100 * (b.e / e - 1), c.e, 100 * (c.e / e - 1), anchor.c_str());
+    }
+  }
+  std::printf("\n### Phase sensitivity: range of e over 10 first-touch phases\n\n");
+  std::printf("| e | t_c/dt | default min..max | tens+pi min..max | liggghts min..max |\n|---|---|---|---|---|\n");
+  for (double e : {0.05, 0.69, 0.9}) {
+    const double tc = integrate_hertz_collision(0.5 * m, 3.5e-4, 3.3e8, e, 0.26).duration;
+    for (double nn : {15.0, 50.0}) {
+      const double dt = tc / nn;
+      double lo[3] = {1e9, 1e9, 1e9}, hi[3] = {-1e9, -1e9, -1e9};
+      for (int k = 0; k < 10; ++k) {
+        const double g = 0.26 * dt * k / 10.0;
+        const double v[3] = {collide(e, dt, def, g).e, collide(e, dt, tens_pi, g).e, collide(e, dt, lig, g).e};
+        for (int q = 0; q < 3; ++q) {
+          lo[q] = std::min(lo[q], v[q]);
+          hi[q] = std::max(hi[q], v[q]);
+        }
+      }
+      std::printf("| %g | %.0f | %.4f..%.4f (%+.1f..%+.1f%%) | %.4f..%.4f (%+.1f..%+.1f%%) | %.4f..%.4f (%+.1f..%+.1f%%) |\n", e, nn,
+                  lo[0], hi[0], 100 * (lo[0] / e - 1), 100 * (hi[0] / e - 1), lo[1], hi[1], 100 * (lo[1] / e - 1),
+                  100 * (hi[1] / e - 1), lo[2], hi[2], 100 * (lo[2] / e - 1), 100 * (hi[2] / e - 1));
     }
   }
   return 0;

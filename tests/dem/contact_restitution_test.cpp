@@ -38,10 +38,11 @@ Impact run_impact(Eng& eng, Overlap overlap, Speed speed_out, double v_in, doubl
   return {speed_out() / v_in, t_off - t_on};
 }
 
-Impact two_spheres(double e, double dt, contact::HertzMindlin::Params cp = {}) {
+/// The anchor's set-up (20 um gap); @p extra_gap shifts where the first touch falls within a step.
+Impact two_spheres(double e, double dt, contact::HertzMindlin::Params cp = {}, double extra_gap = 0.0) {
   Engine<> eng(box_scene(), table(Interaction{e, 0.0, 0.0, 0.0}), params(dt), cp);
-  eng.add_particle(0, r, Vec3(-0.71e-3, 0, 0), Vec3(0.13, 0, 0));
-  eng.add_particle(0, r, Vec3(0.71e-3, 0, 0), Vec3(-0.13, 0, 0));
+  eng.add_particle(0, r, Vec3(-0.71e-3 - 0.5 * extra_gap, 0, 0), Vec3(0.13, 0, 0));
+  eng.add_particle(0, r, Vec3(0.71e-3 + 0.5 * extra_gap, 0, 0), Vec3(-0.13, 0, 0));
   const auto& P = eng.particles();
   return run_impact(
       eng, [&] { return 2 * r - (P.x.col(1) - P.x.col(0)).norm(); }, [&] { return P.v(0, 1) - P.v(0, 0); }, 0.26,
@@ -74,13 +75,24 @@ TEST_CASE("LIGGGHTS treatment reproduces the anchor's measured restitution", "[d
   CHECK_THAT(two_spheres(0.69, 4.3e-6, lig).e, WithinRel(0.677859, 0.002));
 }
 
-TEST_CASE("e = 0.05 within 5 % at dt = t_c/50 (default treatment and tensile + pair-implicit)", "[dem][contact]") {
+TEST_CASE("e = 0.05 at dt = t_c/50: tensile + pair-implicit within 5 % at every phase", "[dem][contact]") {
+  // What was achieved (bench/dem/restitution_vs_dt, 10 first-touch phases): at t_c/50 the tensile
+  // law with the pair-implicit dashpot stays within -1.5 .. +3.3 %, the default (clipped,
+  // calibrated, pair-implicit) within -5.5 .. +7.9 %, LIGGGHTS' treatment -16 .. -13 %.
   const double tc = damped_tc_pp(0.05);  // 64.59 us
-  CHECK_THAT(two_spheres(0.05, tc / 50).e, WithinRel(0.05, 0.05));
+  const double dt = tc / 50;
   const contact::HertzMindlin::Params tens_pi{true, contact::NormalDamping::pair_implicit, false};
-  CHECK_THAT(two_spheres(0.05, tc / 50, tens_pi).e, WithinRel(0.05, 0.05));
-  // The pair-implicit dashpot keeps the tensile law within 5 % even at t_c/15 (the study's dt,
-  // where LIGGGHTS loses 52 %).
+  for (int k = 0; k < 10; ++k) {
+    CAPTURE(k);
+    const double g = 0.26 * dt * k / 10.0;
+    CHECK_THAT(two_spheres(0.05, dt, tens_pi, g).e, WithinRel(0.05, 0.05));
+    CHECK_THAT(two_spheres(0.05, dt, {}, g).e, WithinRel(0.05, 0.08));
+    CHECK(two_spheres(0.05, dt, contact::HertzMindlin::Params::liggghts(), g).e < 0.05 * 0.9);
+  }
+  // The anchor's own phase (20 um gap): the default is within 5 % there too.
+  CHECK_THAT(two_spheres(0.05, dt).e, WithinRel(0.05, 0.05));
+  // At t_c/15 (the study's dt) the tensile + pair-implicit treatment keeps 5 % at this phase (it
+  // spans -5 .. +12 % over phases), where LIGGGHTS loses 52 %.
   CHECK_THAT(two_spheres(0.05, tc / 15, tens_pi).e, WithinRel(0.05, 0.05));
 }
 
