@@ -254,3 +254,29 @@ TEST_CASE("limited-linear convection stays bounded on the duct-cavity start-up",
     REQUIRE(s.last_divergence() < 1e-10);
   }
 }
+
+TEST_CASE("model B carries the pressure without eps: rest state p = eps g (y_top - y)", "[fluid][piso]") {
+  // Model B momentum: eps dU/dt = -grad p + div(nu grad U) + Ksl/rho (Us - U) + f/rho. With
+  // f = rho eps g the rest state needs grad p = eps g, i.e. p = 0.6 * 9.80665 (y_top - y); the
+  // pressure equation coefficient is eps r_A instead of eps^2 r_A (MODEL.md 8.3).
+  auto scene = box(0.01, 0.01, 0.01);
+  scene.faces[3] = geometry::FaceKind::outlet;
+  fluid::Piso::Params p;
+  p.cell_size = 0.01 / 6;
+  p.model = fluid::ModelType::B;
+  fluid::Piso s(scene, duct_inlet(1.0), p);
+  for (double& e : s.void_fraction()) e = 0.6;
+  for (double& k : s.exchange_coefficient()) k = 5991.2;  // damps the splitting transient
+  s.force_density().row(1).setConstant(1000.0 * 0.6 * -9.80665);
+  s.initialize_void_fraction();
+  for (int k = 0; k < 60; ++k) s.step(0.01);
+  const auto& g = s.grid();
+  double err = 0.0;
+  for (Index c = 0; c < g.size(); ++c)
+    err = std::max(err, std::abs(s.pressure()[static_cast<std::size_t>(c)] / (0.6 * 9.80665 * (0.01 - g.centre(c).y())) - 1.0));
+  CHECK(err < 1e-7);
+  double m = 0.0;
+  for (int d = 0; d < 3; ++d)
+    for (double u : s.face_velocity(d)) m = std::max(m, std::abs(u));
+  CHECK(m < 1e-6);
+}
