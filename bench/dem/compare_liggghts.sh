@@ -9,8 +9,8 @@
 # Environment: NRUN (steps per timed run, default 10000), REPS (counted repetitions, default 5),
 #   MPIFLAGS (2-rank mpirun flags, default "--bind-to none --mca mpi_yield_when_idle 1", as the anchor),
 #   OMP_WAIT_POLICY (default passive: the same courtesy on a shared machine), SCRATCH (work folder).
-# It copies SHARED_DIR to a scratch folder, installs LIGGGHTS if missing (through the anchor's run.sh),
-# settles the bed once with the anchor (run.sh B, about 3 min), then runs, REPS + 1 times (the first
+# It copies SHARED_DIR to a scratch folder, installs LIGGGHTS if missing (Debian packages), settles the
+# bed once with the anchor's in.settle (what run.sh B runs, about 3 min), then runs, REPS + 1 times (the first
 # round is a warm-up, not counted), in this order: LIGGGHTS 1 rank, LIGGGHTS 2 ranks, dem_throughput
 # 1 thread, dem_throughput 2 threads, all for NRUN steps from the same state, and prints the medians
 # and the ratios cfddem / LIGGGHTS (of particle-steps per second; > 1 means cfddem is faster).
@@ -36,10 +36,18 @@ cp -r "$shared/." "$scratch/"
 chmod -R u+w "$scratch"
 lig="$scratch/anchors/liggghts"
 
-# Settle the bed once with LIGGGHTS (installs it if missing); it writes caseB/settled.restart and the CSVs.
+# Settle the bed once with LIGGGHTS: the anchor's in.settle (as `run.sh B` does), but with the screen
+# output kept: LIGGGHTS 3.8's insert/pack writes to the screen and crashes under run.sh's -screen none
+# (segfault in Region::reset_random, seen here). Writes caseB/settled.restart and the CSVs.
+if ! command -v liggghts > /dev/null 2>&1; then
+  echo "compare_liggghts: installing LIGGGHTS (Debian packages, as the anchor's run.sh)"
+  apt-get update > /dev/null && apt-get install -y liggghts libliggghts-dev openmpi-bin > "$scratch/apt.log" 2>&1
+fi
 if [[ ! -f "$lig/caseB/settled.restart" ]]; then
-  echo "compare_liggghts: settling the bed with LIGGGHTS (run.sh B, about 3 min)"
-  "$lig/run.sh" B > "$scratch/settle.log" 2>&1 || { tail -20 "$scratch/settle.log" >&2; exit 1; }
+  echo "compare_liggghts: settling the bed with LIGGGHTS (in.settle, 100,000 steps, about 3 min)"
+  (cd "$lig/caseB" && liggghts -in in.settle -var nsettle 100000 -log log.settle > settle.stdout 2>&1 &&
+     python3 dump2csv.py settled.dump "$lig/settled_cavity.csv" "$lig/settled_cavity_full.csv") \
+    > "$scratch/settle.log" 2>&1 || { tail -20 "$scratch/settle.log" "$lig/caseB/settle.stdout" >&2; exit 1; }
 fi
 bed="$lig/settled_cavity_full.csv"      # the state the restart holds (positions and velocities)
 [[ -f "$bed" ]] || bed="$scratch/data/settled_cavity_full.csv"
