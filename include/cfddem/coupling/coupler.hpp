@@ -392,7 +392,8 @@ class Coupler {
       const Vec3 ui = p_.interpolation == Interpolation::stencil ? w.interpolate(p, u_cells_) : Vec3(fluid_.velocity_at(xp));
       u_int_.col(p) = ui;
       Vec3 us = Vec3::Zero();
-      if constexpr (!correction::is_noop_v<Correction>) us = correction_.self_velocity(p, (vp - ui) * tc);
+      if constexpr (!correction::is_noop_v<Correction>)
+        us = correction_.self_velocity(p, correction::ParticleState{vp - ui, vol_[p], eps_p_[p]});
       u_self_.col(p) = us;
       const Vec3 uf = ui - us;
       u_f_.col(p) = uf;

@@ -29,18 +29,25 @@ struct Context {
   double time = 0.0;      ///< fluid time at which the interpolated velocities hold [s]
 };
 
+/// What the coupler tells a correction about one particle at the coupling instant.
+struct ParticleState {
+  Vec3 relative_velocity = Vec3::Zero();  ///< v_p - u_interpolated [m/s]
+  double volume = 0.0;                    ///< particle volume [m^3]
+  double eps_f = 1.0;                     ///< fluid fraction at the particle [-]
+};
+
 /// An undisturbed-velocity correction. The coupler calls, per coupling step: begin(ctx, n) once;
 /// then per particle p (in any order, possibly from several threads for distinct p):
-/// self_velocity(p, rel_step) with the particle's displacement relative to the local fluid over the
-/// last coupling step, and after the forces record(p, J) with the impulse J the particle gives the
-/// fluid during the coming fluid step.
+/// self_velocity(p, state), and after the forces record(p, J) with the impulse J the particle gives
+/// the fluid during the coming fluid step.
 ///
 /// Requirements (one per line):
 template <class C>
-concept UndisturbedVelocityCorrection = requires(C c, const Context& ctx, Index n, Index p, const Vec3& v) {
+concept UndisturbedVelocityCorrection = requires(C c, const Context& ctx, Index n, Index p, const ParticleState& st,
+                                                 const Vec3& v) {
   { C::name } -> std::convertible_to<std::string_view>;  // for logs and output headers
   { c.begin(ctx, n) };                                    // new coupling step with n particles (may size storage)
-  { c.self_velocity(p, v) } -> std::same_as<Vec3>;        // estimated self-induced velocity at p [m/s]
+  { c.self_velocity(p, st) } -> std::same_as<Vec3>;       // estimated self-induced velocity at p [m/s]
   { c.record(p, v) };                                     // impulse [N s] p gives the fluid in the coming step
 };
 /// A correction that does nothing declares is_noop; the coupler removes its calls at compile time.
@@ -51,7 +58,7 @@ struct None {
   static constexpr std::string_view name = "none";
   static constexpr bool is_noop = true;
   void begin(const Context&, Index) noexcept {}
-  [[nodiscard]] Vec3 self_velocity(Index, const Vec3&) const noexcept { return Vec3::Zero(); }
+  [[nodiscard]] Vec3 self_velocity(Index, const ParticleState&) const noexcept { return Vec3::Zero(); }
   void record(Index, const Vec3&) noexcept {}
 };
 static_assert(UndisturbedVelocityCorrection<None>);
@@ -106,6 +113,7 @@ class RegularisedStokeslet {
   struct Params {
     double sigma_over_h = 0.7;  ///< regularisation width / cell size [-] (fluid::Piso: 0.7)
     double memory = 1.0;        ///< deposits older than this are forgotten [s]
+    bool displacement = true;   ///< include the volume-displacement flow
     void validate() const {
       require_in_range("RegularisedStokeslet::Params", "sigma_over_h", sigma_over_h, "", 0.05, Bound::closed, 5.0,
                        Bound::closed, "0.7 for fluid::Piso");
@@ -133,13 +141,18 @@ class RegularisedStokeslet {
       head_.assign(static_cast<std::size_t>(n_), 0);
     }
   }
-  /// Moves particle p by @p rel_step relative to the fluid and returns its self-induced velocity.
-  [[nodiscard]] Vec3 self_velocity(Index p, const Vec3& rel_step) noexcept {
+  /// Moves particle p by dt * relative_velocity relative to the fluid and returns its self-induced
+  /// velocity (wake of the past impulses plus, if on, the displacement flow).
+  [[nodiscard]] Vec3 self_velocity(Index p, const ParticleState& st) noexcept {
     double* x = x_.data() + 3 * p;
-    for (int a = 0; a < 3; ++a) x[a] += rel_step[a];
+    for (int a = 0; a < 3; ++a) x[a] += ctx_.dt * st.relative_velocity[a];
     const Vec3 xp(x[0], x[1], x[2]);
     const double s0 = p_.sigma_over_h * ctx_.h;
     Vec3 u = Vec3::Zero();
+    if (p_.displacement) {
+      const double g0 = 1.0 / (std::pow(2.0 * pi, 1.5) * s0 * s0 * s0);
+      u -= (st.volume * g0 / (3.0 * st.eps_f)) * st.relative_velocity;
+    }
     for (Index k = 0; k < m_; ++k) {
       const auto q = static_cast<std::size_t>(p * m_ + k);
       const double tau = ctx_.time - tk_[q];
