@@ -2,9 +2,12 @@
 // Google Benchmark of the reference fluid solver on the duct-cavity scene at Re 500:
 //   BM_PisoStep          one PISO step (momentum predictor + 2 correctors), developed flow, dt = 2 dx/U
 //   BM_PressureSolve     one pressure solve from zero to the last-corrector tolerance (PCG + MIC(0))
+//   BM_PcgMicRelative    PCG + MIC(0) from zero to 1e-10 of max |b| (factorisation included)
+//   BM_PcgMultigridRelative  PCG + aggregation-multigrid V-cycle, same system and tolerance
 //   BM_EigenCgIc         the same system with Eigen's ConjugateGradient + IncompleteCholesky
 //                        (to 1e-10 relative L2 residual), the alternative the design asked us to measure
 // items_per_second = cell updates per second. Arg: cells per Dh.
+#include <cfddem/fluid/cartesian/multigrid.hpp>
 #include <cfddem/fluid/cartesian/piso.hpp>
 #include <cfddem/geometry/duct_cavity.hpp>
 
@@ -75,6 +78,30 @@ static void BM_PcgMicRelative(benchmark::State& st) {
   st.counters["iterations"] = it;
 }
 BENCHMARK(BM_PcgMicRelative)->Arg(12)->Arg(16)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
+
+static void BM_PcgMultigridRelative(benchmark::State& st) {
+  auto s = developed(int(st.range(0)));
+  s->assemble_pressure_system(2.0 * s->grid().cell_size() / u_avg);
+  const auto& a = s->pressure_matrix();
+  const auto b = s->pressure_rhs();
+  std::vector<std::array<Index, 3>> ijk;
+  for (auto c : s->pressure_cells()) ijk.push_back(s->grid().ijk(c));
+  fluid::PcgMultigrid mg;
+  mg.setup(ijk, a);
+  double bmax = 0.0;
+  for (double v : b) bmax = std::max(bmax, std::abs(v));
+  std::vector<double> x(b.size());
+  int it = 0;
+  for (auto _ : st) {
+    std::fill(x.begin(), x.end(), 0.0);
+    mg.update(a);  // new coefficients every step: rebuilding the coarse levels is part of the cost
+    it = mg.solve(a, b.data(), x.data(), 1e-10 * bmax, 0.0);
+  }
+  st.SetItemsProcessed(st.iterations() * a.size());
+  st.counters["iterations"] = it;
+  st.counters["levels"] = mg.levels();
+}
+BENCHMARK(BM_PcgMultigridRelative)->Arg(12)->Arg(16)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
 
 static void BM_EigenCgIc(benchmark::State& st) {
   auto s = developed(int(st.range(0)));

@@ -41,6 +41,7 @@ void usage() {
       "  --correctors K           PISO correctors (default 2)\n"
       "  --convection upwind|tvd  convection scheme (default upwind)\n"
       "  --wall quadratic|half    wall closure (default quadratic)\n"
+      "  --pressure-solver mg|mic pressure preconditioner (default mg: aggregation multigrid)\n"
       "  --start sudden|exponential  inlet start-up (default sudden)\n"
       "  --inlet developed|uniform   inlet shape (default developed; uniform: plug flow, straight case from rest)\n"
       "  --nu NU                  kinematic viscosity (default 1.0023e-6, the OpenFOAM anchor's)\n"
@@ -109,6 +110,7 @@ int main(int argc, char** argv) {
     p.n_correctors = std::atoi(get("correctors", "2").c_str());
     p.convection = get("convection", "upwind") == "tvd" ? fluid::Convection::limited_linear : fluid::Convection::upwind;
     p.wall = get("wall", "quadratic") == "half" ? fluid::WallClosure::half_cell : fluid::WallClosure::quadratic;
+    p.pressure_solver = get("pressure-solver", "mg") == "mic" ? fluid::PressureSolver::mic : fluid::PressureSolver::multigrid;
     p.max_courant = std::max(10.0, 10.0 * courant);  // cell Courant peaks near 4 U_avg-based Courant (slot under the block)
     const auto t_setup0 = std::chrono::steady_clock::now();
     fluid::Piso solver(scene, inlet, p);

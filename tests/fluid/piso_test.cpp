@@ -46,27 +46,30 @@ double mean_w(const fluid::Piso& s) {
 
 TEST_CASE("divergence of the corrected velocity stays below 1e-10 after every step", "[fluid][piso]") {
   // duct-cavity scene at 8 cells per Dh (4864 cells), exponential start-up, and a void fraction that
-  // changes in time (so d eps/dt enters continuity)
-  const auto scene = geometry::duct_cavity();
-  fluid::Piso::Params p;
-  p.cell_size = 0.02 / 8;
-  p.nu = 1.0023e-6;
-  auto in = duct_inlet(0.0250575);
-  in.start = fluid::StartUp::exponential;
-  in.ramp_time = 0.5;
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> ue(0.8, 0.9);
-  p.max_courant = 1e3;
-  fluid::Piso s(scene, in, p);
-  const double dt = 0.05;
-  for (int k = 0; k < 8; ++k) {
-    auto eps = s.void_fraction();
-    for (double& e : eps) e = ue(rng);
-    s.step(dt);
-    INFO("step " << k);
-    CHECK(s.last_divergence() < 1e-10);
+  // changes in time (so d eps/dt enters continuity); both pressure preconditioners
+  for (auto solver : {fluid::PressureSolver::multigrid, fluid::PressureSolver::mic}) {
+    const auto scene = geometry::duct_cavity();
+    fluid::Piso::Params p;
+    p.cell_size = 0.02 / 8;
+    p.nu = 1.0023e-6;
+    p.pressure_solver = solver;
+    auto in = duct_inlet(0.0250575);
+    in.start = fluid::StartUp::exponential;
+    in.ramp_time = 0.5;
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> ue(0.8, 0.9);
+    p.max_courant = 1e3;
+    fluid::Piso s(scene, in, p);
+    const double dt = 0.05;
+    for (int k = 0; k < 8; ++k) {
+      auto eps = s.void_fraction();
+      for (double& e : eps) e = ue(rng);
+      s.step(dt);
+      INFO("step " << k << " solver " << int(solver));
+      CHECK(s.last_divergence() < 1e-10);
+    }
+    CHECK(s.inlet_flow() > 0.0);
   }
-  CHECK(s.inlet_flow() > 0.0);
 }
 
 namespace {

@@ -20,7 +20,8 @@
 ///   wall value 0 and the two first nodes) is second order and keeps the matrix an M-matrix;
 /// - PISO: momentum predictor (red-black Gauss-Seidel sweeps), then n_correctors pressure
 ///   corrections, each solving div(eps^2 r_A grad p) = div(eps H) + d eps/dt (model A; eps r_A for B)
-///   with PCG + MIC(0), warm started; the last corrector solves to the divergence tolerance.
+///   with conjugate gradients preconditioned by an aggregation-multigrid V-cycle (default) or
+///   MIC(0), warm started; the last corrector solves to the divergence tolerance.
 /// No allocation inside step(); OpenMP over faces and cells.
 #pragma once
 
@@ -28,6 +29,7 @@
 #include <cfddem/core/types.hpp>
 #include <cfddem/core/validate.hpp>
 #include <cfddem/fluid/boundary.hpp>
+#include <cfddem/fluid/cartesian/multigrid.hpp>
 #include <cfddem/fluid/cartesian/pressure_solver.hpp>
 #include <cfddem/fluid/concepts.hpp>
 #include <cfddem/fluid/grid.hpp>
@@ -56,6 +58,11 @@ enum class Convection {
   upwind,           ///< first order, bounded (the study's Gauss upwind)
   limited_linear,   ///< second order away from extrema, bounded: van Leer limiter, deferred correction
 };
+/// Preconditioner of the conjugate-gradient pressure solve.
+enum class PressureSolver {
+  multigrid,  ///< one V-cycle of 2x2x2 aggregation multigrid (grid-independent iteration count)
+  mic,        ///< modified incomplete Cholesky MIC(0)
+};
 /// Tangential-velocity closure at walls lying half a cell from the velocity node.
 enum class WallClosure {
   half_cell,   ///< linear ghost u_g = -u_P (what OpenFOAM's cell-centred wall gradient amounts to)
@@ -73,6 +80,7 @@ class Piso {
     ModelType model = ModelType::A;
     Convection convection = Convection::upwind;
     WallClosure wall = WallClosure::quadratic;
+    PressureSolver pressure_solver = PressureSolver::multigrid;
     int n_correctors = 2;          ///< PISO pressure corrections per step
     double max_courant = 10.0;     ///< user limit on the cell Courant number; step() refuses larger dt
     int momentum_max_sweeps = 40;  ///< Gauss-Seidel sweeps of the momentum predictor at most
@@ -171,7 +179,7 @@ class Piso {
     assemble_momentum(dt);
     last_sweeps_ = solve_momentum();
     build_pressure_matrix(dt);
-    pcg_.factor(pmat_);
+    prepare_pressure_solver();
     const double us = velocity_scale();
     last_piters_ = 0;
     for (int corr = 0; corr < prm_.n_correctors; ++corr) {
@@ -179,7 +187,7 @@ class Piso {
       compute_h();
       pressure_rhs(dt);
       const double abs_tol = prm_.pressure_tol * us * grid_.cell_size() * grid_.cell_size();
-      last_piters_ += pcg_.solve(pmat_, rhs_.data(), pc_.data(), abs_tol, final_corr ? 0.0 : prm_.pressure_rel_tol);
+      last_piters_ += solve_pressure(abs_tol, final_corr ? 0.0 : prm_.pressure_rel_tol);
       scatter_pressure();
       correct_velocity(dt);
     }
@@ -257,6 +265,8 @@ class Piso {
   /// right-hand side (benchmark and solver-comparison hook).
   [[nodiscard]] const SevenPointMatrix& pressure_matrix() const noexcept { return pmat_; }
   [[nodiscard]] std::span<const double> pressure_rhs() const noexcept { return rhs_; }
+  /// Flat grid index of each pressure unknown (the row order of pressure_matrix()).
+  [[nodiscard]] std::span<const std::int32_t> pressure_cells() const noexcept { return cells_; }
   /// Assembles the pressure system of the current state without solving it (benchmark hook).
   void assemble_pressure_system(double dt) {
     assemble_momentum(dt);
@@ -269,11 +279,11 @@ class Piso {
     std::fill(pc_.begin(), pc_.end(), 0.0);
     assemble_momentum(dt);
     build_pressure_matrix(dt);
-    pcg_.factor(pmat_);
+    prepare_pressure_solver();
     compute_h();
     pressure_rhs(dt);
     const double h = grid_.cell_size();
-    return pcg_.solve(pmat_, rhs_.data(), pc_.data(), prm_.pressure_tol * velocity_scale() * h * h, 0.0);
+    return solve_pressure(prm_.pressure_tol * velocity_scale() * h * h, 0.0);
   }
 
  private:
@@ -539,6 +549,21 @@ class Piso {
           pmat_.upper[static_cast<std::size_t>(3 * q + ax)] = cmap_[static_cast<std::size_t>(grid_.index(b[0], b[1], b[2]))];
       }
     }
+    if (prm_.pressure_solver == PressureSolver::multigrid) {
+      std::vector<std::array<Index, 3>> ijk(static_cast<std::size_t>(m));
+      for (Index q = 0; q < m; ++q) ijk[static_cast<std::size_t>(q)] = grid_.ijk(cells_[static_cast<std::size_t>(q)]);
+      mg_.setup(ijk, pmat_);
+    }
+  }
+
+  void prepare_pressure_solver() {
+    if (prm_.pressure_solver == PressureSolver::multigrid) mg_.update(pmat_);
+    else pcg_.factor(pmat_);
+  }
+  int solve_pressure(double abs_tol, double rel_tol) {
+    if (prm_.pressure_solver == PressureSolver::multigrid)
+      return mg_.solve(pmat_, rhs_.data(), pc_.data(), abs_tol, rel_tol);
+    return pcg_.solve(pmat_, rhs_.data(), pc_.data(), abs_tol, rel_tol);
   }
 
   void apply_inlet(double t) {
@@ -1022,6 +1047,7 @@ class Piso {
   std::vector<std::int32_t> cmap_, cells_;
   SevenPointMatrix pmat_;
   PcgMic pcg_;
+  PcgMultigrid mg_;
   std::vector<double> rhs_, pc_;
 
   Vec3Field uc_, uc_old_, gradp_, vort_, dudt_;

@@ -1,0 +1,238 @@
+// SPDX-License-Identifier: MIT
+/// @file multigrid.hpp  Conjugate gradients preconditioned by one V-cycle of geometric
+/// aggregation multigrid (2x2x2 cell boxes, Galerkin coarse operators with piecewise-constant
+/// transfer, symmetric Gauss-Seidel smoothing), for the 7-point pressure matrix on a masked grid.
+///
+/// The alternative to PcgMic measured in bench/fluid (docs/fluid.md gives the numbers). The
+/// hierarchy's structure is built once (setup); update() recomputes the coarse coefficients for a
+/// new fine matrix without allocating; solve() does not allocate.
+#pragma once
+
+#include <cfddem/core/error.hpp>
+#include <cfddem/core/types.hpp>
+#include <cfddem/fluid/cartesian/pressure_solver.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace cfddem::fluid {
+
+class PcgMultigrid {
+ public:
+  struct Params {
+    int max_iterations = 2000;
+    int coarsest_size = 64;        ///< stop coarsening below this many unknowns
+    int coarsest_sweeps = 20;      ///< symmetric Gauss-Seidel sweeps on the coarsest level
+    double coarse_scale = 1.0 / 1.8;  ///< Galerkin operators of piecewise-constant aggregation are too stiff
+  };
+  PcgMultigrid() : PcgMultigrid(Params{}) {}
+  explicit PcgMultigrid(const Params& p) : prm_(p) {}
+
+  /// Builds the hierarchy for unknowns at integer cell coordinates @p ijk (level 0 order) whose
+  /// upper neighbours are given by @p a.upper (the structure of the fine matrix).
+  void setup(const std::vector<std::array<Index, 3>>& ijk, const SevenPointMatrix& a) {
+    levels_.clear();
+    levels_.emplace_back();
+    levels_[0].a = a;
+    levels_[0].ijk = ijk;
+    while (levels_.back().a.size() > prm_.coarsest_size && levels_.size() < 12) {
+      Level& f = levels_.back();
+      const Index n = f.a.size();
+      std::map<std::array<Index, 3>, std::int32_t> id;
+      std::vector<std::array<Index, 3>> cijk;
+      f.coarse.assign(static_cast<std::size_t>(n), -1);
+      // lexicographic (z, y, x) numbering of the aggregates keeps "upper" = larger index
+      std::vector<std::pair<std::array<Index, 3>, Index>> keys;
+      for (Index c = 0; c < n; ++c) {
+        const auto& x = f.ijk[static_cast<std::size_t>(c)];
+        keys.push_back({{x[2] / 2, x[1] / 2, x[0] / 2}, c});
+      }
+      std::sort(keys.begin(), keys.end());
+      for (const auto& kv : keys) {
+        auto it = id.find(kv.first);
+        if (it == id.end()) {
+          it = id.emplace(kv.first, static_cast<std::int32_t>(cijk.size())).first;
+          cijk.push_back({kv.first[2], kv.first[1], kv.first[0]});
+        }
+        f.coarse[static_cast<std::size_t>(kv.second)] = it->second;
+      }
+      Level c;
+      c.ijk = cijk;
+      c.a.resize(static_cast<Index>(cijk.size()));
+      for (Index q = 0; q < n; ++q)
+        for (int ax = 0; ax < 3; ++ax) {
+          const auto u = f.a.upper[static_cast<std::size_t>(3 * q + ax)];
+          if (u < 0) continue;
+          const auto cq = f.coarse[static_cast<std::size_t>(q)], cu = f.coarse[static_cast<std::size_t>(u)];
+          if (cq != cu) c.a.upper[static_cast<std::size_t>(3 * cq + ax)] = cu;
+        }
+      if (c.a.size() >= n) break;  // no coarsening possible
+      levels_.push_back(std::move(c));
+    }
+    for (auto& l : levels_) {
+      const auto s = static_cast<std::size_t>(l.a.size());
+      l.x.assign(s, 0.0);
+      l.b.assign(s, 0.0);
+      l.r.assign(s, 0.0);
+      l.lower.assign(3 * s, -1);
+      for (std::size_t q = 0; q < s; ++q)
+        for (std::size_t ax = 0; ax < 3; ++ax) {
+          const auto u = l.a.upper[3 * q + ax];
+          if (u >= 0) l.lower[3 * static_cast<std::size_t>(u) + ax] = static_cast<std::int32_t>(q);
+        }
+    }
+    const auto n0 = static_cast<std::size_t>(a.size());
+    r_.assign(n0, 0.0);
+    z_.assign(n0, 0.0);
+    d_.assign(n0, 0.0);
+    q_.assign(n0, 0.0);
+  }
+
+  /// Takes the coefficients of @p a (same structure as at setup) and rebuilds the coarse levels.
+  void update(const SevenPointMatrix& a) {
+    CFDDEM_ASSERT(!levels_.empty() && a.size() == levels_[0].a.size());
+    std::copy(a.diag.begin(), a.diag.end(), levels_[0].a.diag.begin());
+    std::copy(a.upper_coef.begin(), a.upper_coef.end(), levels_[0].a.upper_coef.begin());
+    for (std::size_t l = 0; l + 1 < levels_.size(); ++l) {
+      const Level& f = levels_[l];
+      Level& c = levels_[l + 1];
+      std::fill(c.a.diag.begin(), c.a.diag.end(), 0.0);
+      std::fill(c.a.upper_coef.begin(), c.a.upper_coef.end(), 0.0);
+      const Index n = f.a.size();
+      for (Index q = 0; q < n; ++q) {
+        const auto sq = static_cast<std::size_t>(q);
+        const auto cq = static_cast<std::size_t>(f.coarse[sq]);
+        c.a.diag[cq] += f.a.diag[sq];
+        for (std::size_t ax = 0; ax < 3; ++ax) {
+          const auto u = f.a.upper[3 * sq + ax];
+          if (u < 0) continue;
+          const auto cu = static_cast<std::size_t>(f.coarse[static_cast<std::size_t>(u)]);
+          const double v = f.a.upper_coef[3 * sq + ax];
+          if (cu == cq) c.a.diag[cq] += 2.0 * v;
+          else c.a.upper_coef[3 * cq + ax] += v;
+        }
+      }
+      for (double& v : c.a.diag) v *= prm_.coarse_scale;
+      for (double& v : c.a.upper_coef) v *= prm_.coarse_scale;
+    }
+  }
+
+  [[nodiscard]] int levels() const noexcept { return static_cast<int>(levels_.size()); }
+
+  /// Solves a x = b (a as last passed to update()) from the guess in x; same stopping rule as
+  /// PcgMic::solve.
+  int solve(const SevenPointMatrix& a, const double* b, double* x, double abs_tol, double rel_tol) {
+    const Index n = a.size();
+    PcgMic::apply_matrix(a, x, q_.data());
+    double r0 = 0.0;
+    for (Index c = 0; c < n; ++c) {
+      const auto s = static_cast<std::size_t>(c);
+      r_[s] = b[s] - q_[s];
+      r0 = std::max(r0, std::abs(r_[s]));
+    }
+    const double target = std::max(abs_tol, rel_tol * r0);
+    if (r0 <= target) return 0;
+    vcycle(r_.data(), z_.data());
+    std::copy(z_.begin(), z_.end(), d_.begin());
+    double rz = dot(r_.data(), z_.data(), n);
+    for (int it = 1; it <= prm_.max_iterations; ++it) {
+      PcgMic::apply_matrix(a, d_.data(), q_.data());
+      const double dq = dot(d_.data(), q_.data(), n);
+      if (!(dq > 0.0)) throw NumericalError("PcgMultigrid::solve: matrix not positive definite at iteration " + std::to_string(it));
+      const double alpha = rz / dq;
+      double rmax = 0.0;
+      for (Index c = 0; c < n; ++c) {
+        const auto s = static_cast<std::size_t>(c);
+        x[s] += alpha * d_[s];
+        r_[s] -= alpha * q_[s];
+        rmax = std::max(rmax, std::abs(r_[s]));
+      }
+      if (rmax <= target) return it;
+      vcycle(r_.data(), z_.data());
+      const double rz_new = dot(r_.data(), z_.data(), n);
+      const double beta = rz_new / rz;
+      rz = rz_new;
+      for (Index c = 0; c < n; ++c) d_[static_cast<std::size_t>(c)] = z_[static_cast<std::size_t>(c)] + beta * d_[static_cast<std::size_t>(c)];
+    }
+    throw NumericalError("PcgMultigrid::solve: no convergence in " + std::to_string(prm_.max_iterations) + " iterations");
+  }
+
+  /// z = M^{-1} r: one symmetric V-cycle (forward GS down, backward GS up), zero initial guess.
+  void vcycle(const double* r, double* z) {
+    Level& l0 = levels_[0];
+    std::copy(r, r + l0.a.size(), l0.b.begin());
+    cycle(0);
+    std::copy(l0.x.begin(), l0.x.end(), z);
+  }
+
+ private:
+  struct Level {
+    SevenPointMatrix a;
+    std::vector<std::int32_t> lower, coarse;
+    std::vector<std::array<Index, 3>> ijk;
+    std::vector<double> x, b, r;
+  };
+
+  void cycle(std::size_t l) {
+    Level& L = levels_[l];
+    std::fill(L.x.begin(), L.x.end(), 0.0);
+    if (l + 1 == levels_.size()) {
+      for (int s = 0; s < prm_.coarsest_sweeps; ++s) {
+        sweep(L, true);
+        sweep(L, false);
+      }
+      return;
+    }
+    sweep(L, true);
+    // residual, restricted by summation
+    Level& C = levels_[l + 1];
+    std::fill(C.b.begin(), C.b.end(), 0.0);
+    const Index n = L.a.size();
+    for (Index q = 0; q < n; ++q) {
+      const auto s = static_cast<std::size_t>(q);
+      double v = L.b[s] - L.a.diag[s] * L.x[s];
+      for (std::size_t ax = 0; ax < 3; ++ax) {
+        const auto u = L.a.upper[3 * s + ax];
+        if (u >= 0) v -= L.a.upper_coef[3 * s + ax] * L.x[static_cast<std::size_t>(u)];
+        const auto lo = L.lower[3 * s + ax];
+        if (lo >= 0) v -= L.a.upper_coef[3 * static_cast<std::size_t>(lo) + ax] * L.x[static_cast<std::size_t>(lo)];
+      }
+      C.b[static_cast<std::size_t>(L.coarse[s])] += v;
+    }
+    cycle(l + 1);
+    for (Index q = 0; q < n; ++q) L.x[static_cast<std::size_t>(q)] += C.x[static_cast<std::size_t>(L.coarse[static_cast<std::size_t>(q)])];
+    sweep(L, false);
+  }
+
+  static void sweep(Level& L, bool forward) {
+    const Index n = L.a.size();
+    for (Index t = 0; t < n; ++t) {
+      const auto s = static_cast<std::size_t>(forward ? t : n - 1 - t);
+      double v = L.b[s];
+      for (std::size_t ax = 0; ax < 3; ++ax) {
+        const auto u = L.a.upper[3 * s + ax];
+        if (u >= 0) v -= L.a.upper_coef[3 * s + ax] * L.x[static_cast<std::size_t>(u)];
+        const auto lo = L.lower[3 * s + ax];
+        if (lo >= 0) v -= L.a.upper_coef[3 * static_cast<std::size_t>(lo) + ax] * L.x[static_cast<std::size_t>(lo)];
+      }
+      L.x[s] = v / L.a.diag[s];
+    }
+  }
+
+  static double dot(const double* x, const double* y, Index n) {
+    double s = 0.0;
+    for (Index c = 0; c < n; ++c) s += x[c] * y[c];
+    return s;
+  }
+
+  Params prm_;
+  std::vector<Level> levels_;
+  std::vector<double> r_, z_, d_, q_;
+};
+
+}  // namespace cfddem::fluid
