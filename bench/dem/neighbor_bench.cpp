@@ -71,6 +71,25 @@ void BM_rebuild_settled_bed(benchmark::State& state) {
 }
 BENCHMARK(BM_rebuild_settled_bed)->Unit(benchmark::kMillisecond);
 
+// The same bed after the engine's cell-order reordering (the file is in insertion order, i.e. random
+// in space, so the unordered build misses the cache on nearly every neighbour cell).
+void BM_rebuild_settled_bed_cell_ordered(benchmark::State& state) {
+  static const Bed b = [] {
+    const Bed in = shared_bed();
+    if (in.x.cols() == 0) return in;
+    const std::vector<Index> perm = dem::cell_order_permutation(in.x, 2.1e-3);
+    Bed out = in;
+    for (std::size_t i = 0; i < perm.size(); ++i) {
+      out.x.col(static_cast<Index>(i)) = in.x.col(perm[i]);
+      out.r[static_cast<Index>(i)] = in.r[perm[i]];
+      out.id[i] = in.id[static_cast<std::size_t>(perm[i])];
+    }
+    return out;
+  }();
+  run(state, b);
+}
+BENCHMARK(BM_rebuild_settled_bed_cell_ordered)->Unit(benchmark::kMillisecond);
+
 void BM_rebuild_lattice(benchmark::State& state) {
   const Bed b = lattice_bed(state.range(0));
   run(state, b);
