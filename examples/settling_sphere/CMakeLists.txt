@@ -1,0 +1,12 @@
+# SPDX-License-Identifier: MIT
+# settling_sphere needs CLI11 and nlohmann-json (Debian: libcli11-dev nlohmann-json3-dev, installed by
+# scripts/install-deps.sh); without them the example is skipped so configure still succeeds.
+find_package(CLI11 CONFIG QUIET)
+find_package(nlohmann_json CONFIG QUIET)
+if(CLI11_FOUND AND nlohmann_json_FOUND)
+  add_executable(settling_sphere settling_sphere.cpp)
+  cfddem_target(settling_sphere)
+  target_link_libraries(settling_sphere PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
+else()
+  message(STATUS "settling_sphere: CLI11 or nlohmann_json not found, example skipped (bash scripts/install-deps.sh)")
+endif()

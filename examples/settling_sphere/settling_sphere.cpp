@@ -1,0 +1,425 @@
+// SPDX-License-Identifier: MIT
+// settling_sphere: one 1.4 mm glass sphere released from rest in water and timed over 0.4 m
+// (scenes/settling-sphere.md), the same scene as several policy sets:
+//   ode                  the isolated-particle ODE for the same forces, RK4 at dt = 1e-5 s (the reference)
+//   quiescent            Coupler<fluid::Quiescent, dem::Engine, ...>: one-way, no fluid solve
+//   two_way_uncorrected  Coupler<fluid::Piso, dem::Engine, ...> in a column, per d/dx
+//   two_way_corrected    the same with correction::RegularisedStokeslet
+// plus a table of every drag law with and without virtual mass and history force (ODE and quiescent).
+//
+// Usage: settling_sphere [--out DIR] [--config FILE.json] [key=value ...]   (--help lists the keys)
+// Outputs in DIR: summary.json, drag_table.csv, velocity_<name>.csv, velocity.png (gnuplot), plot.gp.
+#include <cfddem/coupling/coupling.hpp>
+#include <cfddem/dem/engine.hpp>
+#include <cfddem/fluid/cartesian/piso.hpp>
+#include <cfddem/fluid/quiescent.hpp>
+#include <cfddem/models/models.hpp>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <variant>
+#include <vector>
+
+using namespace cfddem;
+using json = nlohmann::json;
+
+namespace {
+
+/// Built-in defaults (the scene of settling-sphere.md; numerics chosen here).
+json defaults() {
+  return json{
+      {"d", 1.4e-3},              // sphere diameter [m]
+      {"rho_p", 2500.0},          // [kg/m^3]
+      {"rho_f", 1000.0},          // [kg/m^3]
+      {"nu", 1.002e-6},           // [m^2/s]
+      {"g", 9.81},                // [m/s^2]
+      {"fall_height", 0.4},       // timed fall [m]
+      {"drag_law", "schiller_naumann"},  // for the ode / quiescent / two-way runs
+      {"virtual_mass", false},
+      {"history", false},
+      {"dt_dem", 1e-5},           // [s]
+      {"dt_fluid", 1e-3},         // coupling step [s]
+      {"column_width", 0.0224},   // target column cross-section edge [m] (rounded to whole cells, >= 4)
+      {"dpdx", {0.1, 0.3, 0.5, 0.7, 0.9}},
+      {"two_way", true},
+      {"corrected", true},
+      {"sigma_over_h", 0.7},      // correction width
+      {"pressure_tol", 1e-9},     // fluid::Piso last-corrector tolerance
+      {"momentum_tol", 1e-6},
+      {"drag_table", true},       // every drag law x virtual mass x history, ODE
+      {"drag_table_quiescent", true},  // ... and the quiescent coupled run next to it
+      {"plot", true},
+  };
+}
+
+struct Setup {
+  double d, rho_p, rho_f, nu, g, height, dt_dem, dt_fluid, width, sigma, ptol, mtol;
+  Vec3 gravity() const { return Vec3(0.0, -g, 0.0); }
+};
+
+using DragChoice = std::variant<drag::Stokes, drag::SchillerNaumann, drag::DiFelice, drag::KochHillLadd, drag::Gidaspow,
+                                drag::Beetstra>;
+
+DragChoice drag_by_name(const std::string& n) {
+  DragChoice out;
+  bool found = false;
+  [&]<std::size_t... I>(std::index_sequence<I...>) {
+    ((std::variant_alternative_t<I, DragChoice>::name == n ? (out = std::variant_alternative_t<I, DragChoice>{}, found = true)
+                                                           : false),
+     ...);
+  }(std::make_index_sequence<std::variant_size_v<DragChoice>>{});
+  if (!found)
+    throw InvalidArgument("settling_sphere: drag_law = '" + n +
+                          "' is not one of stokes, schiller_naumann, di_felice, koch_hill_ladd, gidaspow, beetstra");
+  return out;
+}
+
+/// One configuration's result.
+struct Result {
+  std::string name, drag_law;
+  bool virtual_mass = false, history = false;
+  double dpdx = NAN, dx = NAN, width = NAN;
+  std::array<Index, 3> cells{0, 0, 0};
+  coupling::FallMeasures m;
+  double wall = 0.0;
+};
+
+Result make_result(std::string name, std::string_view law, bool vm, bool history) {
+  Result r;
+  r.name = std::move(name);
+  r.drag_law = std::string(law);
+  r.virtual_mass = vm;
+  r.history = history;
+  return r;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+coupling::SettlingSetup ode_setup(const Setup& s, bool history) {
+  coupling::SettlingSetup o;
+  o.d = s.d;
+  o.rho_p = s.rho_p;
+  o.rho_f = s.rho_f;
+  o.nu = s.nu;
+  o.gravity = s.gravity();
+  o.fall_height = s.height;
+  o.history = history;
+  return o;
+}
+
+geometry::Scene column(double h, int n, double height) {
+  geometry::Scene sc;
+  const int ny = static_cast<int>(std::ceil((height + 0.03) / h));
+  sc.domain = geometry::Box{Vec3::Zero(), Vec3(n * h, ny * h, n * h)};
+  sc.faces[3] = geometry::FaceKind::outlet;  // open water surface
+  return sc;
+}
+
+dem::Engine<> make_engine(const Setup& s, const geometry::Scene& sc, double h) {
+  dem::EngineParams ep;
+  ep.dt = s.dt_dem;
+  ep.gravity = s.gravity();
+  ep.skin = 0.25 * s.d;
+  ep.reorder_every = 0;  // per-particle coupling state follows the index
+  // Soft glass (5 MPa): nothing touches before the sphere has fallen the timed height; the low
+  // modulus keeps the Rayleigh limit above dt_dem.
+  dem::Engine<> e(sc, dem::MaterialTable({Material{s.rho_p, 5e6, 0.25}}), ep);
+  const Vec3 hi = sc.domain.hi;
+  e.add_particle(0, 0.5 * s.d, Vec3(0.5 * hi[0] + 0.13 * h, hi[1] - 0.01, 0.5 * hi[2] + 0.21 * h));
+  return e;
+}
+
+/// Runs a coupler until the sphere has fallen the timed height.
+template <class C>
+coupling::FallMeasures fall(C& c, double height, const std::string& label) {
+  const double y0 = c.dem().positions()(1, 0);
+  std::vector<double> t{0.0}, dist{0.0}, speed{0.0};
+  coupling::ProgressObserver progress(label, 1.1 * std::sqrt(2.0 * height / 9.81) + height / 0.15, 20.0);
+  auto obs = [&](const auto& cc) {
+    t.push_back(cc.time());
+    dist.push_back(y0 - cc.dem().positions()(1, 0));
+    speed.push_back(-cc.dem().velocities()(1, 0));
+    progress(cc);
+  };
+  auto stop = [&](const auto& cc) { return y0 - cc.dem().positions()(1, 0) > height; };
+  c.initialize();
+  std::fputs(c.advice().table().c_str(), stderr);
+  coupling::run(c, 100.0, obs, stop);
+  return coupling::fall_measures(t, dist, speed, height);
+}
+
+template <class D, bool VM>
+using QuiescentForces = std::conditional_t<VM, coupling::ForceSet<D, force::PressureGradient<true>, force::VirtualMass>,
+                                           coupling::ForceSet<D, force::PressureGradient<true>>>;
+template <class D, bool VM>
+using ColumnForces = std::conditional_t<VM, coupling::ForceSet<D, force::Buoyancy, force::PressureGradient<false>, force::VirtualMass>,
+                                        coupling::ForceSet<D, force::Buoyancy, force::PressureGradient<false>>>;
+
+template <class D, bool VM>
+Result run_ode(const Setup& s, bool history) {
+  Result r = make_result("ode", D::name, VM, history);
+  const auto t0 = std::chrono::steady_clock::now();
+  r.m = coupling::settle_isolated(QuiescentForces<D, VM>{}, ode_setup(s, history));
+  r.wall = seconds_since(t0);
+  return r;
+}
+
+template <class D, bool VM>
+Result run_quiescent(const Setup& s, bool history) {
+  Result r = make_result("quiescent", D::name, VM, history);
+  const double h = 4.0 * s.d;
+  const auto sc = column(h, 4, s.height);
+  const auto t0 = std::chrono::steady_clock::now();
+  fluid::Quiescent::Params qp;
+  qp.cell_size = h;
+  qp.nu = s.nu;
+  qp.rho = s.rho_f;
+  qp.gravity = s.gravity();
+  fluid::Quiescent fl(sc, qp);
+  auto eng = make_engine(s, sc, h);
+  coupling::CouplerParams cp;
+  cp.dt_fluid = std::min(s.dt_fluid, 5e-4);
+  cp.history = history;
+  cp.expected_slip = 0.2;
+  cp.override_advice = true;
+  coupling::Coupler<fluid::Quiescent, dem::Engine<>, QuiescentForces<D, VM>> c(fl, eng, cp);
+  r.m = fall(c, s.height, "quiescent " + r.drag_law);
+  r.wall = seconds_since(t0);
+  r.dpdx = s.d / h;
+  r.dx = h;
+  return r;
+}
+
+template <class D, bool VM, class Correction>
+Result run_two_way(const Setup& s, double dpdx, bool history) {
+  Result r = make_result(std::is_same_v<Correction, correction::None> ? "two_way_uncorrected" : "two_way_corrected",
+                         D::name, VM, history);
+  const double h = s.d / dpdx;
+  const int n = std::max(4, static_cast<int>(std::lround(s.width / h)));
+  const auto sc = column(h, n, s.height);
+  const auto t0 = std::chrono::steady_clock::now();
+  fluid::Piso::Params pp;
+  pp.cell_size = h;
+  pp.nu = s.nu;
+  pp.rho = s.rho_f;
+  pp.pressure_tol = s.ptol;
+  pp.momentum_tol = s.mtol;
+  fluid::Piso fl(sc, fluid::Inlet{}, pp);
+  auto eng = make_engine(s, sc, h);
+  coupling::CouplerParams cp;
+  cp.dt_fluid = s.dt_fluid;
+  cp.history = history;
+  cp.expected_slip = 0.2;
+  cp.override_advice = true;  // V_cell / V_p < 3 at d/dx > 0.8 is only warned by CFDEMcoupling's rule; shown in the table
+  force::Buoyancy::Params bp;
+  bp.gravity = s.gravity();
+  using FS = ColumnForces<D, VM>;
+  FS forces = [&] {
+    if constexpr (VM) return FS(D{}, force::Buoyancy(bp), {}, force::VirtualMass{});
+    else return FS(D{}, force::Buoyancy(bp), {});
+  }();
+  Correction corr = [&] {
+    if constexpr (std::is_same_v<Correction, correction::RegularisedStokeslet>) {
+      correction::RegularisedStokeslet::Params p;
+      p.sigma_over_h = s.sigma;
+      return correction::RegularisedStokeslet(p);
+    } else {
+      return Correction{};
+    }
+  }();
+  coupling::Coupler<fluid::Piso, dem::Engine<>, FS, void_fraction::Divided, smoothing::None, coupling::ImplicitCoupling,
+                    Correction>
+      c(fl, eng, cp, forces, {}, {}, corr);
+  char label[64];
+  std::snprintf(label, sizeof label, "%s d/dx %.2f", r.name.c_str(), dpdx);
+  r.m = fall(c, s.height, label);
+  r.wall = seconds_since(t0);
+  r.dpdx = dpdx;
+  r.dx = h;
+  r.width = n * h;
+  r.cells = fl.grid().counts();
+  return r;
+}
+
+json to_json(const Result& r, double ode_fall) {
+  json j{{"name", r.name},
+         {"drag_law", r.drag_law},
+         {"virtual_mass", r.virtual_mass},
+         {"history", r.history},
+         {"dp_over_dx", std::isfinite(r.dpdx) ? json(r.dpdx) : json(nullptr)},
+         {"fall_time_s", r.m.fall_time},
+         {"terminal_velocity_m_s", r.m.terminal_velocity},
+         {"time_to_99pct_s", r.m.time_to_99pct},
+         {"wall_time_s", r.wall},
+         {"fall_time_error_vs_ode_pct", 100.0 * (r.m.fall_time / ode_fall - 1.0)}};
+  if (std::isfinite(r.width)) {
+    j["column"] = json{{"width_m", r.width}, {"dx_m", r.dx}, {"cells", {r.cells[0], r.cells[1], r.cells[2]}}};
+  }
+  return j;
+}
+
+std::string tag(const Result& r) {
+  std::string t = r.name + "_" + r.drag_law + (r.virtual_mass ? "_vm" : "") + (r.history ? "_history" : "");
+  if (std::isfinite(r.dpdx) && r.name.rfind("two_way", 0) == 0) {
+    char b[32];
+    std::snprintf(b, sizeof b, "_dpdx%.2f", r.dpdx);
+    t += b;
+  }
+  return t;
+}
+
+void write_velocity(const std::string& path, const Result& r) {
+  std::ofstream o(path);
+  o << "time_s,distance_m,speed_m_s\n";
+  o.precision(10);
+  for (std::size_t k = 0; k < r.m.t.size(); ++k) o << r.m.t[k] << ',' << r.m.distance[k] << ',' << r.m.speed[k] << '\n';
+}
+
+/// key=value into the configuration: the value is parsed as JSON when it can be, else taken as a string.
+void apply_override(json& cfg, const std::string& kv) {
+  const auto eq = kv.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InvalidArgument("settling_sphere: override '" + kv + "' is not key=value (see --help)");
+  const std::string key = kv.substr(0, eq), val = kv.substr(eq + 1);
+  if (!cfg.contains(key)) throw InvalidArgument("settling_sphere: unknown key '" + key + "' (see --help)");
+  json v = json::parse(val, nullptr, false);
+  cfg[key] = v.is_discarded() ? json(val) : v;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"settling_sphere: a 1.4 mm glass sphere settling 0.4 m in water, as an ODE, a one-way run in still "
+               "fluid and two-way coupled runs with and without the undisturbed-velocity correction."};
+  std::string out = "settling_sphere_out", config;
+  std::vector<std::string> overrides;
+  app.add_option("--out", out, "output folder (created)");
+  app.add_option("--config", config, "JSON file with any of the keys below")->check(CLI::ExistingFile);
+  app.add_option("overrides", overrides, "key=value overrides (value as JSON: dpdx=[0.3,0.9] two_way=false)");
+  app.footer("Keys and defaults:\n" + defaults().dump(2));
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    json cfg = defaults();
+    if (!config.empty()) {
+      std::ifstream f(config);
+      const json file = json::parse(f);
+      for (const auto& [k, v] : file.items()) {
+        if (!cfg.contains(k)) throw InvalidArgument("settling_sphere: unknown key '" + k + "' in " + config);
+        cfg[k] = v;
+      }
+    }
+    for (const auto& o : overrides) apply_override(cfg, o);
+    std::filesystem::create_directories(out);
+    const Setup s{cfg["d"], cfg["rho_p"], cfg["rho_f"], cfg["nu"], cfg["g"], cfg["fall_height"], cfg["dt_dem"],
+                  cfg["dt_fluid"], cfg["column_width"], cfg["sigma_over_h"], cfg["pressure_tol"], cfg["momentum_tol"]};
+    const bool vm = cfg["virtual_mass"], hist = cfg["history"];
+    const DragChoice chosen = drag_by_name(cfg["drag_law"]);
+
+    std::vector<Result> results;
+    // The main configurations with the chosen law.
+    std::visit(
+        [&](const auto& law) {
+          using D = std::decay_t<decltype(law)>;
+          auto go = [&]<bool VM>() {
+            results.push_back(run_ode<D, VM>(s, hist));
+            results.push_back(run_quiescent<D, VM>(s, hist));
+            if (cfg["two_way"].get<bool>())
+              for (double r : cfg["dpdx"].get<std::vector<double>>()) {
+                results.push_back(run_two_way<D, VM, correction::None>(s, r, hist));
+                if (cfg["corrected"].get<bool>())
+                  results.push_back(run_two_way<D, VM, correction::RegularisedStokeslet>(s, r, hist));
+              }
+          };
+          if (vm) go.template operator()<true>();
+          else go.template operator()<false>();
+        },
+        chosen);
+    const double ode_fall = results.front().m.fall_time;
+
+    json summary;
+    summary["scene"] = "settling-sphere (scenes/settling-sphere.md)";
+    summary["config"] = cfg;
+    summary["configurations"] = json::array();
+    std::printf("%-22s %-18s %6s %12s %12s %10s %9s %9s  %s\n", "name", "drag_law", "d/dx", "fall_time_s", "terminal_m_s",
+                "t99_s", "err_%", "wall_s", "column");
+    for (const auto& r : results) {
+      summary["configurations"].push_back(to_json(r, ode_fall));
+      write_velocity(out + "/velocity_" + tag(r) + ".csv", r);
+      char col[96] = "";
+      if (std::isfinite(r.width))
+        std::snprintf(col, sizeof col, "%.1f mm square, %lldx%lldx%lld cells of %.3g mm", 1e3 * r.width,
+                      static_cast<long long>(r.cells[0]), static_cast<long long>(r.cells[1]),
+                      static_cast<long long>(r.cells[2]), 1e3 * r.dx);
+      std::printf("%-22s %-18s %6.2f %12.5f %12.5f %10.4f %+9.3f %9.2f  %s\n", r.name.c_str(), r.drag_law.c_str(), r.dpdx,
+                  r.m.fall_time, r.m.terminal_velocity, r.m.time_to_99pct, 100.0 * (r.m.fall_time / ode_fall - 1.0),
+                  r.wall, col);
+    }
+
+    // Every drag law with and without virtual mass and history force.
+    if (cfg["drag_table"].get<bool>()) {
+      const bool with_q = cfg["drag_table_quiescent"];
+      std::ofstream dt(out + "/drag_table.csv");
+      dt << "drag_law,virtual_mass,history,ode_fall_time_s,ode_terminal_m_s,ode_t99_s,quiescent_fall_time_s,"
+            "quiescent_error_pct,quiescent_wall_s\n";
+      std::printf("\n%-18s %4s %4s %12s %12s %9s %12s %9s\n", "drag_law", "vm", "hist", "ode_fall_s", "terminal_m_s",
+                  "t99_s", "quiescent_s", "err_%");
+      summary["drag_table"] = json::array();
+      auto row = [&]<class D, bool VM>(bool h) {
+        const Result o = run_ode<D, VM>(s, h);
+        Result q;
+        if (with_q) q = run_quiescent<D, VM>(s, h);
+        const double qe = with_q ? 100.0 * (q.m.fall_time / o.m.fall_time - 1.0) : NAN;
+        std::printf("%-18s %4s %4s %12.4f %12.4f %9.4f %12.4f %+9.3f\n", std::string(D::name).c_str(), VM ? "yes" : "no",
+                    h ? "yes" : "no", o.m.fall_time, o.m.terminal_velocity, o.m.time_to_99pct,
+                    with_q ? q.m.fall_time : NAN, qe);
+        dt << D::name << ',' << VM << ',' << h << ',' << o.m.fall_time << ',' << o.m.terminal_velocity << ','
+           << o.m.time_to_99pct << ',' << (with_q ? q.m.fall_time : NAN) << ',' << qe << ',' << (with_q ? q.wall : NAN)
+           << '\n';
+        json j = to_json(o, o.m.fall_time);
+        if (with_q) j["quiescent"] = to_json(q, o.m.fall_time);
+        summary["drag_table"].push_back(j);
+      };
+      [&]<std::size_t... I>(std::index_sequence<I...>) {
+        auto law = [&]<class D>() {
+          row.template operator()<D, false>(false);
+          row.template operator()<D, true>(false);
+          row.template operator()<D, false>(true);
+          row.template operator()<D, true>(true);
+        };
+        (law.template operator()<std::variant_alternative_t<I, DragChoice>>(), ...);
+      }(std::make_index_sequence<std::variant_size_v<DragChoice>>{});
+    }
+    std::ofstream(out + "/summary.json") << summary.dump(2) << '\n';
+
+    if (cfg["plot"].get<bool>()) {
+      std::ofstream gp(out + "/plot.gp");
+      gp << "set terminal png size 1000,650\nset output '" << out << "/velocity.png'\nset datafile separator ','\n"
+         << "set xlabel 'time [s]'\nset ylabel 'settling speed [m/s]'\nset key bottom right\nset grid\n"
+         << "set title 'settling sphere d = " << s.d * 1e3 << " mm: speed against time'\nplot ";
+      for (std::size_t k = 0; k < results.size(); ++k)
+        gp << (k ? ", " : "") << "'" << out << "/velocity_" << tag(results[k]) << ".csv' every ::1 using 1:3 with lines title '"
+           << tag(results[k]) << "'";
+      gp << '\n';
+      gp.close();
+      if (std::system(("gnuplot '" + out + "/plot.gp' 2>/dev/null").c_str()) != 0)
+        std::fprintf(stderr, "settling_sphere: gnuplot not available; %s/plot.gp kept for later\n", out.c_str());
+    }
+    std::printf("\nwrote %s/summary.json, drag_table.csv, velocity_*.csv, velocity.png\n", out.c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "settling_sphere: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
