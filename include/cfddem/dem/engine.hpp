@@ -35,6 +35,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <exception>
 #include <limits>
 #include <span>
 #include <string>
@@ -162,8 +163,14 @@ class Engine {
 
   // ---- time stepping ----
 
-  /// Advances @p n velocity-Verlet steps.
+  /// Advances @p n velocity-Verlet steps. With more than one thread the n steps run inside one
+  /// OpenMP parallel region (four barriers per step, no fork/join per step).
   void step(int n = 1) {
+    if (n <= 0) return;
+    if (threads_() > 1) {
+      step_parallel_(n);
+      return;
+    }
     for (int s = 0; s < n; ++s) step_once_();
   }
 
@@ -329,6 +336,14 @@ class Engine {
       forces_valid_ = true;
     }
     const double maxd2 = kick_drift_();
+    between_(maxd2);
+    forces_(true);
+    time_ += dt;
+    ++steps_;
+  }
+
+  /// The serial part between drift and forces: outlet deletion, reordering, list rebuild.
+  void between_(double maxd2) {
     if (!walls_.outlets().empty()) {
       Index k = 0;
       for (Index i = p_.size() - 1; i >= 0; --i)
@@ -345,9 +360,126 @@ class Engine {
       invalidate_();
     }
     if (needs_rebuild_(maxd2)) rebuild_();
-    forces_(true);
-    time_ += dt;
-    ++steps_;
+  }
+
+  /// Grows the per-thread force/torque buffers and row scratch for @p nt threads and the current count.
+  void prepare_buffers_(int nt) {
+    const Index n = p_.size();
+    if (static_cast<int>(fbuf_.size()) < nt - 1) {
+      fbuf_.resize(static_cast<std::size_t>(nt - 1));
+      tbuf_.resize(static_cast<std::size_t>(nt - 1));
+    }
+    for (int t = 0; t < nt - 1; ++t)
+      if (fbuf_[static_cast<std::size_t>(t)].cols() != n) {
+        fbuf_[static_cast<std::size_t>(t)].resize(3, n);
+        tbuf_[static_cast<std::size_t>(t)].resize(3, n);
+      }
+    if (touch_.size() < static_cast<std::size_t>(nt) * row_cap_) touch_.resize(static_cast<std::size_t>(nt) * row_cap_);
+  }
+
+  /// Thread @p t's share of the force evaluation (call from inside a parallel region of @p nt
+  /// threads; contains two barriers). With @p kick, finishes with the second half kick of its block.
+  void forces_block_(int t, int nt, bool kick) {
+    const Index n = p_.size();
+    const Index i0 = n * t / nt, i1 = n * (t + 1) / nt;
+    integrate::body_and_coupling_forces(p_, params_.gravity, i0, i1);
+    if (t > 0) {
+      fbuf_[static_cast<std::size_t>(t - 1)].setZero();
+      tbuf_[static_cast<std::size_t>(t - 1)].setZero();
+    }
+#ifdef _OPENMP
+#pragma omp barrier
+#endif
+    Index* touch = touch_.data() + static_cast<std::size_t>(t) * row_cap_;
+    if (t == 0)
+      contacts_rows_(i0, i1, p_.force, p_.torque, touch);
+    else
+      contacts_rows_(i0, i1, fbuf_[static_cast<std::size_t>(t - 1)], tbuf_[static_cast<std::size_t>(t - 1)], touch);
+#ifdef _OPENMP
+#pragma omp barrier
+#endif
+    double* F = p_.force.data();
+    double* T = p_.torque.data();
+    for (int s = 0; s < nt - 1; ++s) {
+      const double* fb = fbuf_[static_cast<std::size_t>(s)].data();
+      const double* tb = tbuf_[static_cast<std::size_t>(s)].data();
+      for (Index k = 3 * i0; k < 3 * i1; ++k) {
+        F[k] += fb[k];
+        T[k] += tb[k];
+      }
+    }
+    if (kick) integrate::half_kick(p_, params_.dt, i0, i1);
+  }
+
+  /// Whether between_() has work to do (it then runs outside the parallel region: the neighbour
+  /// build and the reordering have parallel regions of their own).
+  [[nodiscard]] bool needs_between_(double maxd2) const {
+    if (needs_rebuild_(maxd2)) return true;
+    if (params_.reorder_every > 0 && steps_ > 0 && steps_ % params_.reorder_every == 0 && p_.size() > 1) return true;
+    if (!walls_.outlets().empty())
+      for (Index i = 0; i < p_.size(); ++i)
+        if (walls_.past_outlet(p_.x.col(i))) return true;
+    return false;
+  }
+
+  /// n steps with one parallel region per run of steps that need no serial work in between; a
+  /// step that needs a rebuild, reordering or deletion finishes outside the region.
+  void step_parallel_(int nsteps) {
+#ifdef _OPENMP
+    const int nt = threads_();
+    if (!forces_valid_) {
+      if (needs_rebuild_(0.0)) rebuild_();
+      forces_(false);
+      forces_valid_ = true;
+    }
+    const double dt = params_.dt;
+    std::vector<double> m2(static_cast<std::size_t>(nt), 0.0);
+    int done = 0;
+    while (done < nsteps) {
+      prepare_buffers_(nt);
+      int completed = 0;
+      bool paused = false;
+      double paused_maxd2 = 0.0;
+#pragma omp parallel num_threads(nt)
+      {
+        const int t = omp_get_thread_num();
+        const Index n = p_.size();  // constant inside the region
+        const double* xr = (list_valid_ && x_build_.cols() == n) ? x_build_.data() : nullptr;
+        for (int s = done; s < nsteps; ++s) {
+          m2[static_cast<std::size_t>(t)] = integrate::kick_drift(p_, dt, n * t / nt, n * (t + 1) / nt, xr);
+#pragma omp barrier
+#pragma omp single
+          {
+            const double maxd2 = *std::max_element(m2.begin(), m2.end());
+            if (needs_between_(maxd2)) {
+              paused = true;
+              paused_maxd2 = maxd2;
+            } else {
+              ++eval_;
+            }
+          }
+          if (paused) break;
+          forces_block_(t, nt, true);
+#pragma omp master
+          {
+            time_ += dt;
+            ++steps_;
+            ++completed;
+          }
+        }
+      }
+      done += completed;
+      if (paused) {  // finish the drifted step serially, then continue in a new region
+        between_(paused_maxd2);
+        forces_(true);
+        time_ += dt;
+        ++steps_;
+        ++done;
+      }
+    }
+#else
+    for (int s = 0; s < nsteps; ++s) step_once_();
+#endif
   }
 
   void invalidate_() noexcept {
@@ -407,54 +539,17 @@ class Engine {
   void forces_(bool kick) {
     const Index n = p_.size();
     const int nt = threads_();
-    const double dt = params_.dt;
     ++eval_;
-    // Per-thread scratch for one row's touching slots (grows only after a rebuild lengthened a row).
-    if (touch_.size() < static_cast<std::size_t>(nt) * row_cap_) touch_.resize(static_cast<std::size_t>(nt) * row_cap_);
+    prepare_buffers_(nt);
     if (nt == 1) {
       integrate::body_and_coupling_forces(p_, params_.gravity, 0, n);
       contacts_rows_(0, n, p_.force, p_.torque, touch_.data());
-      if (kick) integrate::half_kick(p_, dt, 0, n);
+      if (kick) integrate::half_kick(p_, params_.dt, 0, n);
       return;
     }
-    if (static_cast<int>(fbuf_.size()) < nt - 1) {
-      fbuf_.resize(static_cast<std::size_t>(nt - 1));
-      tbuf_.resize(static_cast<std::size_t>(nt - 1));
-    }
-    for (int t = 0; t < nt - 1; ++t)
-      if (fbuf_[static_cast<std::size_t>(t)].cols() != n) {
-        fbuf_[static_cast<std::size_t>(t)].resize(3, n);
-        tbuf_[static_cast<std::size_t>(t)].resize(3, n);
-      }
 #ifdef _OPENMP
 #pragma omp parallel num_threads(nt)
-    {
-      const int t = omp_get_thread_num();
-      const Index i0 = n * t / nt, i1 = n * (t + 1) / nt;
-      integrate::body_and_coupling_forces(p_, params_.gravity, i0, i1);
-      if (t > 0) {
-        fbuf_[static_cast<std::size_t>(t - 1)].setZero();
-        tbuf_[static_cast<std::size_t>(t - 1)].setZero();
-      }
-#pragma omp barrier
-      if (t == 0)
-        contacts_rows_(i0, i1, p_.force, p_.torque, touch_.data() + static_cast<std::size_t>(t) * row_cap_);
-      else
-        contacts_rows_(i0, i1, fbuf_[static_cast<std::size_t>(t - 1)], tbuf_[static_cast<std::size_t>(t - 1)],
-                       touch_.data() + static_cast<std::size_t>(t) * row_cap_);
-#pragma omp barrier
-      double* F = p_.force.data();
-      double* T = p_.torque.data();
-      for (int s = 0; s < nt - 1; ++s) {
-        const double* fb = fbuf_[static_cast<std::size_t>(s)].data();
-        const double* tb = tbuf_[static_cast<std::size_t>(s)].data();
-        for (Index k = 3 * i0; k < 3 * i1; ++k) {
-          F[k] += fb[k];
-          T[k] += tb[k];
-        }
-      }
-      if (kick) integrate::half_kick(p_, dt, i0, i1);
-    }
+    forces_block_(omp_get_thread_num(), nt, kick);
 #endif
   }
 
