@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Google Benchmark of the reference fluid solver on the duct-cavity scene at Re 500:
-//   BM_PisoStep          one PISO step (momentum predictor + 2 correctors), developed flow, dt = 2 dx/U
+//   BM_PisoStep          one PISO step (momentum predictor + 2 correctors) from the state after 40 steps
+//                        from rest (restored before every timed step), dt = 2 dx/U
 //   BM_PressureSolve     one pressure solve from zero to the last-corrector tolerance (PCG + MIC(0))
 //   BM_PcgMicRelative    PCG + MIC(0) from zero to 1e-10 of max |b| (factorisation included)
 //   BM_PcgMultigridRelative  PCG + aggregation-multigrid V-cycle, same system and tolerance
@@ -40,8 +41,14 @@ std::unique_ptr<fluid::Piso> developed(int n) {
 
 static void BM_PisoStep(benchmark::State& st) {
   auto s = developed(int(st.range(0)));
+  const fluid::Piso base = *s;  // every timed step starts from the same developing state
   const double dt = 2.0 * s->grid().cell_size() / u_avg;
-  for (auto _ : st) s->step(dt);
+  for (auto _ : st) {
+    st.PauseTiming();
+    *s = base;
+    st.ResumeTiming();
+    s->step(dt);
+  }
   st.SetItemsProcessed(st.iterations() * s->grid().fluid_count());
   st.counters["p_iters"] = s->last_pressure_iterations();
 }
