@@ -1,0 +1,110 @@
+// SPDX-License-Identifier: MIT
+// Run time versus error for the settling-sphere scene: fall-time error against the isolated-particle
+// ODE (same forces, RK4) versus wall time, over the DEM step, the coupling interval (quiescent fluid,
+// one-way) and the grid (two-way with fluid::Piso, uncorrected and corrected), printed as a table.
+// Each configuration runs `repeat` times; the median wall time is reported, and the ODE's own wall
+// time is measured in the same invocation as the anchor (ratios wall / wall_ode).
+//
+// Usage: coupling_runtime_vs_error [fall_height_m=0.1] [repeat=3] [grid=1]
+#include "coupler_settling.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+using namespace cfddem;
+using SN = drag::SchillerNaumann;
+
+namespace {
+double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+template <class F>
+std::pair<double, double> timed(F&& f, int repeat) {  // (result, median wall)
+  std::vector<double> w;
+  double r = 0.0;
+  for (int k = 0; k < repeat; ++k) {
+    const double t0 = now();
+    r = f();
+    w.push_back(now() - t0);
+  }
+  std::sort(w.begin(), w.end());
+  return {r, w[w.size() / 2]};
+}
+
+double quiescent(double height, double dt_fluid, double dt_dem) {
+  using FS = coupling::ForceSet<SN, force::PressureGradient<true>>;
+  const double h = 4.0 * settling::d;
+  const auto s = settling::column(h, 4, height);
+  fluid::Quiescent::Params qp;
+  qp.cell_size = h;
+  qp.gravity = settling::gravity;
+  fluid::Quiescent fl(s, qp);
+  auto eng = settling::engine(s, dt_dem);
+  eng.add_particle(0, 0.5 * settling::d, settling::release(s, h));
+  coupling::CouplerParams cp;
+  cp.dt_fluid = dt_fluid;
+  cp.override_advice = true;
+  coupling::Coupler<fluid::Quiescent, dem::Engine<>, FS> c(fl, eng, cp);
+  return settling::fall(c, height).fall_time;
+}
+
+template <class Correction>
+double two_way(double height, double dpdx, double dt_fluid, long* cells) {
+  using FS = coupling::ForceSet<SN, force::Buoyancy, force::PressureGradient<false>>;
+  const double h = settling::d / dpdx;
+  const int n = std::max(4, static_cast<int>(std::lround(0.0186667 / h)));
+  const auto s = settling::column(h, n, height);
+  fluid::Piso::Params pp;
+  pp.cell_size = h;
+  pp.pressure_tol = 1e-9;
+  pp.momentum_tol = 1e-6;
+  fluid::Piso fl(s, fluid::Inlet{}, pp);
+  *cells = static_cast<long>(fl.grid().size());
+  auto eng = settling::engine(s);
+  eng.add_particle(0, 0.5 * settling::d, settling::release(s, h));
+  coupling::CouplerParams cp;
+  cp.dt_fluid = dt_fluid;
+  cp.override_advice = true;
+  coupling::Coupler<fluid::Piso, dem::Engine<>, FS, void_fraction::Divided, smoothing::None, coupling::ImplicitCoupling,
+                    Correction>
+      c(fl, eng, cp, FS(SN{}, settling::buoyancy(), {}));
+  return settling::fall(c, height).fall_time;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  const double height = argc > 1 ? std::atof(argv[1]) : 0.1;
+  const int repeat = argc > 2 ? std::atoi(argv[2]) : 3;
+  const bool grid = argc > 3 ? std::atoi(argv[3]) != 0 : true;
+  using FSq = coupling::ForceSet<SN, force::PressureGradient<true>>;
+  const auto ode_run = timed([&] { return coupling::settle_isolated(FSq{}, settling::ode_setup(height)).fall_time; }, repeat);
+  const double ode = ode_run.first, w_ode = ode_run.second;  // plain copies: lambdas below capture them
+  std::printf("settling sphere d = 1.4 mm, Schiller-Naumann, fall %.3g m; ODE fall time %.6f s (wall %.4f s, the anchor)\n",
+              height, ode, w_ode);
+  std::printf("%-28s %10s %10s %8s %12s %10s %10s %12s\n", "configuration", "dt_dem_s", "dt_fluid_s", "d/dx", "fall_time_s",
+              "error_%", "wall_s", "wall/ode");
+  auto row = [&](const char* name, double ddem, double dfl, double dpdx, double t, double w) {
+    std::printf("%-28s %10.2g %10.2g %8.2f %12.6f %+10.4f %10.3f %12.1f\n", name, ddem, dfl, dpdx, t, 100.0 * (t / ode - 1.0),
+                w, w / w_ode);
+  };
+  for (double ddem : {2e-5, 1e-5, 5e-6}) {
+    const auto [t, w] = timed([&] { return quiescent(height, 1e-3, ddem); }, repeat);
+    row("quiescent, DEM step", ddem, 1e-3, 0.25, t, w);
+  }
+  for (double dfl : {2e-3, 1e-3, 5e-4, 2.5e-4, 1e-4}) {
+    const auto [t, w] = timed([&] { return quiescent(height, dfl, 1e-5); }, repeat);
+    row("quiescent, coupling step", 1e-5, dfl, 0.25, t, w);
+  }
+  if (grid) {
+    for (double dpdx : {0.3, 0.5, 0.7, 0.9}) {
+      long cells = 0;
+      const auto [tu, wu] = timed([&] { return two_way<correction::None>(height, dpdx, 1e-3, &cells); }, 1);
+      row("two-way uncorrected, grid", 1e-5, 1e-3, dpdx, tu, wu);
+      const auto [tc, wc] = timed([&] { return two_way<correction::RegularisedStokeslet>(height, dpdx, 1e-3, &cells); }, 1);
+      row("two-way corrected, grid", 1e-5, 1e-3, dpdx, tc, wc);
+      std::printf("%-28s %ld cells, 18.7 mm square column\n", "", cells);
+    }
+  }
+  return 0;
+}
