@@ -2,10 +2,11 @@
 /// @file pressure_solver.hpp  Conjugate gradients with a modified incomplete Cholesky (MIC(0))
 /// preconditioner for the 7-point pressure matrix on the fluid cells of a Cartesian grid.
 ///
-/// Why this solver: the matrix changes every time step (its coefficients carry 1/a_P of the
-/// momentum equation), so the preconditioner must be cheap to rebuild: MIC(0) on the structured
-/// stencil needs one pass over the cells and no allocation. Warm-started from the previous pressure,
-/// it needs a few tens of iterations per solve on the duct-cavity grids (bench/fluid measures it).
+/// The matrix changes every time step (its coefficients carry 1/a_P of the momentum equation), so
+/// the preconditioner must be cheap to rebuild: MIC(0) on the structured stencil needs one pass over
+/// the cells and no allocation. It is the alternative to the default multigrid preconditioner
+/// (multigrid.hpp): 3-4x more iterations, 1.4-2x more time per solve (bench/fluid, docs/fluid.md),
+/// and 4.7-6.5x less time than Eigen's CG + IncompleteCholesky on the same systems.
 /// Storage is allocated once at construction; solve() does not allocate.
 #pragma once
 
