@@ -1,0 +1,96 @@
+// SPDX-License-Identifier: MIT
+// The two pressure solvers on a variable-coefficient 7-point matrix over a masked box (a blocked
+// sub-box, one Dirichlet face): each solution is checked against the matrix itself (residual), the
+// two against each other, and the multigrid iteration count against the grid size (it must not
+// grow like MIC's does).
+#include <cfddem/fluid/cartesian/multigrid.hpp>
+#include <cfddem/fluid/cartesian/pressure_solver.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <random>
+
+using namespace cfddem;
+
+namespace {
+struct System {
+  fluid::SevenPointMatrix a;
+  std::vector<std::array<Index, 3>> ijk;
+  std::vector<double> b;
+};
+System make_system(Index n, unsigned seed) {
+  // box n x n x 2n cells, the block x, y < n/2 and n/2 <= z < n is solid; Dirichlet (p = 0 beyond
+  // the face) on z = 2n
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> coef(0.5, 2.0), rhs(-1.0, 1.0);
+  auto solid = [&](Index i, Index j, Index k) { return i < n / 2 && j < n / 2 && k >= n / 2 && k < n; };
+  std::vector<std::int32_t> id(static_cast<std::size_t>(n * n * 2 * n), -1);
+  auto flat = [&](Index i, Index j, Index k) { return static_cast<std::size_t>(i + n * (j + n * k)); };
+  System s;
+  for (Index k = 0; k < 2 * n; ++k)
+    for (Index j = 0; j < n; ++j)
+      for (Index i = 0; i < n; ++i)
+        if (!solid(i, j, k)) {
+          id[flat(i, j, k)] = static_cast<std::int32_t>(s.ijk.size());
+          s.ijk.push_back({i, j, k});
+        }
+  const Index m = static_cast<Index>(s.ijk.size());
+  s.a.resize(m);
+  for (Index q = 0; q < m; ++q) {
+    const auto c = s.ijk[static_cast<std::size_t>(q)];
+    for (int ax = 0; ax < 3; ++ax) {
+      auto u = c;
+      u[static_cast<std::size_t>(ax)] += 1;
+      const Index lim = ax == 2 ? 2 * n : n;
+      if (u[static_cast<std::size_t>(ax)] >= lim || solid(u[0], u[1], u[2])) continue;
+      const auto uq = id[flat(u[0], u[1], u[2])];
+      const double k = coef(rng);
+      s.a.upper[static_cast<std::size_t>(3 * q + ax)] = uq;
+      s.a.upper_coef[static_cast<std::size_t>(3 * q + ax)] = -k;
+      s.a.diag[static_cast<std::size_t>(q)] += k;
+      s.a.diag[static_cast<std::size_t>(uq)] += k;
+    }
+    if (c[2] == 2 * n - 1) s.a.diag[static_cast<std::size_t>(q)] += 2.0 * coef(rng);
+    s.b.push_back(rhs(rng));
+  }
+  return s;
+}
+double max_residual(const fluid::SevenPointMatrix& a, const std::vector<double>& x, const std::vector<double>& b) {
+  std::vector<double> y(b.size());
+  fluid::PcgMic::apply_matrix(a, x.data(), y.data());
+  double r = 0.0;
+  for (std::size_t i = 0; i < b.size(); ++i) r = std::max(r, std::abs(b[i] - y[i]));
+  return r;
+}
+}  // namespace
+
+TEST_CASE("MIC-PCG and multigrid-PCG solve the same masked variable-coefficient system", "[fluid][pressure]") {
+  std::array<int, 2> mg_iters{}, mic_iters{};
+  int idx = 0;
+  for (Index n : {8, 16}) {
+    auto s = make_system(n, 5u + unsigned(n));
+    const auto m = s.b.size();
+    std::vector<double> x1(m, 0.0), x2(m, 0.0);
+    fluid::PcgMic mic(s.a.size());
+    mic.factor(s.a);
+    mic_iters[static_cast<std::size_t>(idx)] = mic.solve(s.a, s.b.data(), x1.data(), 1e-12, 0.0);
+    fluid::PcgMultigrid mg;
+    mg.setup(s.ijk, s.a);
+    mg.update(s.a);
+    CHECK(mg.levels() >= 3);
+    mg_iters[static_cast<std::size_t>(idx)] = mg.solve(s.a, s.b.data(), x2.data(), 1e-12, 0.0);
+    CHECK(max_residual(s.a, x1, s.b) <= 1e-12);
+    CHECK(max_residual(s.a, x2, s.b) <= 1e-12);
+    double dmax = 0.0, xmax = 0.0;
+    for (std::size_t i = 0; i < m; ++i) {
+      dmax = std::max(dmax, std::abs(x1[i] - x2[i]));
+      xmax = std::max(xmax, std::abs(x1[i]));
+    }
+    CHECK(dmax <= 1e-9 * xmax);
+    ++idx;
+  }
+  INFO("MIC iterations " << mic_iters[0] << " -> " << mic_iters[1] << ", multigrid " << mg_iters[0] << " -> " << mg_iters[1]);
+  CHECK(mic_iters[1] > mic_iters[0]);                 // MIC grows with the grid
+  CHECK(mg_iters[1] <= mg_iters[0] + 4);              // multigrid barely does
+  CHECK(mg_iters[1] < mic_iters[1]);
+}
