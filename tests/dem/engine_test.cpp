@@ -132,8 +132,17 @@ TEST_CASE("removal keeps ids valid; outlet faces delete and count", "[dem][engin
     CHECK(P.x(0, k) == -0.008 + 1.6e-3 * i);
   }
   CHECK_THROWS_AS(eng.remove_particle(ids[3]), InvalidArgument);
+  {  // batch insertion: one resize, consecutive ids, same time-step check
+    Vec3Field xb(3, 2);
+    xb << 0.002, 0.004, 0.005, 0.005, 0, 0;
+    ScalarField rb = ScalarField::Constant(2, r);
+    CHECK(eng.add_particles(0, rb, xb) == 10);
+    CHECK(eng.particle_count() == 10);
+    eng.remove_particle(10);
+    eng.remove_particle(11);
+  }
   const std::int64_t fresh = eng.add_particle(0, r, Vec3(0, 0.005, 0));
-  CHECK(fresh == 10);  // never reused
+  CHECK(fresh == 12);  // never reused
   eng.step(5);
 
   // Outlet at +z: two particles moving out are deleted and counted, the others stay.

@@ -35,3 +35,26 @@ TEST_CASE("ParticleSet add, remove, permute", "[dem][particle_set]") {
   REQUIRE_THROWS_WITH(p.add(0, 1.0, 0.0, Vec3::Zero()), Contains("density = 0 kg/m^3"));
   REQUIRE_THROWS_WITH(p.remove(1), Contains("no particle with id 1"));
 }
+
+TEST_CASE("ParticleSet add_many equals repeated add", "[dem][particle_set]") {
+  ParticleSet a, b;
+  Vec3Field x(3, 3), v(3, 3);
+  x << 0, 1, 2, 0, 0, 0, 0, 0, 0;
+  v << 1, 2, 3, 0, 0, 0, 0, 0, 0;
+  ScalarField r(3);
+  r << 1e-3, 2e-3, 3e-3;
+  a.add(0, 1e-3, 1000.0, Vec3(9, 9, 9));
+  b.add(0, 1e-3, 1000.0, Vec3(9, 9, 9));
+  CHECK(a.add_many(1, r, 1000.0, x, v) == 1);
+  for (Index q = 0; q < 3; ++q) b.add(1, r[q], 1000.0, x.col(q), v.col(q));
+  CHECK(a.id == b.id);
+  CHECK(a.type == b.type);
+  CHECK((a.x.array() == b.x.array()).all());
+  CHECK((a.v.array() == b.v.array()).all());
+  CHECK((a.mass.array() == b.mass.array()).all());
+  CHECK((a.inertia.array() == b.inertia.array()).all());
+  CHECK(a.index_of(3) == 3);
+  r[1] = -1.0;
+  REQUIRE_THROWS_WITH(a.add_many(0, r, 1000.0, x), Contains("radius = -1 m"));
+  CHECK(a.size() == 4);  // nothing added on failure
+}

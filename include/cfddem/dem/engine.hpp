@@ -155,6 +155,31 @@ class Engine {
     return pid;
   }
 
+  /// Adds x.cols() spheres of material @p type at once (one resize instead of one per particle; use
+  /// it for large insertions). @p v / @p omega may be empty. Returns the first new id (the ids are
+  /// consecutive). Same checks as add_particle, done before anything is added.
+  std::int64_t add_particles(int type, const ScalarField& radius, const Vec3Field& x, const Vec3Field& v = Vec3Field(),
+                             const Vec3Field& omega = Vec3Field()) {
+    materials_.check_type(type, "Engine::add_particles");
+    require(radius.size() == x.cols(), "Engine::add_particles", "radius and position counts differ");
+    if (radius.size() == 0) return p_.next_id();
+    const double r_min = radius.minCoeff();
+    require_positive("Engine::add_particles", "radius", r_min, "m");
+    if (r_min < min_radius_[static_cast<std::size_t>(type)]) {
+      std::vector<double> r = min_radius_;
+      r[static_cast<std::size_t>(type)] = r_min;
+      const TimeStepLimits lim = compute_limits_(r);
+      check_dt_(lim);
+      min_radius_ = std::move(r);
+      limits_ = lim;
+    }
+    const Index n0 = p_.size();
+    const std::int64_t first = p_.add_many(type, radius, materials_.material(type).density, x, v, omega);
+    for (Index i = n0; i < p_.size(); ++i) p_.force.col(i) = p_.mass[i] * params_.gravity;
+    invalidate_();
+    return first;
+  }
+
   /// Removes the particle with @p id (the last particle takes its index; all ids stay valid).
   void remove_particle(std::int64_t id) {
     p_.remove(id);

@@ -84,6 +84,45 @@ struct ParticleSet {
     return pid;
   }
 
+  /// Appends x0.cols() spheres of one type in one resize (add() resizes per particle, O(size())
+  /// each); @p v0 / @p omega0 may be empty (zero) or have x0.cols() columns. Returns the first new
+  /// id; the ids are consecutive. Validates everything before changing the set.
+  std::int64_t add_many(int type_index, const ScalarField& r, double density, const Vec3Field& x0,
+                        const Vec3Field& v0 = Vec3Field(), const Vec3Field& omega0 = Vec3Field()) {
+    const Index k = x0.cols();
+    require(r.size() == k, "ParticleSet::add_many", "radius and position counts differ");
+    require(v0.cols() == 0 || v0.cols() == k, "ParticleSet::add_many", "velocity count differs from position count");
+    require(omega0.cols() == 0 || omega0.cols() == k, "ParticleSet::add_many", "omega count differs from position count");
+    require_positive("ParticleSet::add_many", "density", density, "kg/m^3");
+    for (Index q = 0; q < k; ++q) require_positive("ParticleSet::add_many", "radius", r[q], "m");
+    require(x0.allFinite() && v0.allFinite() && omega0.allFinite(), "ParticleSet::add_many",
+            "positions, velocities and angular velocities must be finite");
+    const Index n = size();
+    const std::int64_t first = next_id();
+    resize_(n + k);
+    for (Index q = 0; q < k; ++q) {
+      const Index i = n + q;
+      const double m = density * 4.0 / 3.0 * pi * r[q] * r[q] * r[q];
+      x.col(i) = x0.col(q);
+      v.col(i) = v0.cols() ? Vec3(v0.col(q)) : Vec3::Zero();
+      omega.col(i) = omega0.cols() ? Vec3(omega0.col(q)) : Vec3::Zero();
+      force.col(i).setZero();
+      torque.col(i).setZero();
+      radius[i] = r[q];
+      mass[i] = m;
+      inertia[i] = 0.4 * m * r[q] * r[q];
+      type.push_back(type_index);
+      id.push_back(first + q);
+      index_of_id_.push_back(i);
+      beta[i] = 0.0;
+      fluid_velocity.col(i).setZero();
+      coupling_force.col(i).setZero();
+      coupling_torque.col(i).setZero();
+      added_mass[i] = 0.0;
+    }
+    return first;
+  }
+
   /// Removes the particle at index @p i: the last particle moves into its slot (its id stays
   /// valid, its index becomes i). Pre: 0 <= i < size().
   void remove_at(Index i) {
