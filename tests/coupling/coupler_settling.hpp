@@ -29,11 +29,11 @@ inline geometry::Scene column(double h, int n_cross, double height) {
 
 /// A soft glass sphere engine (Young's modulus 5 MPa: no contacts happen before the sphere has fallen
 /// the timed height, and the soft material lets dt = 1e-5 s pass the Rayleigh check).
-inline dem::Engine<> engine(const geometry::Scene& s, double dt_dem = 1e-5) {
+inline dem::Engine<> engine(const geometry::Scene& s, double dt_dem = 1e-5, double skin = 0.35e-3) {
   dem::EngineParams ep;
   ep.dt = dt_dem;
   ep.gravity = gravity;
-  ep.skin = 0.35e-3;
+  ep.skin = skin;
   ep.reorder_every = 0;
   return dem::Engine<>(s, dem::MaterialTable({Material{rho_p, 5e6, 0.25}}), ep);
 }
