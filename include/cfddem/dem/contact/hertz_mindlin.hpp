@@ -17,7 +17,9 @@
 ///    needs about t_c/650 for 1 %) and becomes unstable (energy gain) when dt gamma_n / m* > ~1.
 ///    The pair-implicit form is the explicit force divided by (1 + a) > 1, a function of delta only
 ///    in its elastic part and dissipative in its damping part, so it cannot add energy in a
-///    many-body bed; for e = 1 it is identical to LIGGGHTS. docs/dem.md has the e-versus-dt table.
+///    many-body bed; for e = 1 it is identical to LIGGGHTS. Its price: a resting contact is softer
+///    by 1 + a (2-3 % for e = 0.69, up to 48 % for the clipped e = 0.05 law at dt = 4.3e-6 s); use
+///    half_step where static stiffness matters more. docs/dem.md has the e-versus-dt table.
 ///
 /// 3. The Coulomb cap applies to the whole tangential force (spring + dashpot), as LAMMPS does, so
 ///    |F_t| <= mu |F_n| holds at every step; LIGGGHTS tests the spring force only.
