@@ -2,8 +2,10 @@
 // Run time versus error for the settling-sphere scene: fall-time error against the isolated-particle
 // ODE (same forces, RK4) versus wall time, over the DEM step, the coupling interval (quiescent fluid,
 // one-way) and the grid (two-way with fluid::Piso, uncorrected and corrected), printed as a table.
-// Each configuration runs `repeat` times; the median wall time is reported, and the ODE's own wall
-// time is measured in the same invocation as the anchor (ratios wall / wall_ode).
+// Each configuration runs `repeat` times; the median wall time of the time loop (set-up excluded:
+// dem::Engine's construction integrates contact collisions for its time-step limits, about 1 s here)
+// is reported, and the ODE's own wall time is measured in the same invocation as the anchor (ratios
+// wall / wall_ode).
 //
 // Usage: coupling_runtime_vs_error [fall_height_m=0.1] [repeat=3] [grid=1]
 #include "coupler_settling.hpp"
@@ -19,20 +21,27 @@ using SN = drag::SchillerNaumann;
 
 namespace {
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+/// f() returns (result, wall of its timed part); returns (result, median wall).
 template <class F>
-std::pair<double, double> timed(F&& f, int repeat) {  // (result, median wall)
+std::pair<double, double> timed(F&& f, int repeat) {
   std::vector<double> w;
   double r = 0.0;
   for (int k = 0; k < repeat; ++k) {
-    const double t0 = now();
-    r = f();
-    w.push_back(now() - t0);
+    const auto [res, wall] = f();
+    r = res;
+    w.push_back(wall);
   }
   std::sort(w.begin(), w.end());
   return {r, w[w.size() / 2]};
 }
+template <class C>
+std::pair<double, double> timed_fall(C& c, double height) {
+  const double t0 = now();
+  const double t = settling::fall(c, height).fall_time;
+  return {t, now() - t0};
+}
 
-double quiescent(double height, double dt_fluid, double dt_dem) {
+std::pair<double, double> quiescent(double height, double dt_fluid, double dt_dem) {
   using FS = coupling::ForceSet<SN, force::PressureGradient<true>>;
   const double h = 4.0 * settling::d;
   const auto s = settling::column(h, 4, height);
@@ -46,11 +55,11 @@ double quiescent(double height, double dt_fluid, double dt_dem) {
   cp.dt_fluid = dt_fluid;
   cp.override_advice = true;
   coupling::Coupler<fluid::Quiescent, dem::Engine<>, FS> c(fl, eng, cp);
-  return settling::fall(c, height).fall_time;
+  return timed_fall(c, height);
 }
 
 template <class Correction>
-double two_way(double height, double dpdx, double dt_fluid, long* cells) {
+std::pair<double, double> two_way(double height, double dpdx, double dt_fluid, long* cells) {
   using FS = coupling::ForceSet<SN, force::Buoyancy, force::PressureGradient<false>>;
   const double h = settling::d / dpdx;
   const int n = std::max(4, static_cast<int>(std::lround(0.0186667 / h)));
@@ -69,7 +78,7 @@ double two_way(double height, double dpdx, double dt_fluid, long* cells) {
   coupling::Coupler<fluid::Piso, dem::Engine<>, FS, void_fraction::Divided, smoothing::None, coupling::ImplicitCoupling,
                     Correction>
       c(fl, eng, cp, FS(SN{}, settling::buoyancy(), {}));
-  return settling::fall(c, height).fall_time;
+  return timed_fall(c, height);
 }
 }  // namespace
 
@@ -78,7 +87,13 @@ int main(int argc, char** argv) {
   const int repeat = argc > 2 ? std::atoi(argv[2]) : 3;
   const bool grid = argc > 3 ? std::atoi(argv[3]) != 0 : true;
   using FSq = coupling::ForceSet<SN, force::PressureGradient<true>>;
-  const auto ode_run = timed([&] { return coupling::settle_isolated(FSq{}, settling::ode_setup(height)).fall_time; }, repeat);
+  const auto ode_run = timed(
+      [&] {
+        const double t0 = now();
+        const double t = coupling::settle_isolated(FSq{}, settling::ode_setup(height)).fall_time;
+        return std::make_pair(t, now() - t0);
+      },
+      repeat);
   const double ode = ode_run.first, w_ode = ode_run.second;  // plain copies: lambdas below capture them
   std::printf("settling sphere d = 1.4 mm, Schiller-Naumann, fall %.3g m; ODE fall time %.6f s (wall %.4f s, the anchor)\n",
               height, ode, w_ode);
