@@ -171,8 +171,8 @@ struct HertzMindlin {
   }
 
   /// Force of one touching contact (delta > 0), updating its history @p xi (MODEL.md section 11).
-  [[nodiscard]] ContactOutput evaluate(const PairCoefficients& c, const ContactInput& in, History& xi,
-                                       double dt) const noexcept {
+  [[nodiscard]] CFDDEM_DEM_INLINE ContactOutput evaluate(const PairCoefficients& c, const ContactInput& in,
+                                                         History& xi, double dt) const noexcept {
     const double sq = std::sqrt(in.r_eff * in.delta);
     const double k_n = (4.0 / 3.0) * c.y_eff * sq;
     const double sqm = std::sqrt(sq * in.m_eff);

@@ -12,6 +12,14 @@
 
 #include <cmath>
 
+/// Forces inlining of the small per-contact kernels (at -O2 GCC kept HertzMindlin::evaluate out of
+/// line, which cost ~40 instructions per contact in call and struct passing).
+#if defined(__GNUC__) || defined(__clang__)
+#define CFDDEM_DEM_INLINE __attribute__((always_inline)) inline
+#else
+#define CFDDEM_DEM_INLINE inline
+#endif
+
 namespace cfddem::dem {
 
 struct V3 {

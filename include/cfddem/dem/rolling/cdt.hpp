@@ -26,7 +26,7 @@ struct Cdt {
 
   /// Torque T_r: applied as -T_r on i and +T_r on j [N m].
   template <bool Wall>
-  [[nodiscard]] V3 torque(const RollingInput& in, History&) const noexcept {
+  [[nodiscard]] CFDDEM_DEM_INLINE V3 torque(const RollingInput& in, History&) const noexcept {
     const double w2 = norm2(in.omega_rel);
     if (!(w2 > 0.0)) return V3{};
     const double lever = Wall ? in.c_i : in.r_eff;

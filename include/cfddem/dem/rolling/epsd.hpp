@@ -26,7 +26,7 @@ struct Epsd {
   explicit Epsd(const Params&) {}
 
   template <bool Wall>
-  [[nodiscard]] V3 torque(const RollingInput& in, History& m_hist) const noexcept {
+  [[nodiscard]] CFDDEM_DEM_INLINE V3 torque(const RollingInput& in, History& m_hist) const noexcept {
     V3 w = in.omega_rel;
     if constexpr (Wall) w *= in.c_i / (in.r_i - in.delta);
     w -= dot(w, in.n) * in.n;
