@@ -405,18 +405,22 @@ int main(int argc, char** argv) {
 
     if (cfg["plot"].get<bool>()) {
       std::ofstream gp(out + "/plot.gp");
-      gp << "set terminal png size 1000,650\nset output '" << out << "/velocity.png'\nset datafile separator ','\n"
-         << "set xlabel 'time [s]'\nset ylabel 'settling speed [m/s]'\nset key bottom right\nset grid\n"
-         << "set title 'settling sphere d = " << s.d * 1e3 << " mm: speed against time'\nplot ";
+      std::string curves;
       for (std::size_t k = 0; k < results.size(); ++k)
-        gp << (k ? ", " : "") << "'" << out << "/velocity_" << tag(results[k]) << ".csv' every ::1 using 1:3 with lines title '"
-           << tag(results[k]) << "'";
-      gp << '\n';
+        curves += (k ? ", " : "") + std::string("'") + out + "/velocity_" + tag(results[k]) +
+                  ".csv' every ::1 using 1:3 with lines title '" + tag(results[k]) + "'";
+      const double vt = results.front().m.terminal_velocity;
+      gp << "set terminal png size 1000,650 noenhanced\nset datafile separator ','\n"
+         << "set xlabel 'time [s]'\nset ylabel 'settling speed [m/s]'\nset key bottom right\nset grid\n"
+         << "set output '" << out << "/velocity.png'\n"
+         << "set title 'settling sphere d = " << s.d * 1e3 << " mm: speed against time'\nplot " << curves << '\n'
+         << "set output '" << out << "/velocity_zoom.png'\nset yrange [" << 0.98 * vt << ":" << 1.02 * vt << "]\n"
+         << "set title 'near the terminal speed (ODE " << vt << " m/s)'\nplot " << curves << '\n';
       gp.close();
       if (std::system(("gnuplot '" + out + "/plot.gp' 2>/dev/null").c_str()) != 0)
         std::fprintf(stderr, "settling_sphere: gnuplot not available; %s/plot.gp kept for later\n", out.c_str());
     }
-    std::printf("\nwrote %s/summary.json, drag_table.csv, velocity_*.csv, velocity.png\n", out.c_str());
+    std::printf("\nwrote %s/summary.json, drag_table.csv, velocity_*.csv, velocity.png, velocity_zoom.png\n", out.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "settling_sphere: %s\n", e.what());
     return 1;
