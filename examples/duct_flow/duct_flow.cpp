@@ -10,6 +10,7 @@
 #include <cfddem/io/grid_vtk.hpp>
 #include <cfddem/io/slice_csv.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -39,7 +40,8 @@ void usage() {
       "  --t-end T                stop at T seconds at the latest (default 15 straight, 40 cavity)\n"
       "  --steady-tol E           steady (and stop) once dP stayed within E (relative) over 5 Dh/U (default 1e-6)\n"
       "  --correctors K           PISO correctors (default 2)\n"
-      "  --convection upwind|tvd  convection scheme (default upwind)\n"
+      "  --convection upwind|tvd|collocated-upwind  convection scheme (default upwind; collocated-upwind:\n"
+      "                           OpenFOAM's Gauss upwind of cell-centred U, for comparisons with icoFoam)\n"
       "  --wall quadratic|half    wall closure (default quadratic)\n"
       "  --pressure-solver mg|mic pressure preconditioner (default mg: aggregation multigrid)\n"
       "  --start sudden|exponential  inlet start-up (default sudden)\n"
@@ -108,7 +110,10 @@ int main(int argc, char** argv) {
     p.cell_size = dh / n;
     p.nu = nu;
     p.n_correctors = std::atoi(get("correctors", "2").c_str());
-    p.convection = get("convection", "upwind") == "tvd" ? fluid::Convection::limited_linear : fluid::Convection::upwind;
+    const std::string conv = get("convection", "upwind");
+    if (conv != "upwind" && conv != "tvd" && conv != "collocated-upwind") fail("--convection must be upwind, tvd or collocated-upwind");
+    p.convection = conv == "tvd" ? fluid::Convection::limited_linear
+                   : conv == "collocated-upwind" ? fluid::Convection::collocated_upwind : fluid::Convection::upwind;
     p.wall = get("wall", "quadratic") == "half" ? fluid::WallClosure::half_cell : fluid::WallClosure::quadratic;
     p.pressure_solver = get("pressure-solver", "mg") == "mic" ? fluid::PressureSolver::mic : fluid::PressureSolver::multigrid;
     p.max_courant = std::max(10.0, 10.0 * courant);  // cell Courant peaks near 4 U_avg-based Courant (slot under the block)
@@ -176,6 +181,20 @@ int main(int argc, char** argv) {
       return analysis::mean_pressure_on_plane(solver, 2, z_in + 0.5 * p.cell_size);
     }();
     const double f_cell = analysis::friction_factor(dp_first_cell, dh, length, u_avg);
+    // spanwise (x) asymmetry of the final state: largest |U(x) - mirror(U)(x_m)| over fluid cells / U_avg
+    // (the scenes are mirror-symmetric in x; a symmetric steady state gives round-off)
+    const double asym = [&] {
+      const fluid::Grid& g = solver.grid();
+      double m = 0.0;
+      for (Index c = 0; c < g.size(); ++c) {
+        if (!g.is_fluid(c)) continue;
+        const auto a = g.ijk(c);
+        const Index cm = g.index(g.count(0) - 1 - a[0], a[1], a[2]);
+        const Vec3 u = solver.cell_velocity(c), v = solver.cell_velocity(cm);
+        m = std::max({m, std::abs(u.x() + v.x()), std::abs(u.y() - v.y()), std::abs(u.z() - v.z())});
+      }
+      return m / u_avg;
+    }();
 
     if (opt.count("vtk")) io::write_grid_vtk(opt["vtk"], solver);
     if (opt.count("csv")) io::write_centre_plane_csv(opt["csv"], solver, 0, 0.0, u_avg);
@@ -203,7 +222,7 @@ int main(int argc, char** argv) {
        << ", \"wall_time_to_steady_s\": " << wall_ss << ", \"cpu_time_to_steady_s\": " << cpu_ss
        << ", \"cpu_time_s\": " << cpu_at.back() << ", \"max_divergence\": " << max_div
        << ", \"max_courant\": " << max_co << ", \"pressure_iterations\": " << piters
-       << ", \"setup_s\": " << setup_s << extra.str() << "}";
+       << ", \"setup_s\": " << setup_s << ", \"x_asymmetry_over_uavg\": " << asym << extra.str() << "}";
     std::cout << js.str() << std::endl;
   } catch (const std::exception& e) {
     std::cerr << "duct_flow: " << e.what() << "\n";

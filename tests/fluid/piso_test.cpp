@@ -8,8 +8,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <vector>
 
 using namespace cfddem;
 using Catch::Matchers::WithinAbs;
@@ -282,4 +284,56 @@ TEST_CASE("model B carries the pressure without eps: rest state p = eps g (y_top
   for (int d = 0; d < 3; ++d)
     for (double u : s.face_velocity(d)) m = std::max(m, std::abs(u));
   CHECK(m < 1e-6);
+}
+
+TEST_CASE("collocated-upwind convection: no convection in parallel flow, bounded on the cavity start-up", "[fluid][piso]") {
+  // (1) Parallel flow w(x, y) (the inlet profile copied onto every w face of a straight duct) has
+  // no convection in either scheme: MAC upwind sees u_P - u_N = 0 along z and no transverse flux,
+  // and the collocated term sum_in |F| (U_P - U_nb) vanishes cell by cell, also at the inlet
+  // (U_nb = inlet face value) and the outlet (zero gradient). So one step of each gives the same
+  // field; a spurious boundary term of the option would show here.
+  const double dh = 0.02, nu = 1.0023e-6, u = 500.0 * nu / dh;
+  fluid::Piso::Params p;
+  p.cell_size = dh / 8;
+  p.nu = nu;
+  fluid::Inlet in = duct_inlet(u);
+  in.start = fluid::StartUp::sudden;
+  std::vector<std::vector<double>> w;
+  for (auto conv : {fluid::Convection::upwind, fluid::Convection::collocated_upwind}) {
+    p.convection = conv;
+    fluid::Piso s(geometry::straight_duct(dh, 2.0), in, p);
+    const auto w_in = s.face_velocity(2);
+    std::vector<double> prof(w_in.begin(), w_in.begin() + 64);
+    s.set_velocity([&](const Vec3& x) {
+      const auto i = static_cast<std::size_t>((x.x() + 0.01) / p.cell_size);
+      const auto j = static_cast<std::size_t>(x.y() / p.cell_size);
+      return Vec3(0.0, 0.0, prof[i + 8 * j]);
+    });
+    s.step(2.0 * p.cell_size / u);
+    w.emplace_back(s.face_velocity(2).begin(), s.face_velocity(2).end());
+  }
+  double dmax = 0.0;
+  for (std::size_t i = 0; i < w[0].size(); ++i) dmax = std::max(dmax, std::abs(w[0][i] - w[1][i]));
+  CHECK(dmax < 1e-12 * u);
+  // (2) Duct-cavity sudden start, Re 500, 8 cells per Dh, dt = 2 dx / U (deferred correction at
+  // Courant ~ 8 in the slot): bounded (every face speed below 4 U_avg, as for limited_linear) and
+  // divergence-free after every step. After 30 steps (t U / Dh = 7.5) the flow differs from the
+  // staggered upwind one: the option is active.
+  std::vector<double> dp;
+  for (auto conv : {fluid::Convection::upwind, fluid::Convection::collocated_upwind}) {
+    p.convection = conv;
+    p.max_courant = 100.0;
+    fluid::Piso s(geometry::duct_cavity(), in, p);
+    for (int k = 0; k < 30; ++k) {
+      s.step(2.0 * p.cell_size / u);
+      double m = 0.0;
+      for (int d = 0; d < 3; ++d)
+        for (double v : s.face_velocity(d)) m = std::max(m, std::abs(v));
+      INFO("step " << k);
+      REQUIRE(m < 4.0 * u);
+      REQUIRE(s.last_divergence() < 1e-10);
+    }
+    dp.push_back(s.pressure()[static_cast<std::size_t>(s.grid().index(4, 6, 0))]);
+  }
+  CHECK(std::abs(dp[1] / dp[0] - 1.0) > 0.01);
 }

@@ -57,6 +57,12 @@ enum class ModelType {
 enum class Convection {
   upwind,           ///< first order, bounded (the study's Gauss upwind)
   limited_linear,   ///< second order away from extrema, bounded: van Leer limiter, deferred correction
+  /// OpenFOAM-equivalent upwind (diagnostic): Gauss upwind of the cell-centred velocity with the
+  /// MAC face fluxes, as on a collocated grid, averaged from the two cells onto each staggered
+  /// control volume; applied by deferred correction on top of the staggered upwind matrix, so
+  /// the steady state is that of the collocated scheme. More diffusive than `upwind` (the upwind
+  /// step is a cell, not half a cell, in the transverse directions).
+  collocated_upwind,
 };
 /// Preconditioner of the conjugate-gradient pressure solve.
 enum class PressureSolver {
@@ -121,6 +127,8 @@ class Piso {
     ksl_.assign(static_cast<std::size_t>(nc), 0.0);
     us_ = Vec3Field::Zero(3, nc);
     force_ = Vec3Field::Zero(3, nc);
+    ucell_ = Vec3Field::Zero(3, nc);
+    ccv_ = Vec3Field::Zero(3, nc);
     p_.assign(static_cast<std::size_t>(nc), 0.0);
     const Index np = (grid_.count(0) + 2) * (grid_.count(1) + 2) * (grid_.count(2) + 2);
     uc_ = Vec3Field::Zero(3, np);
@@ -590,6 +598,8 @@ class Piso {
     const bool model_a = prm_.model == ModelType::A;
     const bool quad = prm_.wall == WallClosure::quadratic;
     const bool tvd = prm_.convection == Convection::limited_linear;
+    const bool colloc = prm_.convection == Convection::collocated_upwind;
+    if (colloc) collocated_convection();
     for (int d = 0; d < 3; ++d) {
       const auto na = act_[d].size();
       const auto& ud = u_[d];
@@ -606,6 +616,7 @@ class Piso {
                    vol * 0.5 * (force_(d, Index(cl)) + force_(d, Index(cu))) / rho;
         double* cf = &coef_[d][6 * q];
         for (int s = 0; s < 6; ++s) cf[s] = 0.0;
+        double cmac = 0.0;  // staggered upwind convection of the current field (collocated option)
         for (int s = 0; s < 6; ++s) {
           const int a = s / 2, up = s % 2;
           const std::size_t qs = 6 * q + static_cast<std::size_t>(s);
@@ -623,15 +634,18 @@ class Piso {
             case nb_active: {
               cf[s] += D + in;
               ap += D + in;
+              cmac += in * (ud[f] - ud[static_cast<std::size_t>(nbr_[d][qs])]);
               if (tvd) b -= F * (tvd_face(d, q, s, F) - (F >= 0.0 ? ud[f] : ud[static_cast<std::size_t>(nbr_[d][qs])]));
               break;
             }
             case nb_dirichlet:
               ap += D + in;
               b += (D + in) * ud[static_cast<std::size_t>(nbr_[d][qs])];
+              cmac += in * (ud[f] - ud[static_cast<std::size_t>(nbr_[d][qs])]);
               break;
             case nb_ghost_wall: {
               ap += in;  // inflow through an inlet plane carries tangential velocity 0
+              cmac += in * ud[f];
               const int so = s ^ 1;
               if (quad && ntype_[d][6 * q + static_cast<std::size_t>(so)] == nb_active) {
                 ap += 3.0 * D;
@@ -644,10 +658,58 @@ class Piso {
             default: break;
           }
         }
+        if (colloc) b -= 0.5 * (ccv_(d, Index(cl)) + ccv_(d, Index(cu))) - cmac;
         ap_[d][q] = ap;
         b_[d][q] = b;
         g_[d][q] = (model_a ? ef : 1.0) * h * h;
       }
+    }
+  }
+
+  /// Collocated Gauss-upwind convection per fluid cell (Convection::collocated_upwind), in flux
+  /// units [m^4/s^2]: C_P = sum over the cell's inflow faces of |F| (U_P - U_nb), with U the
+  /// cell-centred velocity (mean of the two faces per component), F = eps_f u_f h^2 the MAC face
+  /// flux, U_nb the neighbour cell's U, the inlet face's velocity (normal component; tangential 0)
+  /// or U_P across an outlet (zero gradient). Walls carry no flux.
+  void collocated_convection() {
+    const double h2 = grid_.cell_size() * grid_.cell_size();
+    const Index m = static_cast<Index>(cells_.size());
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static) if(static_cast<Index>(m) >= parallel_min_work)
+#endif
+    for (Index q = 0; q < m; ++q) {
+      const auto c = cells_[static_cast<std::size_t>(q)];
+      const auto a = grid_.ijk(c);
+      for (int d = 0; d < 3; ++d)
+        ucell_(d, c) = 0.5 * (u_[d][static_cast<std::size_t>(cell_face(d, a[0], a[1], a[2], 0))] +
+                              u_[d][static_cast<std::size_t>(cell_face(d, a[0], a[1], a[2], 1))]);
+    }
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static) if(static_cast<Index>(m) >= parallel_min_work)
+#endif
+    for (Index q = 0; q < m; ++q) {
+      const auto c = cells_[static_cast<std::size_t>(q)];
+      const auto a = grid_.ijk(c);
+      Vec3 acc = Vec3::Zero();
+      const Vec3 up = ucell_.col(c);
+      for (int d = 0; d < 3; ++d)
+        for (int side = 0; side < 2; ++side) {
+          const auto f = static_cast<std::size_t>(cell_face(d, a[0], a[1], a[2], side));
+          const double fout = (side ? 1.0 : -1.0) * epsf_[d][f] * u_[d][f] * h2;
+          if (fout >= 0.0) continue;
+          const auto k = kind_[d][f];
+          Vec3 un = up;
+          if (k == active) {
+            std::array<Index, 3> b = a;
+            b[static_cast<std::size_t>(d)] += side ? 1 : -1;
+            un = ucell_.col(grid_.index(b[0], b[1], b[2]));
+          } else if (k == inlet) {
+            un = Vec3::Zero();
+            un[d] = u_[d][f];
+          }
+          acc += -fout * (up - un);
+        }
+      ccv_.col(c) = acc;
     }
   }
 
@@ -1043,6 +1105,7 @@ class Piso {
 
   std::vector<double> eps_, eps_old_, ksl_, p_;
   Vec3Field us_, force_;
+  Vec3Field ucell_, ccv_;  ///< collocated_upwind: cell-centred velocity and convection per cell
 
   std::vector<std::int32_t> cmap_, cells_;
   SevenPointMatrix pmat_;
