@@ -129,7 +129,9 @@ TEST_CASE("1000 spheres poured into a box come to rest in a random packing", "[d
   REQUIRE(bulk.hi.y() - bulk.lo.y() > 2 * d);
   const double phi = solid_fraction(ps, bulk, 40);
   INFO("bulk solid fraction " << phi << " in y " << bulk.lo.y() << " .. " << bulk.hi.y() << " m");
-  // Measured (g++ 12 Release, 1 thread, seed 2024): phi = 0.606, KE 9.1e-10 J after 0.24 s (3 s run).
+  // Measured (g++ 12 Release, 1 thread, seed 2024): phi = 0.606 (KE 9.1e-10 J after 0.24 s) with the
+  // engine of 077a8f9 and 0.591 (KE 9.8e-10 J after 0.20 s) with the engine of 20:18 UTC; the pour is
+  // chaotic, so any change in the force arithmetic changes the packing within this range. 3-4 s run.
   CHECK(phi > 0.55);
   CHECK(phi < 0.64);
 #ifdef _OPENMP
