@@ -153,8 +153,7 @@ coupling::FallMeasures fall(C& c, double height, const std::string& label) {
     progress(cc);
   };
   auto stop = [&](const auto& cc) { return y0 - cc.dem().positions()(1, 0) > height; };
-  c.initialize();
-  std::fputs(c.advice().table().c_str(), stderr);
+  c.initialize();  // prints the time-step advice table
   coupling::run(c, 100.0, obs, stop);
   return coupling::fall_measures(t, dist, speed, height);
 }

@@ -53,6 +53,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdio>
 #include <optional>
 #include <string>
 #include <tuple>
@@ -88,6 +89,7 @@ struct CouplerParams {
   /// initialisation (at rest that is the Stokes time, which is optimistic for fast particles).
   double expected_slip = 0.0;
   bool override_advice = false;  ///< run even when the time-step advice refuses (experts)
+  bool print_advice = true;      ///< print the advice table to stderr at initialize()
   AdviceBounds advice_bounds{};
   double interval_tolerance = 1e-9;  ///< allowed relative mismatch of dt_fluid / dt_dem from an integer
 
@@ -228,6 +230,7 @@ class Coupler {
   void initialize() {
     couple_();
     build_advice_();
+    if (p_.print_advice) std::fputs(advice_.table().c_str(), stderr);
     enforce(advice_, p_.override_advice);
     initialized_ = true;
   }
