@@ -181,7 +181,7 @@ struct RoundReport {
 
 /// Inserts into and deletes from an engine, counting both. Engine requirements (dem::Engine models
 /// them): particles() with x, radius, id, size(); add_particle(type, radius, x, v) -> id;
-/// remove_particle(id).
+/// remove_particle(id); add_particles(type, radii, x, v) is used when present (batch insertion).
 class Inserter {
  public:
   explicit Inserter(geometry::Scene scene) : scene_(std::move(scene)) { scene_.validate(); }
@@ -191,7 +191,18 @@ class Inserter {
   Index insert(Engine& engine, const InsertParams& p) {
     const auto& ps = engine.particles();
     const InsertResult r = find_insertion_positions(p, scene_, ps.x, ps.radius);
-    for (const Vec3& q : r.positions) engine.add_particle(p.type, p.radius, q, p.velocity);
+    const auto n = static_cast<Index>(r.positions.size());
+    if constexpr (requires(Vec3Field f, ScalarField s) { engine.add_particles(p.type, s, f, f); }) {
+      // one resize for the whole batch (dem::Engine::add_particles) instead of one per sphere
+      Vec3Field x(3, n), v(3, n);
+      for (Index i = 0; i < n; ++i) {
+        x.col(i) = r.positions[static_cast<std::size_t>(i)];
+        v.col(i) = p.velocity;
+      }
+      if (n > 0) engine.add_particles(p.type, ScalarField::Constant(n, p.radius), x, v);
+    } else {
+      for (const Vec3& q : r.positions) engine.add_particle(p.type, p.radius, q, p.velocity);
+    }
     counts_.inserted += static_cast<Index>(r.positions.size());
     last_attempts_ = r.attempts;
     return static_cast<Index>(r.positions.size());
