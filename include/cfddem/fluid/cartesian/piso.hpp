@@ -60,8 +60,8 @@ enum class Convection {
   /// OpenFOAM-equivalent upwind (diagnostic): Gauss upwind of the cell-centred velocity with the
   /// MAC face fluxes, as on a collocated grid, averaged from the two cells onto each staggered
   /// control volume; applied by deferred correction on top of the staggered upwind matrix, so
-  /// the steady state is that of the collocated scheme. More diffusive than `upwind` (the upwind
-  /// step is a cell, not half a cell, in the transverse directions).
+  /// the steady state is that of the collocated scheme. Not the answer to the OpenFOAM difference
+  /// (docs/fluid.md): on the duct cavity it gives lower f/f0 than both `upwind` and icoFoam.
   collocated_upwind,
 };
 /// Preconditioner of the conjugate-gradient pressure solve.
