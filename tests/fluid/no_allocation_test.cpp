@@ -35,19 +35,21 @@ void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 using namespace cfddem;
 
 TEST_CASE("a PISO step does not allocate", "[fluid][piso][performance]") {
-  fluid::Piso::Params p;
-  p.cell_size = 0.02 / 8;
-  p.nu = 1.0023e-6;
-  p.convection = fluid::Convection::limited_linear;
-  fluid::Inlet in;
-  in.u_mean = 0.025;
-  fluid::Piso s(geometry::duct_cavity(), in, p);
-  const double dt = 2.0 * p.cell_size / in.u_mean;
-  s.step(dt);  // first step outside the count
-  const long before = g_news.load();
-  Eigen::internal::set_is_malloc_allowed(false);
-  for (int k = 0; k < 5; ++k) s.step(dt);
-  Eigen::internal::set_is_malloc_allowed(true);
-  CHECK(g_news.load() == before);
-  CHECK(s.velocity_at(Vec3(0.0, 0.01, -0.02)).z() > 0.0);
+  for (auto conv : {fluid::Convection::limited_linear, fluid::Convection::collocated_upwind}) {
+    fluid::Piso::Params p;
+    p.cell_size = 0.02 / 8;
+    p.nu = 1.0023e-6;
+    p.convection = conv;
+    fluid::Inlet in;
+    in.u_mean = 0.025;
+    fluid::Piso s(geometry::duct_cavity(), in, p);
+    const double dt = 2.0 * p.cell_size / in.u_mean;
+    s.step(dt);  // first step outside the count
+    const long before = g_news.load();
+    Eigen::internal::set_is_malloc_allowed(false);
+    for (int k = 0; k < 5; ++k) s.step(dt);
+    Eigen::internal::set_is_malloc_allowed(true);
+    CHECK(g_news.load() == before);
+    CHECK(s.velocity_at(Vec3(0.0, 0.01, -0.02)).z() > 0.0);
+  }
 }
