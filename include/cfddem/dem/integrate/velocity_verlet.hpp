@@ -14,21 +14,38 @@
 
 #include <algorithm>
 
+/// Non-aliasing pointer qualifier for the particle loops.
+#ifndef CFDDEM_RESTRICT
+#if defined(__GNUC__) || defined(__clang__)
+#define CFDDEM_RESTRICT __restrict__
+#else
+#define CFDDEM_RESTRICT
+#endif
+#endif
+
 namespace cfddem::dem::integrate {
 
 /// Half kick of v and omega by the accumulated force and torque over [i0, i1).
+/// (All loops read the arrays through local __restrict pointers: through the ParticleSet
+/// reference GCC reloaded every Eigen data pointer per particle and could not vectorise.)
 inline void half_kick(ParticleSet& p, double dt, Index i0, Index i1) noexcept {
   const double h = 0.5 * dt;
-  double* v = p.v.data();
-  double* w = p.omega.data();
-  const double* f = p.force.data();
-  const double* t = p.torque.data();
+  double* CFDDEM_RESTRICT v = p.v.data();
+  double* CFDDEM_RESTRICT w = p.omega.data();
+  const double* CFDDEM_RESTRICT f = p.force.data();
+  const double* CFDDEM_RESTRICT t = p.torque.data();
+  const double* CFDDEM_RESTRICT m = p.mass.data();
+  const double* CFDDEM_RESTRICT am = p.added_mass.data();
+  const double* CFDDEM_RESTRICT in = p.inertia.data();
   for (Index i = i0; i < i1; ++i) {
-    const double a = h / (p.mass[i] * (1.0 + p.added_mass[i])), b = h / p.inertia[i];
-    for (Index k = 3 * i; k < 3 * i + 3; ++k) {
-      v[k] += a * f[k];
-      w[k] += b * t[k];
-    }
+    const double a = h / (m[i] * (1.0 + am[i])), b = h / in[i];
+    const Index k = 3 * i;
+    v[k] += a * f[k];
+    v[k + 1] += a * f[k + 1];
+    v[k + 2] += a * f[k + 2];
+    w[k] += b * t[k];
+    w[k + 1] += b * t[k + 1];
+    w[k + 2] += b * t[k + 2];
   }
 }
 
@@ -36,22 +53,34 @@ inline void half_kick(ParticleSet& p, double dt, Index i0, Index i1) noexcept {
 /// squared displacement from @p x_ref (positions at the last neighbour build; nullptr: 0).
 inline double kick_drift(ParticleSet& p, double dt, Index i0, Index i1, const double* x_ref) noexcept {
   const double h = 0.5 * dt;
-  double* x = p.x.data();
-  double* v = p.v.data();
-  double* w = p.omega.data();
-  const double* f = p.force.data();
-  const double* t = p.torque.data();
+  double* CFDDEM_RESTRICT x = p.x.data();
+  double* CFDDEM_RESTRICT v = p.v.data();
+  double* CFDDEM_RESTRICT w = p.omega.data();
+  const double* CFDDEM_RESTRICT f = p.force.data();
+  const double* CFDDEM_RESTRICT t = p.torque.data();
+  const double* CFDDEM_RESTRICT m = p.mass.data();
+  const double* CFDDEM_RESTRICT am = p.added_mass.data();
+  const double* CFDDEM_RESTRICT in = p.inertia.data();
+  for (Index i = i0; i < i1; ++i) {
+    const double a = h / (m[i] * (1.0 + am[i])), b = h / in[i];
+    const Index k = 3 * i;
+    v[k] += a * f[k];
+    v[k + 1] += a * f[k + 1];
+    v[k + 2] += a * f[k + 2];
+    w[k] += b * t[k];
+    w[k + 1] += b * t[k + 1];
+    w[k + 2] += b * t[k + 2];
+    x[k] += dt * v[k];
+    x[k + 1] += dt * v[k + 1];
+    x[k + 2] += dt * v[k + 2];
+  }
+  if (!x_ref) return 0.0;
+  const double* CFDDEM_RESTRICT xr = x_ref;
   double m2 = 0.0;
   for (Index i = i0; i < i1; ++i) {
-    const double a = h / (p.mass[i] * (1.0 + p.added_mass[i])), b = h / p.inertia[i];
-    double d2 = 0.0;
-    for (Index k = 3 * i; k < 3 * i + 3; ++k) {
-      v[k] += a * f[k];
-      w[k] += b * t[k];
-      x[k] += dt * v[k];
-      if (x_ref) d2 += (x[k] - x_ref[k]) * (x[k] - x_ref[k]);
-    }
-    m2 = std::max(m2, d2);
+    const double d0 = x[3 * i] - xr[3 * i], d1 = x[3 * i + 1] - xr[3 * i + 1], d2 = x[3 * i + 2] - xr[3 * i + 2];
+    const double d = d0 * d0 + d1 * d1 + d2 * d2;
+    m2 = d > m2 ? d : m2;
   }
   return m2;
 }
@@ -59,20 +88,23 @@ inline double kick_drift(ParticleSet& p, double dt, Index i0, Index i1, const do
 /// Sets force = m g + beta (u_f - v) + F_coupling and torque = T_coupling over [i0, i1) (the start
 /// of the force accumulation each step; contacts are added afterwards).
 inline void body_and_coupling_forces(ParticleSet& p, const Vec3& gravity, Index i0, Index i1) noexcept {
-  double* f = p.force.data();
-  double* t = p.torque.data();
-  const double* v = p.v.data();
-  const double* u = p.fluid_velocity.data();
-  const double* fc = p.coupling_force.data();
-  const double* tc = p.coupling_torque.data();
+  double* CFDDEM_RESTRICT f = p.force.data();
+  double* CFDDEM_RESTRICT t = p.torque.data();
+  const double* CFDDEM_RESTRICT v = p.v.data();
+  const double* CFDDEM_RESTRICT u = p.fluid_velocity.data();
+  const double* CFDDEM_RESTRICT fc = p.coupling_force.data();
+  const double* CFDDEM_RESTRICT tc = p.coupling_torque.data();
+  const double* CFDDEM_RESTRICT mass = p.mass.data();
+  const double* CFDDEM_RESTRICT beta = p.beta.data();
+  const double g0 = gravity[0], g1 = gravity[1], g2 = gravity[2];
   for (Index i = i0; i < i1; ++i) {
-    const double m = p.mass[i], beta = p.beta[i];
-    for (int c = 0; c < 3; ++c) {
-      const Index k = 3 * i + c;
-      f[k] = m * gravity[c] + beta * (u[k] - v[k]) + fc[k];
-      t[k] = tc[k];
-    }
+    const double m = mass[i], b = beta[i];
+    const Index k = 3 * i;
+    f[k] = m * g0 + b * (u[k] - v[k]) + fc[k];
+    f[k + 1] = m * g1 + b * (u[k + 1] - v[k + 1]) + fc[k + 1];
+    f[k + 2] = m * g2 + b * (u[k + 2] - v[k + 2]) + fc[k + 2];
   }
+  for (Index k = 3 * i0; k < 3 * i1; ++k) t[k] = tc[k];
 }
 
 }  // namespace cfddem::dem::integrate
