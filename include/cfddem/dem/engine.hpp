@@ -611,11 +611,13 @@ class Engine {
         touch[nt_row] = k;
         nt_row += norm2(d) < rs * rs ? 1 : 0;
       }
-      // Pass 2: the contact kernels of the touching pairs.
+      // Pass 2: the contact kernels of the touching pairs. Row i's force and torque are summed in
+      // the output arrays (not in registers) and its x, v, omega re-read per contact: the kernel
+      // needs every register, and keeping row values live made GCC spill (measured with callgrind).
       for (Index q = 0; q < nt_row; ++q) {
         const Index k = touch[q];
         const Index j = nb[k];
-        const V3 d = xi - V3::load(X + 3 * j);
+        const V3 d = V3::load(X + 3 * i) - V3::load(X + 3 * j);
         const double rj = R[j];
         const double rs = ri + rj;
         const double dsq = norm2(d);
@@ -630,7 +632,6 @@ class Engine {
         const V3 nrm = (rs * ms * inv) * d;
         const double ci = ri - 0.5 * delta, cj = rj - 0.5 * delta;
         const contact::PairCoefficients& c = crow[type[j]];
-        const V3 wi = V3::load(W + 3 * i), wj = V3::load(W + 3 * j);
         const contact::ContactInput in{nrm,
                                        delta,
                                        ri * rj * dist * ms * inv,
@@ -638,17 +639,17 @@ class Engine {
                                        ci,
                                        cj,
                                        V3::load(V + 3 * i) - V3::load(V + 3 * j),
-                                       ci * wi + cj * wj};
+                                       ci * V3::load(W + 3 * i) + cj * V3::load(W + 3 * j)};
         const contact::ContactOutput out = contact_.evaluate(c, in, h.t, dt);
-        fi += out.force_i;
+        out.force_i.add_to(Fp + 3 * i);
         out.force_i.sub_from(Fp + 3 * j);
-        tqi -= ci * out.n_cross_ft;
+        (ci * out.n_cross_ft).sub_from(Tp + 3 * i);
         (cj * out.n_cross_ft).sub_from(Tp + 3 * j);
         if constexpr (Rolling::enabled) {
-          const rolling::RollingInput rin{nrm, wi - wj, out.k_n, delta, out.f_n, in.r_eff, ri, ci,
+          const rolling::RollingInput rin{nrm, V3::load(W + 3 * i) - V3::load(W + 3 * j), out.k_n, delta, out.f_n, in.r_eff, ri, ci,
                                           mi * ri * ri, mj * rj * rj, c.mu_r, c.eta_r, dt};
           const V3 tr = rolling_.template torque<false>(rin, h.r);
-          tqi -= tr;
+          tr.sub_from(Tp + 3 * i);
           tr.add_to(Tp + 3 * j);
         }
       }

@@ -48,6 +48,8 @@ struct PairCoefficients {
   double damp_t = 0.0;  ///< gamma_t = damp_t sqrt(k_t m*) [-] (always -2 sqrt(5/6) beta, as LIGGGHTS)
   double gn_s = 0.0;    ///< damp_n sqrt(2 Y*): gamma_n = gn_s sqrt(sqrt(R* delta) m*)
   double gt_s = 0.0;    ///< damp_t sqrt(8 G*): gamma_t = gt_s sqrt(sqrt(R* delta) m*)
+  double kn_s = 0.0;    ///< (4/3) Y*: k_n = kn_s sqrt(R* delta)
+  double kt_s = 0.0;    ///< 8 G*: k_t = kt_s sqrt(R* delta)
   double mu = 0.0;      ///< sliding friction [-]
   double mu_r = 0.0;    ///< rolling friction [-]
   double eta_r = 0.0;   ///< rolling viscous damping [-]
@@ -164,6 +166,8 @@ struct HertzMindlin {
     c.damp_n = (!p_.tensile && p_.calibrate_clipped) ? detail::clipped_damping_coefficient(in.restitution) : liggghts;
     c.gn_s = c.damp_n * std::sqrt(2.0 * c.y_eff);
     c.gt_s = c.damp_t * std::sqrt(8.0 * c.g_eff);
+    c.kn_s = (4.0 / 3.0) * c.y_eff;
+    c.kt_s = 8.0 * c.g_eff;
     c.mu = in.friction;
     c.mu_r = in.rolling_friction;
     c.eta_r = in.rolling_damping;
@@ -174,7 +178,7 @@ struct HertzMindlin {
   [[nodiscard]] CFDDEM_DEM_INLINE ContactOutput evaluate(const PairCoefficients& c, const ContactInput& in,
                                                          History& xi, double dt) const noexcept {
     const double sq = std::sqrt(in.r_eff * in.delta);
-    const double k_n = (4.0 / 3.0) * c.y_eff * sq;
+    const double k_n = c.kn_s * sq;
     const double sqm = std::sqrt(sq * in.m_eff);
     const double gamma_n = c.gn_s * sqm;
     const double v_n = dot(in.v_rel, in.n);
@@ -190,7 +194,7 @@ struct HertzMindlin {
     if (!p_.tensile) f_n = std::max(f_n, 0.0);
 
     // Tangential spring with history and Coulomb cap.
-    const double k_t = 8.0 * c.g_eff * sq;
+    const double k_t = c.kt_s * sq;
     const V3 v_t = in.v_rel - v_n * in.n + cross(in.n, in.omega_sum);
     xi += dt * v_t;
     xi -= dot(xi, in.n) * in.n;
