@@ -419,9 +419,10 @@ int main(int argc, char** argv) {
       if (std::system(("gnuplot '" + out + "/plot.gp' 2>/dev/null").c_str()) != 0)
         std::fprintf(stderr, "settling_sphere: gnuplot not available; %s/plot.gp kept for later\n", out.c_str());
     }
-    std::printf("\nwrote %s/summary.json, drag_table.csv, velocity_*.csv, velocity.png, velocity_zoom.png\n", out.c_str());
+    std::printf("\nwrote %s/summary.json%s, velocity_*.csv, velocity.png, velocity_zoom.png\n", out.c_str(),
+                cfg["drag_table"].get<bool>() ? ", drag_table.csv" : "");
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "settling_sphere: %s\n", e.what());
+    std::fprintf(stderr, "%s\n", e.what());
     return 1;
   }
   return 0;
