@@ -133,3 +133,15 @@ TEST_CASE("ForceSet keeps model parameters", "[coupling][force_set]") {
   const auto r = set.evaluate(in);
   CHECK_THAT(r.force.y(), WithinRel(5.136504e-6, 1e-6));
 }
+
+#include <cfddem/coupling/force_sets.hpp>
+
+TEST_CASE("named force sets list the models they say", "[coupling][force_set]") {
+  using cfddem::coupling::DuctCavityForces;
+  using cfddem::coupling::SettlingForces;
+  STATIC_REQUIRE(DuctCavityForces::size == 4);
+  STATIC_REQUIRE(DuctCavityForces::needs_vorticity);          // Mei lift
+  STATIC_REQUIRE(DuctCavityForces::needs_pressure_gradient);  // model A pressure force
+  STATIC_REQUIRE(SettlingForces<>::size == 3);
+  STATIC_REQUIRE_FALSE(SettlingForces<>::needs_vorticity);    // nothing gathers vorticity for it
+}

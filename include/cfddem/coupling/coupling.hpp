@@ -6,6 +6,7 @@
 
 #include <cfddem/coupling/coupler.hpp>
 #include <cfddem/coupling/force_set.hpp>
+#include <cfddem/coupling/force_sets.hpp>
 #include <cfddem/coupling/isolated_particle.hpp>
 #include <cfddem/coupling/momentum.hpp>
 #include <cfddem/coupling/observer.hpp>

@@ -1,0 +1,9 @@
+// SPDX-License-Identifier: MIT
+/// @file io.hpp  Umbrella of the io layer: particle CSV and VTK (.vtp/.pvd), grid VTK, slice CSV, progress.
+#pragma once
+
+#include <cfddem/io/grid_vtk.hpp>
+#include <cfddem/io/particles_csv.hpp>
+#include <cfddem/io/particles_vtk.hpp>
+#include <cfddem/io/progress.hpp>
+#include <cfddem/io/slice_csv.hpp>
