@@ -580,7 +580,7 @@ class Engine {
 
   /// Pair and wall contacts of rows [i0, i1): forces into F, torques into T (both bodies).
   /// Raw pointers and V3 keep the kernel in registers (see contact/v3.hpp).
-  void contacts_rows_(Index i0, Index i1, Vec3Field& F, Vec3Field& T, Index* touch) {
+  CFDDEM_DEM_HOT void contacts_rows_(Index i0, Index i1, Vec3Field& F, Vec3Field& T, Index* touch) {
     const Index* off = list_.offsets().data();
     const Index* nb = list_.neighbors().data();
     const Index* woff = wall_list_.offsets().data();

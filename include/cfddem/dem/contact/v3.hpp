@@ -20,6 +20,19 @@
 #define CFDDEM_DEM_INLINE inline
 #endif
 
+/// Runtime-dispatched AVX clone of the hot particle loops (GCC on x86-64 Linux, through an ifunc:
+/// the AVX version runs where the CPU has AVX, the baseline version elsewhere). The VEX three-operand
+/// form saves the register copies of two-operand SSE2 (the pair loop runs ~17 % fewer instructions,
+/// callgrind on the case-B bed). No FMA and no reassociation, so both versions give bitwise identical
+/// results. Off for clang (clang 14 emits duplicate ifunc resolvers for inline functions used in two
+/// translation units) and with -DCFDDEM_NO_TARGET_CLONES.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && \
+    !defined(CFDDEM_NO_TARGET_CLONES)
+#define CFDDEM_DEM_HOT __attribute__((target_clones("avx", "default")))
+#else
+#define CFDDEM_DEM_HOT
+#endif
+
 namespace cfddem::dem {
 
 struct V3 {

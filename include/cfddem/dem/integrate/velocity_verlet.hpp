@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cfddem/core/types.hpp>
+#include <cfddem/dem/contact/v3.hpp>
 #include <cfddem/dem/particle_set.hpp>
 
 #include <algorithm>
@@ -28,7 +29,7 @@ namespace cfddem::dem::integrate {
 /// Half kick of v and omega by the accumulated force and torque over [i0, i1).
 /// (All loops read the arrays through local __restrict pointers: through the ParticleSet
 /// reference GCC reloaded every Eigen data pointer per particle and could not vectorise.)
-inline void half_kick(ParticleSet& p, double dt, Index i0, Index i1) noexcept {
+CFDDEM_DEM_HOT inline void half_kick(ParticleSet& p, double dt, Index i0, Index i1) noexcept {
   const double h = 0.5 * dt;
   double* CFDDEM_RESTRICT v = p.v.data();
   double* CFDDEM_RESTRICT w = p.omega.data();
@@ -51,7 +52,7 @@ inline void half_kick(ParticleSet& p, double dt, Index i0, Index i1) noexcept {
 
 /// Half kick then drift x += dt v over [i0, i1) (first half of a step). Returns the largest
 /// squared displacement from @p x_ref (positions at the last neighbour build; nullptr: 0).
-inline double kick_drift(ParticleSet& p, double dt, Index i0, Index i1, const double* x_ref) noexcept {
+CFDDEM_DEM_HOT inline double kick_drift(ParticleSet& p, double dt, Index i0, Index i1, const double* x_ref) noexcept {
   const double h = 0.5 * dt;
   double* CFDDEM_RESTRICT x = p.x.data();
   double* CFDDEM_RESTRICT v = p.v.data();
@@ -87,7 +88,7 @@ inline double kick_drift(ParticleSet& p, double dt, Index i0, Index i1, const do
 
 /// Sets force = m g + beta (u_f - v) + F_coupling and torque = T_coupling over [i0, i1) (the start
 /// of the force accumulation each step; contacts are added afterwards).
-inline void body_and_coupling_forces(ParticleSet& p, const Vec3& gravity, Index i0, Index i1) noexcept {
+CFDDEM_DEM_HOT inline void body_and_coupling_forces(ParticleSet& p, const Vec3& gravity, Index i0, Index i1) noexcept {
   double* CFDDEM_RESTRICT f = p.force.data();
   double* CFDDEM_RESTRICT t = p.torque.data();
   const double* CFDDEM_RESTRICT v = p.v.data();
