@@ -10,9 +10,11 @@
 #include <cfddem/io/progress.hpp>
 
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <initializer_list>
 #include <string>
 
 #include <unistd.h>
@@ -49,6 +51,17 @@ void usage() {
 }
 
 }  // namespace
+
+/// FNV-1a hash of the bytes of x, v and omega: equal hashes mean bitwise identical states (to check
+/// that a code change or a build variant leaves the trajectory unchanged).
+static std::uint64_t state_hash(const dem::ParticleSet& p) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (const Vec3Field* f : {&p.x, &p.v, &p.omega}) {
+    const auto* b = reinterpret_cast<const unsigned char*>(f->data());
+    for (std::size_t k = 0; k < static_cast<std::size_t>(f->size()) * sizeof(double); ++k) h = (h ^ b[k]) * 1099511628211ULL;
+  }
+  return h;
+}
 
 int main(int argc, char** argv) {
   prefer_passive_omp_wait(argv);
@@ -133,13 +146,14 @@ int main(int argc, char** argv) {
         "\"seconds_per_particle_step\": %.6g, \"contacts_per_particle\": %.6g, \"all_contacts_per_particle\": %.6g, "
         "\"pp_contacts\": %lld, \"wall_contacts\": %lld, \"pp_contacts_end\": %lld, \"wall_contacts_end\": %lld, "
         "\"neighbor_pairs\": %lld, \"rebuilds_timed\": %lld, \"kinetic_energy_start_J\": %.6g, "
-        "\"kinetic_energy_end_J\": %.6g, \"omp_wait_policy\": \"%s\"}\n",
+        "\"kinetic_energy_end_J\": %.6g, \"state_hash\": \"%016llx\", \"omp_wait_policy\": \"%s\"}\n",
         bed.c_str(), contact_name.c_str(), static_cast<long long>(n), steps, threads, wall, ps, 1.0 / ps,
         2.0 * static_cast<double>(g0.pairs) / static_cast<double>(n),
         (2.0 * static_cast<double>(g0.pairs) + static_cast<double>(g0.walls)) / static_cast<double>(n),
         static_cast<long long>(g0.pairs), static_cast<long long>(g0.walls), static_cast<long long>(c1.particle_pairs),
         static_cast<long long>(c1.wall), static_cast<long long>(listed),
         static_cast<long long>(engine.rebuild_count() - rebuilds0), ke0, engine.kinetic_energy(),
+        static_cast<unsigned long long>(state_hash(engine.particles())),
         std::getenv("OMP_WAIT_POLICY") != nullptr ? std::getenv("OMP_WAIT_POLICY") : "default");
     return 0;
   } catch (const std::exception& e) {
