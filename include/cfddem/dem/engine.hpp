@@ -189,7 +189,7 @@ class Engine {
   // ---- time stepping ----
 
   /// Advances @p n velocity-Verlet steps. With more than one thread the n steps run inside one
-  /// OpenMP parallel region (four barriers per step, no fork/join per step).
+  /// OpenMP parallel region (three barriers per step, no fork/join per step).
   void step(int n = 1) {
     if (n <= 0) return;
     if (threads_() > 1) {
@@ -402,19 +402,29 @@ class Engine {
     if (touch_.size() < static_cast<std::size_t>(nt) * row_cap_) touch_.resize(static_cast<std::size_t>(nt) * row_cap_);
   }
 
-  /// Thread @p t's share of the force evaluation (call from inside a parallel region of @p nt
-  /// threads; contains two barriers). With @p kick, finishes with the second half kick of its block.
-  void forces_block_(int t, int nt, bool kick) {
+  /// Thread @p t's block: body and coupling forces, zeroed force buffer.
+  void forces_init_(int t, int nt) {
     const Index n = p_.size();
-    const Index i0 = n * t / nt, i1 = n * (t + 1) / nt;
-    integrate::body_and_coupling_forces(p_, params_.gravity, i0, i1);
+    integrate::body_and_coupling_forces(p_, params_.gravity, n * t / nt, n * (t + 1) / nt);
     if (t > 0) {
       fbuf_[static_cast<std::size_t>(t - 1)].setZero();
       tbuf_[static_cast<std::size_t>(t - 1)].setZero();
     }
+  }
+
+  /// Thread @p t's share of the force evaluation (call from inside a parallel region of @p nt
+  /// threads; contains one barrier, two without @p initialised). With @p kick, finishes with the
+  /// second half kick of its block. With @p initialised, the caller has already run
+  /// forces_init_(t, nt) and a barrier since.
+  void forces_block_(int t, int nt, bool kick, bool initialised = false) {
+    const Index n = p_.size();
+    const Index i0 = n * t / nt, i1 = n * (t + 1) / nt;
+    if (!initialised) {
+      forces_init_(t, nt);
 #ifdef _OPENMP
 #pragma omp barrier
 #endif
+    }
     Index* touch = touch_.data() + static_cast<std::size_t>(t) * row_cap_;
     if (t == 0)
       contacts_rows_(i0, i1, p_.force, p_.torque, touch);
@@ -472,6 +482,10 @@ class Engine {
         const double* xr = (list_valid_ && x_build_.cols() == n) ? x_build_.data() : nullptr;
         for (int s = done; s < nsteps; ++s) {
           m2[static_cast<std::size_t>(t)] = integrate::kick_drift(p_, dt, n * t / nt, n * (t + 1) / nt, xr);
+          // Body forces of the block now (they need only the drifted block), so that this barrier
+          // and the single's also order them before the contacts: three barriers per step. If the
+          // step pauses for serial work, forces_(true) recomputes them.
+          forces_init_(t, nt);
 #pragma omp barrier
 #pragma omp single
           {
@@ -484,7 +498,7 @@ class Engine {
             }
           }
           if (paused) break;
-          forces_block_(t, nt, true);
+          forces_block_(t, nt, true, true);
 #pragma omp master
           {
             time_ += dt;
