@@ -304,6 +304,12 @@ class Engine {
   Vec3Field x_build_;                             // positions at the last neighbour build
   std::size_t row_cap_ = 1;                       // longest neighbour row seen
   std::vector<Index> touch_;                      // per-thread scratch, row_cap_ each
+  /// Geometry of one touching pair (pass 1b of contacts_rows_).
+  struct PairGeometry {
+    V3 n;
+    double delta, r_eff, m_eff, ci, cj;
+  };
+  std::vector<PairGeometry> geo_;                 // per-thread scratch, row_cap_ each
   std::int64_t eval_ = 0;                         // force evaluations so far (history stamps)
   std::int64_t steps_ = 0, deleted_ = 0, rebuilds_ = 0;
   bool forces_valid_ = false, list_valid_ = false;
@@ -400,6 +406,7 @@ class Engine {
         tbuf_[static_cast<std::size_t>(t)].resize(3, n);
       }
     if (touch_.size() < static_cast<std::size_t>(nt) * row_cap_) touch_.resize(static_cast<std::size_t>(nt) * row_cap_);
+    if (geo_.size() < static_cast<std::size_t>(nt) * row_cap_) geo_.resize(static_cast<std::size_t>(nt) * row_cap_);
   }
 
   /// Thread @p t's block: body and coupling forces, zeroed force buffer.
@@ -426,10 +433,11 @@ class Engine {
 #endif
     }
     Index* touch = touch_.data() + static_cast<std::size_t>(t) * row_cap_;
+    PairGeometry* geo = geo_.data() + static_cast<std::size_t>(t) * row_cap_;
     if (t == 0)
-      contacts_rows_(i0, i1, p_.force, p_.torque, touch);
+      contacts_rows_(i0, i1, p_.force, p_.torque, touch, geo);
     else
-      contacts_rows_(i0, i1, fbuf_[static_cast<std::size_t>(t - 1)], tbuf_[static_cast<std::size_t>(t - 1)], touch);
+      contacts_rows_(i0, i1, fbuf_[static_cast<std::size_t>(t - 1)], tbuf_[static_cast<std::size_t>(t - 1)], touch, geo);
 #ifdef _OPENMP
 #pragma omp barrier
 #endif
@@ -582,7 +590,7 @@ class Engine {
     prepare_buffers_(nt);
     if (nt == 1) {
       integrate::body_and_coupling_forces(p_, params_.gravity, 0, n);
-      contacts_rows_(0, n, p_.force, p_.torque, touch_.data());
+      contacts_rows_(0, n, p_.force, p_.torque, touch_.data(), geo_.data());
       if (kick) integrate::half_kick(p_, params_.dt, 0, n);
       return;
     }
@@ -594,7 +602,7 @@ class Engine {
 
   /// Pair and wall contacts of rows [i0, i1): forces into F, torques into T (both bodies).
   /// Raw pointers and V3 keep the kernel in registers (see contact/v3.hpp).
-  CFDDEM_DEM_HOT void contacts_rows_(Index i0, Index i1, Vec3Field& F, Vec3Field& T, Index* touch) {
+  CFDDEM_DEM_HOT void contacts_rows_(Index i0, Index i1, Vec3Field& F, Vec3Field& T, Index* touch, PairGeometry* geo) {
     const Index* off = list_.offsets().data();
     const Index* nb = list_.neighbors().data();
     const Index* woff = wall_list_.offsets().data();
@@ -625,31 +633,40 @@ class Engine {
         touch[nt_row] = k;
         nt_row += norm2(d) < rs * rs ? 1 : 0;
       }
-      // Pass 2: the contact kernels of the touching pairs. Row i's force and torque are summed in
-      // the output arrays (not in registers) and its x, v, omega re-read per contact: the kernel
-      // needs every register, and keeping row values live made GCC spill (measured with callgrind).
+      // Pass 1b: the geometry of the row's touching pairs (sqrt and division chains of different
+      // contacts overlap here; in the kernel loop they sat on the critical path of each contact).
       for (Index q = 0; q < nt_row; ++q) {
-        const Index k = touch[q];
-        const Index j = nb[k];
+        const Index j = nb[touch[q]];
         const V3 d = V3::load(X + 3 * i) - V3::load(X + 3 * j);
         const double rj = R[j];
         const double rs = ri + rj;
-        const double dsq = norm2(d);
-        History& h = pair_hist_[k];
-        if (h.touched != eval_ - 1) h = zero;
-        h.touched = eval_;
-        const double dist = std::sqrt(dsq);
+        const double dist = std::sqrt(norm2(d));
         const double delta = rs - dist;
         const double mj = M[j], ms = mi + mj;
         // One division for 1/dist, R* = r_i r_j / (r_i + r_j) and m* = m_i m_j / (m_i + m_j).
         const double inv = 1.0 / (dist * rs * ms);
-        const V3 nrm = (rs * ms * inv) * d;
-        const double ci = ri - 0.5 * delta, cj = rj - 0.5 * delta;
+        geo[q] = PairGeometry{(rs * ms * inv) * d, delta, ri * rj * dist * ms * inv, mi * mj * dist * rs * inv,
+                              ri - 0.5 * delta, rj - 0.5 * delta};
+      }
+      // Pass 2: the contact kernels of the touching pairs. Row i's force and torque are summed in
+      // the output arrays (not in registers) and its v, omega re-read per contact: the kernel
+      // needs every register, and keeping row values live made GCC spill (measured with callgrind).
+      for (Index q = 0; q < nt_row; ++q) {
+        const Index k = touch[q];
+        const Index j = nb[k];
+        const double rj = R[j];
+        const double mj = M[j];
+        History& h = pair_hist_[k];
+        if (h.touched != eval_ - 1) h = zero;
+        h.touched = eval_;
+        const PairGeometry& g = geo[q];
+        const V3 nrm = g.n;
+        const double delta = g.delta, ci = g.ci, cj = g.cj;
         const contact::PairCoefficients& c = crow[type[j]];
         const contact::ContactInput in{nrm,
                                        delta,
-                                       ri * rj * dist * ms * inv,
-                                       mi * mj * dist * rs * inv,
+                                       g.r_eff,
+                                       g.m_eff,
                                        ci,
                                        cj,
                                        V3::load(V + 3 * i) - V3::load(V + 3 * j),
