@@ -18,19 +18,9 @@
 #include <cstdlib>
 #include <new>
 
-namespace {
-std::atomic<long> g_news{0};
-}
-void* operator new(std::size_t n) {
-  ++g_news;
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"  // malloc/free pair of the replacement
-#endif
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "../support/count_new.hpp"
+
+using cfddem_test::g_news;
 
 using namespace cfddem;
 

@@ -7,7 +7,6 @@
 #include <new>
 
 namespace {
-std::atomic<long> g_news{0};
 std::atomic<long> g_eigen{0};
 }  // namespace
 #define EIGEN_RUNTIME_NO_MALLOC
@@ -22,13 +21,9 @@ std::atomic<long> g_eigen{0};
 #include <random>
 #include <vector>
 
-void* operator new(std::size_t n) {
-  ++g_news;
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "../support/count_new.hpp"
+
+using cfddem_test::g_news;
 
 using namespace cfddem;
 
