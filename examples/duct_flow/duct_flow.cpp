@@ -20,6 +20,7 @@
 #include <iostream>
 #include <map>
 #include <sstream>
+#include <type_traits>
 #include <string>
 #include <vector>
 
@@ -29,14 +30,18 @@ namespace {
 
 void usage() {
   std::cout <<
-      "duct_flow: volume-averaged PISO (cfddem::fluid::Piso) on the straight duct or the duct-cavity scene\n"
+      "duct_flow: PISO (cfddem::fluid::Piso or CollocatedPiso) on the straight duct or the duct-cavity scene\n"
       "usage: duct_flow --case straight|cavity --cells-per-dh N --re R [options]\n"
       "  --case straight|cavity   straight square duct of 8.5 Dh (from the developed profile) or the\n"
       "                           duct-cavity scene (from rest, sudden start)\n"
       "  --cells-per-dh N         cubic cells per hydraulic diameter (>= 4)\n"
       "  --re R                   Reynolds number U_avg Dh / nu\n"
       "options:\n"
-      "  --courant C              dt = C dx / U_avg (default 4: steady-state runs; use <= 0.5 for accurate transients)\n"
+      "  --arrangement staggered|collocated  staggered MAC (fluid::Piso, default) or collocated cell-centred U and p\n"
+      "                           with icoFoam's PISO and ddtCorr (fluid::CollocatedPiso: upwind, half-cell walls;\n"
+      "                           --convection, --wall do not apply). Use --courant 0.11 for the OpenFOAM anchor's dt\n"
+      "  --courant C              dt = C dx / U_avg (default 4: steady-state runs; use <= 0.5 for accurate transients;\n"
+      "                           the collocated steady state depends on dt, as OpenFOAM's does)\n"
       "  --t-end T                stop at T seconds at the latest (default 15 straight, 40 cavity)\n"
       "  --steady-tol E           steady (and stop) once dP stayed within E (relative) over 5 Dh/U (default 1e-6)\n"
       "  --correctors K           PISO correctors (default 2)\n"
@@ -117,17 +122,29 @@ int main(int argc, char** argv) {
     p.wall = get("wall", "quadratic") == "half" ? fluid::WallClosure::half_cell : fluid::WallClosure::quadratic;
     p.pressure_solver = get("pressure-solver", "mg") == "mic" ? fluid::PressureSolver::mic : fluid::PressureSolver::multigrid;
     p.max_courant = std::max(10.0, 10.0 * courant);  // cell Courant peaks near 4 U_avg-based Courant (slot under the block)
-    const auto t_setup0 = std::chrono::steady_clock::now();
-    fluid::Piso solver(scene, inlet, p);
+    const std::string arrangement = get("arrangement", "staggered");
+    if (arrangement != "staggered" && arrangement != "collocated") fail("--arrangement must be staggered or collocated");
+    const bool collocated = arrangement == "collocated";
+    if (collocated && (opt.count("convection") || opt.count("wall")))
+      fail("--convection and --wall apply to the staggered arrangement only (collocated: Gauss upwind and the half-cell wall gradient, as icoFoam)");
+    auto run = [&](auto& solver, std::chrono::steady_clock::time_point t_setup0) {
+    using Solver = std::decay_t<decltype(solver)>;
     if (straight && !plug) {
-      // start from the developed profile everywhere (the anchor does the same): copy the inlet faces
-      const auto w_in = solver.face_velocity(2);
-      const auto fd = solver.face_counts(2);
-      std::map<std::pair<long, long>, double> prof;
-      for (Index j = 0; j < fd[1]; ++j)
-        for (Index i = 0; i < fd[0]; ++i) prof[{long(i), long(j)}] = w_in[static_cast<std::size_t>(i + fd[0] * j)];
+      // start from the developed profile everywhere (the anchor does the same): copy the inlet values
       const double h = p.cell_size;
       const Vec3 o = scene.domain.lo;
+      std::map<std::pair<long, long>, double> prof;
+      if constexpr (std::is_same_v<Solver, fluid::Piso>) {
+        const auto w_in = solver.face_velocity(2);
+        const auto fd = solver.face_counts(2);
+        for (Index j = 0; j < fd[1]; ++j)
+          for (Index i = 0; i < fd[0]; ++i) prof[{long(i), long(j)}] = w_in[static_cast<std::size_t>(i + fd[0] * j)];
+      } else {
+        for (const auto& [c, w] : solver.inlet_speeds()) {
+          const auto a = solver.grid().ijk(c);
+          prof[{long(a[0]), long(a[1])}] = w;
+        }
+      }
       solver.set_velocity([&](const Vec3& x) {
         const long i = std::lround((x.x() - o.x()) / h - 0.5), j = std::lround((x.y() - o.y()) / h - 0.5);
         auto it = prof.find({i, j});
@@ -209,7 +226,7 @@ int main(int argc, char** argv) {
 
     std::ostringstream js;
     js.precision(8);
-    js << "{\"case\": \"" << kase << "\", \"cells_per_dh\": " << n << ", \"re\": " << re
+    js << "{\"case\": \"" << kase << "\", \"arrangement\": \"" << arrangement << "\", \"cells_per_dh\": " << n << ", \"re\": " << re
        << ", \"cells\": " << solver.grid().fluid_count() << ", ";
     if (straight) js << "\"f_re\": " << f * re << ", \"f_re_first_cell\": " << f_cell * re << ", ";
     else js << "\"f_over_f0\": " << f * re / analysis::square_duct_f_re << ", \"f_over_f0_first_cell\": "
@@ -224,6 +241,21 @@ int main(int argc, char** argv) {
        << ", \"max_courant\": " << max_co << ", \"pressure_iterations\": " << piters
        << ", \"setup_s\": " << setup_s << ", \"x_asymmetry_over_uavg\": " << asym << extra.str() << "}";
     std::cout << js.str() << std::endl;
+    };
+    const auto t_setup0 = std::chrono::steady_clock::now();
+    if (collocated) {
+      fluid::CollocatedPiso::Params cp;
+      cp.cell_size = p.cell_size;
+      cp.nu = p.nu;
+      cp.n_correctors = p.n_correctors;
+      cp.pressure_solver = p.pressure_solver;
+      cp.max_courant = p.max_courant;
+      fluid::CollocatedPiso solver(scene, inlet, cp);
+      run(solver, t_setup0);
+    } else {
+      fluid::Piso solver(scene, inlet, p);
+      run(solver, t_setup0);
+    }
   } catch (const std::exception& e) {
     std::cerr << "duct_flow: " << e.what() << "\n";
     return 1;

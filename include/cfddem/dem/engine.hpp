@@ -210,6 +210,8 @@ class Engine {
   [[nodiscard]] const Vec3Field& angular_velocities() const noexcept { return p_.omega; }
   [[nodiscard]] const ScalarField& radii() const noexcept { return p_.radius; }
   [[nodiscard]] const ScalarField& masses() const noexcept { return p_.mass; }
+  /// Stable particle ids by index (never reused; the coupler keys per-particle state by them).
+  [[nodiscard]] std::span<const std::int64_t> ids() const noexcept { return {p_.id.data(), p_.id.size()}; }
   [[nodiscard]] double dt() const noexcept { return params_.dt; }
   [[nodiscard]] double time() const noexcept { return time_; }
   [[nodiscard]] std::int64_t step_count() const noexcept { return steps_; }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cfddem/fluid/boundary.hpp>
+#include <cfddem/fluid/cartesian/collocated_piso.hpp>
 #include <cfddem/fluid/cartesian/piso.hpp>
 #include <cfddem/fluid/cartesian/pressure_solver.hpp>
 #include <cfddem/fluid/concepts.hpp>

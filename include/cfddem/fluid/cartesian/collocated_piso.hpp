@@ -1,0 +1,916 @@
+// SPDX-License-Identifier: MIT
+/// @file collocated_piso.hpp  icoFoam's discretisation on a uniform Cartesian grid: collocated
+/// (cell-centred) U and p, face fluxes phi, PISO with the Rhie-Chow-type ddtCorr of OpenFOAM v1912.
+///
+/// Built so that a user can run the same discretisation as OpenFOAM's icoFoam (Euler, Gauss
+/// upwind, Gauss linear uncorrected, PISO with 2 correctors) and verify code-to-code on the same
+/// grid; fluid::Piso (staggered MAC) stays the default policy (docs/fluid.md, "Collocated
+/// arrangement"). Cells of edge h, volume V = h^3, face area h^2; fluxes phi_f = U_f . S_f [m^3/s]
+/// point from the lower to the upper cell (interior faces) or out of the domain (boundary faces).
+///
+/// One step of dt (OpenFOAM v1912, icoFoam.C with fvm/fvc operators spelled out):
+/// - UEqn = ddt(U) + div(phi, U) - laplacian(nu, U), with phi from the previous step:
+///     a_P U_P - sum_N a_N U_N = b_P, a_P = V/dt + sum_f max(F_f, 0) + sum_f D_f + boundary terms,
+///     a_N = max(-F_f, 0) + nu h,  b_P = V/dt U_P^old + boundary sources,
+///   F_f the outward flux of the cell. Interior faces: D_f = nu h (|S_f| |d|^-1 = h^2 / h).
+///   Walls (domain walls and blocked cells): no flux, D = 2 nu h on the diagonal (wall half a cell
+///   away: deltaCoeff 2/h), value 0. Inlet (fixedValue U_b): diagonal + 2 nu h, source
+///   2 nu h U_b - F_b U_b (the boundary value is convected, not upwinded). Outlet (zeroGradient U):
+///   diagonal + F_b, no diffusion.
+/// - Momentum predictor: a_P U_P - sum a_N U_N = b_P - V grad p, grad p Gauss linear
+///   (grad p)_P = (1/V) sum_f p_f S_f, p_f the mean of the two cells, p_P on walls and inlet
+///   (zeroGradient), 0 on the outlet. Solved by red-black Gauss-Seidel to momentum_tol.
+/// - n_correctors times (rAU_P = V / a_P fixed within the step; H from the current U):
+///     HbyA_P = (b_P + sum a_N U_N) / a_P
+///     phiHbyA_f = interpolate(HbyA)_f . S_f + interpolate(rAU)_f ddtCorr_f
+///     ddtCorr_f = c_f (phi_f^old - interpolate(U^old)_f . S_f) / dt,
+///     c_f = 1 - min(|phi_f^old - interpolate(U^old)_f . S_f| / (|phi_f^old| + 1e-15), 1)
+///   (ddtScheme::fvcDdtPhiCoeff, the standard, non-experimental form), c_f = 0 on fixed-value
+///   faces (inlet; walls carry no flux), the formula on the outlet with U_b = U_P. Inlet faces of
+///   phiHbyA carry the inlet flux U_b . S_f, outlet faces HbyA_P . S_f + rAU_P ddtCorr_f.
+///     laplacian(interpolate(rAU), p) = div(phiHbyA): interior coefficient rAU_f h (rAU_f the
+///     mean), outlet 2 h rAU_P with p = 0 on the face, walls and inlet zeroGradient;
+///     phi = phiHbyA - rAU_f h (p_N - p_P) (outlet: - 2 h rAU_P (0 - p_P));
+///     U_P = HbyA_P - rAU_P (grad p)_P (Gauss linear as above); outlet U_b = U_P.
+///   Conjugate gradients with the aggregation multigrid (default) or MIC(0) preconditioner, warm
+///   started: first correctors to relative reduction pressure_rel_tol (OpenFOAM's p relTol), the
+///   last until the largest cell divergence of phi is below pressure_tol U_scale h^2.
+/// The steady state is a fixed point of this step, so it depends on dt through rAU and ddtCorr
+/// (as OpenFOAM's does) and not on the solver tolerances.
+///
+/// Volume-averaged terms: Ksl (implicit, -Ksl/rho (U - Us) as fvm::Sp in UEqn, so it enters
+/// a_P and rAU) and the explicit force density (f/rho in b_P, so in H) are supported. eps_f must
+/// be 1 in every cell: step() throws InvalidArgument otherwise (use fluid::Piso for
+/// volume-averaged flow with eps_f < 1).
+///
+/// Queries: U, grad p, curl U and DU/Dt at cell centres with ghost values (mirrored U at walls,
+/// 2 U_b - U across inlets, copies elsewhere), trilinear; grad p for the queries is the mean of the
+/// available face differences (one-sided at walls, p = 0 half a cell out at outlets), which
+/// reproduces linear p up to walls (the solver's own Gauss gradient does not, next to walls).
+/// No allocation inside step(); OpenMP over cells for grids of >= parallel_min_work cells.
+#pragma once
+
+#include <cfddem/core/error.hpp>
+#include <cfddem/core/types.hpp>
+#include <cfddem/core/validate.hpp>
+#include <cfddem/fluid/boundary.hpp>
+#include <cfddem/fluid/cartesian/multigrid.hpp>
+#include <cfddem/fluid/cartesian/piso.hpp>
+#include <cfddem/fluid/cartesian/pressure_solver.hpp>
+#include <cfddem/fluid/concepts.hpp>
+#include <cfddem/fluid/grid.hpp>
+#include <cfddem/fluid/inlet_profile.hpp>
+#include <cfddem/geometry/scene.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace cfddem::fluid {
+
+class CollocatedPiso {
+ public:
+  static constexpr std::string_view name = "collocated_piso";
+
+  struct Params {
+    double cell_size = 0.0;         ///< cubic cell edge h [m]; every domain extent must be a multiple of it
+    double nu = 1.002e-6;           ///< kinematic viscosity [m^2/s]
+    double rho = 1000.0;            ///< density [kg/m^3]
+    int n_correctors = 2;           ///< PISO pressure corrections per step (icoFoam nCorrectors)
+    double max_courant = 10.0;      ///< user limit on the cell Courant number dt/(2V) sum_f |phi_f|
+    PressureSolver pressure_solver = PressureSolver::multigrid;
+    int momentum_max_sweeps = 200;  ///< red-black Gauss-Seidel sweeps of the predictor at most
+    double momentum_tol = 1e-10;    ///< predictor stops when the largest change per sweep < tol * U_scale
+    double pressure_tol = 2e-11;    ///< last corrector: largest cell divergence < tol * U_scale * h^2
+    double pressure_rel_tol = 0.05; ///< other correctors: residual reduction factor (OpenFOAM relTol)
+    bool ddt_corr = true;           ///< icoFoam's ddtCorr; false drops it (diagnostic, checkerboard-prone)
+    int min_cells_across = 4;       ///< refuse inlets narrower than this many cells
+
+    void validate() const {
+      constexpr std::string_view o = "CollocatedPiso::Params";
+      require_positive(o, "cell_size", cell_size, "m");
+      require_positive(o, "nu", nu, "m^2/s", "the viscosity must be positive");
+      require_positive(o, "rho", rho, "kg/m^3");
+      require_in_range(o, "n_correctors", n_correctors, "", 1, Bound::closed, 10, Bound::closed);
+      require_positive(o, "max_courant", max_courant, "");
+      require_in_range(o, "momentum_max_sweeps", momentum_max_sweeps, "", 1, Bound::closed, 1e5, Bound::closed);
+      require_positive(o, "momentum_tol", momentum_tol, "");
+      require_in_range(o, "pressure_tol", pressure_tol, "", 0.0, Bound::open, 1e-3, Bound::closed);
+      require_in_range(o, "pressure_rel_tol", pressure_rel_tol, "", 0.0, Bound::closed, 1.0, Bound::open);
+      require_in_range(o, "min_cells_across", min_cells_across, "", 1, Bound::closed, 1e6, Bound::closed);
+    }
+  };
+
+  /// Builds the grid over @p scene (InvalidArgument for non-cubic cells, inlets narrower than
+  /// min_cells_across, bad parameters). Starts at rest with p = 0 and the inlet value at t = 0.
+  CollocatedPiso(const geometry::Scene& scene, const Inlet& inlet, const Params& p)
+      : prm_((p.validate(), p)), grid_(scene, Grid::Params{p.cell_size}), inlet_(inlet) {
+    if (std::find(scene.faces.begin(), scene.faces.end(), geometry::FaceKind::inlet) != scene.faces.end()) inlet.validate();
+    setup_cells();
+    setup_inlets();
+    setup_pressure();
+    const Index nc = grid_.size();
+    eps_.assign(static_cast<std::size_t>(nc), 1.0);
+    ksl_.assign(static_cast<std::size_t>(nc), 0.0);
+    us_ = Vec3Field::Zero(3, nc);
+    force_ = Vec3Field::Zero(3, nc);
+    p_grid_.assign(static_cast<std::size_t>(nc), 0.0);
+    const Index np = (grid_.count(0) + 2) * (grid_.count(1) + 2) * (grid_.count(2) + 2);
+    uc_ = Vec3Field::Zero(3, np);
+    uc_old_ = uc_;
+    gq_ = uc_;
+    vort_ = uc_;
+    dudt_ = uc_;
+    setup_ghosts();
+    apply_inlet(0.0);
+    flux_from_velocity();
+    update_cell_fields(0.0);
+  }
+
+  // ---------------------------------------------------------------- FluidSolver interface
+  [[nodiscard]] CellGridView cells() const noexcept { return grid_.view(); }
+  [[nodiscard]] const Grid& grid() const noexcept { return grid_; }
+  [[nodiscard]] Index locate(const Vec3& x) const noexcept { return grid_.locate(x); }
+  [[nodiscard]] Vec3 velocity_at(const Vec3& x) const noexcept { return trilinear(uc_, x); }
+  [[nodiscard]] Vec3 pressure_gradient_at(const Vec3& x) const noexcept { return trilinear(gq_, x); }
+  [[nodiscard]] Vec3 vorticity_at(const Vec3& x) const noexcept { return trilinear(vort_, x); }
+  [[nodiscard]] Vec3 acceleration_at(const Vec3& x) const noexcept { return trilinear(dudt_, x); }
+  [[nodiscard]] double density() const noexcept { return prm_.rho; }
+  [[nodiscard]] double viscosity() const noexcept { return prm_.nu; }
+  [[nodiscard]] std::span<double> void_fraction() noexcept { return eps_; }
+  [[nodiscard]] std::span<double> exchange_coefficient() noexcept { return ksl_; }
+  [[nodiscard]] std::span<const double> void_fraction() const noexcept { return eps_; }
+  [[nodiscard]] std::span<const double> exchange_coefficient() const noexcept { return ksl_; }
+  [[nodiscard]] Vec3Field& particle_velocity() noexcept { return us_; }
+  [[nodiscard]] Vec3Field& force_density() noexcept { return force_; }
+  [[nodiscard]] double time() const noexcept { return t_; }
+  [[nodiscard]] long steps() const noexcept { return steps_; }
+
+  /// OpenFOAM's cell Courant number: dt / (2 V) max_cell sum_faces |phi_f|.
+  [[nodiscard]] double courant_number(double dt) const noexcept { return dt * max_cell_rate(); }
+  /// Largest dt the user's max_courant allows for the current field (and the full inlet value).
+  [[nodiscard]] double max_dt() const noexcept {
+    const double s = std::max(max_cell_rate(), inlet_peak_ / grid_.cell_size());
+    return s > 0.0 ? prm_.max_courant / s : INFINITY;
+  }
+
+  /// Advances one step of @p dt [s]. Throws InvalidArgument for dt <= 0, dt above the Courant
+  /// limit or eps_f != 1 in a cell; NumericalError when the field is no longer finite.
+  void step(double dt) {
+    require_positive("CollocatedPiso::step", "dt", dt, "s");
+    const double co = dt * std::max(max_cell_rate(), inlet_peak_ * inlet_.ramp_factor(t_ + dt, ramp_time_) / grid_.cell_size());
+    if (co > prm_.max_courant)
+      throw InvalidArgument("CollocatedPiso::step: dt = " + detail::format_value(dt) + " s gives Courant number " +
+                            detail::format_value(co) + " above max_courant = " + detail::format_value(prm_.max_courant) +
+                            "; use dt <= " + detail::format_value(dt * prm_.max_courant / co) + " s or raise max_courant");
+    check_void_fraction();
+    const double t_new = t_ + dt;
+    std::copy(u_.data(), u_.data() + u_.size(), u_old_.data());
+    std::copy(phi_.begin(), phi_.end(), phi_old_.begin());
+    apply_inlet(t_new);  // boundary values at the new time; the matrix still uses phi^old
+    assemble_momentum(dt);
+    gauss_gradient();
+    last_sweeps_ = solve_momentum();
+    build_pressure_matrix();
+    prepare_pressure_solver();
+    ddt_correction(dt);
+    const double us = velocity_scale();
+    const double h = grid_.cell_size();
+    last_piters_ = 0;
+    for (int corr = 0; corr < prm_.n_correctors; ++corr) {
+      const bool final_corr = corr + 1 == prm_.n_correctors;
+      compute_hbya();
+      flux_hbya();
+      pressure_rhs();
+      last_piters_ += solve_pressure(prm_.pressure_tol * us * h * h, final_corr ? 0.0 : prm_.pressure_rel_tol);
+      correct_flux();
+      gauss_gradient();
+      correct_velocity();
+    }
+    last_div_ = flux_divergence();
+    if (!std::isfinite(last_div_))
+      throw NumericalError("CollocatedPiso::step: non-finite field at step " + std::to_string(steps_ + 1) +
+                           ", t = " + detail::format_value(t_new) + " s");
+    t_ = t_new;
+    ++steps_;
+    scatter_pressure();
+    update_cell_fields(dt);
+  }
+
+  // ---------------------------------------------------------------- state access
+  /// Sets U in every fluid cell from @p f (at the cell centre) and the fluxes to interpolate(U).S_f
+  /// (inlet faces keep the inlet flux): OpenFOAM's createPhi. The pressure is left as is.
+  void set_velocity(const std::function<Vec3(const Vec3&)>& f) {
+    for (Index q = 0; q < m_; ++q) u_.col(q) = f(grid_.centre(cells_[static_cast<std::size_t>(q)]));
+    flux_from_velocity();
+    update_cell_fields(0.0);
+  }
+  /// Sets the kinematic pressure of every fluid cell from @p f (for tests of the queries).
+  void set_pressure(const std::function<double(const Vec3&)>& f) {
+    for (Index q = 0; q < m_; ++q) p_[static_cast<std::size_t>(q)] = f(grid_.centre(cells_[static_cast<std::size_t>(q)]));
+    scatter_pressure();
+    update_cell_fields(0.0);
+  }
+  /// Kinematic pressure per grid cell [m^2/s^2] (0 in blocked cells).
+  [[nodiscard]] std::span<const double> pressure() const noexcept { return p_grid_; }
+  /// Cell-centred velocity of fluid cell @p c (flat grid index).
+  [[nodiscard]] Vec3 cell_velocity(Index c) const {
+    const auto a = grid_.ijk(c);
+    return uc_.col(pad(a[0], a[1], a[2]));
+  }
+  /// The inlet faces: (flat index of the fluid cell behind the face, full normal speed into the
+  /// domain [m/s] before the start-up factor).
+  [[nodiscard]] std::vector<std::pair<Index, double>> inlet_speeds() const {
+    std::vector<std::pair<Index, double>> r;
+    for (Index f = nfi_; f < nf_; ++f)
+      if (fkind_[static_cast<std::size_t>(f - nfi_)] == side_inlet)
+        r.emplace_back(cells_[static_cast<std::size_t>(fo_[static_cast<std::size_t>(f)])], ub_[static_cast<std::size_t>(f - nfi_)]);
+    return r;
+  }
+  /// Face fluxes [m^3/s]: interior faces first (from the lower to the upper cell), then the inlet
+  /// and outlet faces (outward).
+  [[nodiscard]] std::span<const double> face_flux() const noexcept { return phi_; }
+  [[nodiscard]] Index interior_face_count() const noexcept { return nfi_; }
+  /// Largest |sum of outward face fluxes| over the fluid cells, relative to U_scale h^2, computed
+  /// from the current fluxes.
+  [[nodiscard]] double flux_divergence() const noexcept {
+    double mx = 0.0;
+#ifdef _OPENMP
+#pragma omp parallel for reduction(max : mx) schedule(static) if(m_ >= parallel_min_work)
+#endif
+    for (Index q = 0; q < m_; ++q) {
+      double s = 0.0;
+      for (int k = 0; k < 6; ++k)
+        if (side_[static_cast<std::size_t>(6 * q + k)] != side_wall) s += out_flux(phi_, q, k);
+      mx = std::max(mx, std::abs(s));
+    }
+    const double h = grid_.cell_size();
+    return mx / (velocity_scale() * h * h);
+  }
+  /// Largest cell divergence after the last step, relative to U_scale h^2.
+  [[nodiscard]] double last_divergence() const noexcept { return last_div_; }
+  [[nodiscard]] int last_pressure_iterations() const noexcept { return last_piters_; }
+  [[nodiscard]] int last_momentum_sweeps() const noexcept { return last_sweeps_; }
+  [[nodiscard]] double ramp_time() const noexcept { return ramp_time_; }
+  [[nodiscard]] double inlet_width() const noexcept { return inlet_width_; }
+  [[nodiscard]] const Params& params() const noexcept { return prm_; }
+  /// Volumetric flow into the domain through the inlet faces at the current time [m^3/s].
+  [[nodiscard]] double inlet_flow() const noexcept {
+    double s = 0.0;
+    for (Index f = nfi_; f < nf_; ++f)
+      if (fkind_[static_cast<std::size_t>(f - nfi_)] == side_inlet) s -= phi_[static_cast<std::size_t>(f)];
+    return s;
+  }
+
+ private:
+  enum : std::uint8_t { side_interior = 0, side_wall = 1, side_inlet = 2, side_outlet = 3 };
+
+  [[nodiscard]] Index pad(Index i, Index j, Index k) const noexcept {
+    return (i + 1) + (grid_.count(0) + 2) * ((j + 1) + (grid_.count(1) + 2) * (k + 1));
+  }
+  /// Outward flux of compact cell q through its side k (a face must exist there).
+  [[nodiscard]] double out_flux(const std::vector<double>& fl, Index q, int k) const noexcept {
+    const auto f = static_cast<std::size_t>(sface_[static_cast<std::size_t>(6 * q + k)]);
+    if (static_cast<Index>(f) < nfi_) return (k & 1) ? fl[f] : -fl[f];  // upper side: q is the owner
+    return fl[f];
+  }
+
+  void setup_cells() {
+    const auto n = grid_.counts();
+    const Index nc = grid_.size();
+    cmap_.assign(static_cast<std::size_t>(nc), -1);
+    m_ = 0;
+    for (Index c = 0; c < nc; ++c)
+      if (grid_.is_fluid(c)) cmap_[static_cast<std::size_t>(c)] = static_cast<std::int32_t>(m_++);
+    cells_.resize(static_cast<std::size_t>(m_));
+    for (Index c = 0; c < nc; ++c)
+      if (cmap_[static_cast<std::size_t>(c)] >= 0) cells_[static_cast<std::size_t>(cmap_[static_cast<std::size_t>(c)])] = static_cast<std::int32_t>(c);
+    const auto sm = static_cast<std::size_t>(m_);
+    nb_.assign(6 * sm, -1);
+    side_.assign(6 * sm, side_wall);
+    sface_.assign(6 * sm, -1);
+    // interior faces: owner = lower cell, one per (cell, +axis) pair
+    fo_.clear();
+    fn_.clear();
+    fa_.clear();
+    fs_.clear();
+    for (Index q = 0; q < m_; ++q) {
+      const auto a = grid_.ijk(cells_[static_cast<std::size_t>(q)]);
+      for (int ax = 0; ax < 3; ++ax) {
+        std::array<Index, 3> b = a;
+        b[static_cast<std::size_t>(ax)] += 1;
+        if (!grid_.is_fluid(b[0], b[1], b[2])) continue;
+        const auto nq = cmap_[static_cast<std::size_t>(grid_.index(b[0], b[1], b[2]))];
+        const auto f = static_cast<std::int32_t>(fo_.size());
+        fo_.push_back(static_cast<std::int32_t>(q));
+        fn_.push_back(nq);
+        fa_.push_back(static_cast<std::uint8_t>(ax));
+        fs_.push_back(1);
+        const auto so = static_cast<std::size_t>(6 * q + 2 * ax + 1), sn = static_cast<std::size_t>(6 * nq + 2 * ax);
+        nb_[so] = nq;
+        nb_[sn] = static_cast<std::int32_t>(q);
+        side_[so] = side_[sn] = side_interior;
+        sface_[so] = sface_[sn] = f;
+      }
+    }
+    nfi_ = static_cast<Index>(fo_.size());
+    // boundary faces on inlet and outlet domain faces
+    fkind_.clear();
+    for (Index q = 0; q < m_; ++q) {
+      const auto a = grid_.ijk(cells_[static_cast<std::size_t>(q)]);
+      for (int k = 0; k < 6; ++k) {
+        const int ax = k / 2, up = k % 2;
+        const Index i = a[static_cast<std::size_t>(ax)];
+        const bool on_domain_face = up ? i == n[static_cast<std::size_t>(ax)] - 1 : i == 0;
+        if (!on_domain_face) continue;
+        const auto kind = grid_.scene().faces[static_cast<std::size_t>(k)];
+        if (kind == geometry::FaceKind::wall) continue;
+        const auto f = static_cast<std::int32_t>(fo_.size());
+        fo_.push_back(static_cast<std::int32_t>(q));
+        fn_.push_back(-1);
+        fa_.push_back(static_cast<std::uint8_t>(ax));
+        fs_.push_back(static_cast<std::int8_t>(up ? 1 : -1));
+        const std::uint8_t t = kind == geometry::FaceKind::inlet ? side_inlet : side_outlet;
+        fkind_.push_back(t);
+        side_[static_cast<std::size_t>(6 * q + k)] = t;
+        sface_[static_cast<std::size_t>(6 * q + k)] = f;
+      }
+    }
+    nf_ = static_cast<Index>(fo_.size());
+    const auto sf = static_cast<std::size_t>(nf_);
+    phi_.assign(sf, 0.0);
+    phi_old_ = phi_;
+    phib_ = phi_;
+    ddtc_ = phi_;
+    ub_.assign(sf - static_cast<std::size_t>(nfi_), 0.0);
+    ubv_.assign(sf - static_cast<std::size_t>(nfi_), 0.0);
+    u_ = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, m_);
+    u_old_ = u_;
+    hbya_ = u_;
+    b_ = u_;
+    gradp_ = u_;
+    ap_.assign(sm, 0.0);
+    rau_.assign(sm, 0.0);
+    a_.assign(6 * sm, 0.0);
+    p_.assign(sm, 0.0);
+    rhs_.assign(sm, 0.0);
+    red_.clear();
+    black_.clear();
+    for (Index q = 0; q < m_; ++q) {
+      const auto a = grid_.ijk(cells_[static_cast<std::size_t>(q)]);
+      ((a[0] + a[1] + a[2]) % 2 == 0 ? red_ : black_).push_back(static_cast<std::int32_t>(q));
+    }
+  }
+
+  void setup_inlets() {
+    const double h = grid_.cell_size();
+    std::array<Vec3, 6> lo, hi;
+    std::array<bool, 6> any{};
+    for (auto& v : lo) v = Vec3::Constant(INFINITY);
+    for (auto& v : hi) v = Vec3::Constant(-INFINITY);
+    auto side_of = [&](Index f) { return 2 * int(fa_[static_cast<std::size_t>(f)]) + (fs_[static_cast<std::size_t>(f)] > 0 ? 1 : 0); };
+    for (Index f = nfi_; f < nf_; ++f) {
+      if (fkind_[static_cast<std::size_t>(f - nfi_)] != side_inlet) continue;
+      const auto s = static_cast<std::size_t>(side_of(f));
+      const Vec3 x = face_centre(f);
+      lo[s] = lo[s].cwiseMin(x - Vec3::Constant(0.5 * h));
+      hi[s] = hi[s].cwiseMax(x + Vec3::Constant(0.5 * h));
+      any[s] = true;
+    }
+    DuctProfile duct;
+    bool first = true;
+    for (int s = 0; s < 6; ++s) {
+      const auto ss = static_cast<std::size_t>(s);
+      if (!any[ss]) continue;
+      const int d = s / 2, a1 = (d + 1) % 3, a2 = (d + 2) % 3;
+      const double w1 = hi[ss][a1] - lo[ss][a1], w2 = hi[ss][a2] - lo[ss][a2];
+      const double across = std::min(w1, w2) / h;
+      if (across + 1e-9 < prm_.min_cells_across)
+        throw InvalidArgument("CollocatedPiso::Params: cell_size = " + detail::format_value(h) + " m gives " +
+                              detail::format_value(std::round(across)) + " cells across the inlet, fewer than min_cells_across = " +
+                              std::to_string(prm_.min_cells_across) + "; use a smaller cell_size");
+      if (first) {
+        inlet_width_ = std::min(w1, w2);
+        first = false;
+      }
+      double sum = 0.0;
+      int cnt = 0;
+      for (Index f = nfi_; f < nf_; ++f) {
+        if (fkind_[static_cast<std::size_t>(f - nfi_)] != side_inlet || side_of(f) != s) continue;
+        const Vec3 x = face_centre(f);
+        double v = 0.0;
+        switch (inlet_.shape) {
+          case InletShape::fully_developed_duct:
+            v = inlet_.u_mean * duct((x[a1] - lo[ss][a1]) / w1, (x[a2] - lo[ss][a2]) / w2);
+            break;
+          case InletShape::uniform: v = inlet_.u_mean; break;
+          case InletShape::user: v = inlet_.user_profile(x); break;
+        }
+        ub_[static_cast<std::size_t>(f - nfi_)] = v;
+        sum += v;
+        ++cnt;
+      }
+      if (inlet_.rescale_to_mean && inlet_.shape != InletShape::user && sum > 0.0) {
+        const double scale = inlet_.u_mean * double(cnt) / sum;
+        for (Index f = nfi_; f < nf_; ++f)
+          if (fkind_[static_cast<std::size_t>(f - nfi_)] == side_inlet && side_of(f) == s) ub_[static_cast<std::size_t>(f - nfi_)] *= scale;
+      }
+    }
+    inlet_peak_ = 0.0;
+    for (double v : ub_) inlet_peak_ = std::max(inlet_peak_, std::abs(v));
+    const double u_ref = inlet_.shape == InletShape::user ? inlet_peak_ : inlet_.u_mean;
+    ramp_time_ = inlet_.ramp_time > 0.0 ? inlet_.ramp_time
+                                        : (u_ref > 0.0 && inlet_width_ > 0.0 ? 25.0 * inlet_width_ / u_ref : 1.0);
+  }
+
+  [[nodiscard]] Vec3 face_centre(Index f) const {
+    const auto sf = static_cast<std::size_t>(f);
+    Vec3 x = grid_.centre(cells_[static_cast<std::size_t>(fo_[sf])]);
+    x[fa_[sf]] += 0.5 * grid_.cell_size() * double(fs_[sf]);
+    return x;
+  }
+
+  void setup_pressure() {
+    pmat_.resize(m_);
+    pcg_.resize(m_);
+    for (Index f = 0; f < nfi_; ++f) {
+      const auto sf = static_cast<std::size_t>(f);
+      pmat_.upper[static_cast<std::size_t>(3 * fo_[sf] + fa_[sf])] = fn_[sf];
+    }
+    if (prm_.pressure_solver == PressureSolver::multigrid) {
+      std::vector<std::array<Index, 3>> ijk(static_cast<std::size_t>(m_));
+      for (Index q = 0; q < m_; ++q) ijk[static_cast<std::size_t>(q)] = grid_.ijk(cells_[static_cast<std::size_t>(q)]);
+      mg_.setup(ijk, pmat_);
+    }
+  }
+  void prepare_pressure_solver() {
+    if (prm_.pressure_solver == PressureSolver::multigrid) mg_.update(pmat_);
+    else pcg_.factor(pmat_);
+  }
+  int solve_pressure(double abs_tol, double rel_tol) {
+    if (prm_.pressure_solver == PressureSolver::multigrid) return mg_.solve(pmat_, rhs_.data(), p_.data(), abs_tol, rel_tol);
+    return pcg_.solve(pmat_, rhs_.data(), p_.data(), abs_tol, rel_tol);
+  }
+
+  void check_void_fraction() const {
+    for (Index c = 0; c < grid_.size(); ++c) {
+      const double e = eps_[static_cast<std::size_t>(c)];
+      if (e != 1.0 && grid_.is_fluid(c))
+        throw InvalidArgument("CollocatedPiso::step: void_fraction()[" + std::to_string(c) + "] = " + detail::format_value(e) +
+                              " out of range [1, 1]; the collocated arrangement solves eps_f = 1 only: use fluid::Piso for volume-averaged flow");
+    }
+  }
+
+  /// Inlet boundary values (vector U_b per inlet face) and inlet fluxes at time @p t.
+  void apply_inlet(double t) {
+    const double fct = inlet_.ramp_factor(t, ramp_time_);
+    const double h2 = grid_.cell_size() * grid_.cell_size();
+    for (Index f = nfi_; f < nf_; ++f) {
+      const auto b = static_cast<std::size_t>(f - nfi_);
+      if (fkind_[b] != side_inlet) continue;
+      ubv_[b] = -double(fs_[static_cast<std::size_t>(f)]) * ub_[b] * fct;  // component along the face axis
+      phi_[static_cast<std::size_t>(f)] = -ub_[b] * fct * h2;
+    }
+  }
+  [[nodiscard]] Vec3 inlet_vector(Index f) const noexcept {
+    Vec3 v = Vec3::Zero();
+    v[fa_[static_cast<std::size_t>(f)]] = ubv_[static_cast<std::size_t>(f - nfi_)];
+    return v;
+  }
+
+  /// phi = interpolate(U) . S_f (interior: mean; outlet: U_P); inlet faces keep the inlet flux.
+  void flux_from_velocity() {
+    const double h2 = grid_.cell_size() * grid_.cell_size();
+    for (Index f = 0; f < nf_; ++f) {
+      const auto sf = static_cast<std::size_t>(f);
+      const int ax = fa_[sf];
+      if (f < nfi_) phi_[sf] = 0.5 * (u_(ax, fo_[sf]) + u_(ax, fn_[sf])) * h2;
+      else if (fkind_[static_cast<std::size_t>(f - nfi_)] == side_outlet) phi_[sf] = double(fs_[sf]) * u_(ax, fo_[sf]) * h2;
+    }
+  }
+
+  void assemble_momentum(double dt) {
+    const double h = grid_.cell_size(), vol = h * h * h, nu = prm_.nu, rho = prm_.rho;
+    const double dnu = nu * h;
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static) if(m_ >= parallel_min_work)
+#endif
+    for (Index q = 0; q < m_; ++q) {
+      const auto c = static_cast<Index>(cells_[static_cast<std::size_t>(q)]);
+      const double k = ksl_[static_cast<std::size_t>(c)] / rho;
+      double ap = vol / dt + k * vol;
+      Vec3 b = vol / dt * u_old_.col(q) + k * vol * us_.col(c) + vol / rho * force_.col(c);
+      double* aq = &a_[static_cast<std::size_t>(6 * q)];
+      for (int s = 0; s < 6; ++s) {
+        aq[s] = 0.0;
+        switch (side_[static_cast<std::size_t>(6 * q + s)]) {
+          case side_interior: {
+            const double F = out_flux(phi_old_, q, s);
+            ap += std::max(F, 0.0) + dnu;
+            aq[s] = std::max(-F, 0.0) + dnu;
+            break;
+          }
+          case side_wall: ap += 2.0 * dnu; break;
+          case side_inlet: {
+            const auto f = static_cast<Index>(sface_[static_cast<std::size_t>(6 * q + s)]);
+            const double F = phi_old_[static_cast<std::size_t>(f)];
+            const Vec3 ub = inlet_vector(f);
+            ap += 2.0 * dnu;
+            b += (2.0 * dnu - F) * ub;
+            break;
+          }
+          case side_outlet: ap += phi_old_[static_cast<std::size_t>(sface_[static_cast<std::size_t>(6 * q + s)])]; break;
+          default: break;
+        }
+      }
+      ap_[static_cast<std::size_t>(q)] = ap;
+      rau_[static_cast<std::size_t>(q)] = vol / ap;
+      b_.col(q) = b;
+    }
+  }
+
+  /// Gauss linear gradient of p into gradp_ (p_f: mean inside, p_P on walls and inlet, 0 on outlets).
+  void gauss_gradient() {
+    const double h = grid_.cell_size();
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static) if(m_ >= parallel_min_work)
+#endif
+    for (Index q = 0; q < m_; ++q) {
+      const double pp = p_[static_cast<std::size_t>(q)];
+      for (int ax = 0; ax < 3; ++ax) {
+        double pf[2];
+        for (int up = 0; up < 2; ++up) {
+          const auto s = static_cast<std::size_t>(6 * q + 2 * ax + up);
+          switch (side_[s]) {
+            case side_interior: pf[up] = 0.5 * (pp + p_[static_cast<std::size_t>(nb_[s])]); break;
+            case side_outlet: pf[up] = 0.0; break;
+            default: pf[up] = pp; break;
+          }
+        }
+        gradp_(ax, q) = (pf[1] - pf[0]) / h;
+      }
+    }
+  }
+
+  /// Momentum predictor a_P U_P - sum a_N U_N = b_P - V grad p: red-black Gauss-Seidel.
+  int solve_momentum() {
+    const double vol = std::pow(grid_.cell_size(), 3);
+    const double tol = prm_.momentum_tol * velocity_scale();
+    int sweep = 0;
+    while (sweep < prm_.momentum_max_sweeps) {
+      ++sweep;
+      double change = 0.0;
+      for (int colour = 0; colour < 2; ++colour) {
+        const auto& list = colour == 0 ? red_ : black_;
+        const Index nl = static_cast<Index>(list.size());
+#ifdef _OPENMP
+#pragma omp parallel for reduction(max : change) schedule(static) if(nl >= parallel_min_work)
+#endif
+        for (Index r = 0; r < nl; ++r) {
+          const Index q = list[static_cast<std::size_t>(r)];
+          Vec3 s = b_.col(q) - vol * gradp_.col(q);
+          const double* aq = &a_[static_cast<std::size_t>(6 * q)];
+          for (int k = 0; k < 6; ++k)
+            if (aq[k] != 0.0) s += aq[k] * u_.col(nb_[static_cast<std::size_t>(6 * q + k)]);
+          const Vec3 v = s / ap_[static_cast<std::size_t>(q)];
+          change = std::max(change, (v - u_.col(q)).cwiseAbs().maxCoeff());
+          u_.col(q) = v;
+        }
+      }
+      if (change <= tol) break;
+    }
+    return sweep;
+  }
+
+  /// ddtCorr_f without the rAU factor: c_f (phi^old - interpolate(U^old).S_f) / dt.
+  void ddt_correction(double dt) {
+    const double h2 = grid_.cell_size() * grid_.cell_size();
+    if (!prm_.ddt_corr) {
+      std::fill(ddtc_.begin(), ddtc_.end(), 0.0);
+      return;
+    }
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static) if(nf_ >= parallel_min_work)
+#endif
+    for (Index f = 0; f < nf_; ++f) {
+      const auto sf = static_cast<std::size_t>(f);
+      const int ax = fa_[sf];
+      double interp;
+      if (f < nfi_) interp = 0.5 * (u_old_(ax, fo_[sf]) + u_old_(ax, fn_[sf])) * h2;
+      else if (fkind_[static_cast<std::size_t>(f - nfi_)] == side_outlet) interp = double(fs_[sf]) * u_old_(ax, fo_[sf]) * h2;
+      else {
+        ddtc_[sf] = 0.0;  // fixed-value U: ddtCouplingCoeff = 0
+        continue;
+      }
+      const double corr = phi_old_[sf] - interp;
+      const double c = 1.0 - std::min(std::abs(corr) / (std::abs(phi_old_[sf]) + 1e-15), 1.0);
+      ddtc_[sf] = c * corr / dt;
+    }
+  }
+
+  void compute_hbya() {
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static) if(m_ >= parallel_min_work)
+#endif
+    for (Index q = 0; q < m_; ++q) {
+      Vec3 s = b_.col(q);
+      const double* aq = &a_[static_cast<std::size_t>(6 * q)];
+      for (int k = 0; k < 6; ++k)
+        if (aq[k] != 0.0) s += aq[k] * u_.col(nb_[static_cast<std::size_t>(6 * q + k)]);
+      hbya_.col(q) = s / ap_[static_cast<std::size_t>(q)];
+    }
+  }
+
+  /// phiHbyA into phib_ (inlet faces: the inlet flux).
+  void flux_hbya() {
+    const double h2 = grid_.cell_size() * grid_.cell_size();
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static) if(nf_ >= parallel_min_work)
+#endif
+    for (Index f = 0; f < nf_; ++f) {
+      const auto sf = static_cast<std::size_t>(f);
+      const int ax = fa_[sf];
+      const auto o = static_cast<Index>(fo_[sf]);
+      if (f < nfi_) {
+        const auto n = static_cast<Index>(fn_[sf]);
+        phib_[sf] = 0.5 * (hbya_(ax, o) + hbya_(ax, n)) * h2 +
+                    0.5 * (rau_[static_cast<std::size_t>(o)] + rau_[static_cast<std::size_t>(n)]) * ddtc_[sf];
+      } else if (fkind_[static_cast<std::size_t>(f - nfi_)] == side_outlet) {
+        phib_[sf] = double(fs_[sf]) * hbya_(ax, o) * h2 + rau_[static_cast<std::size_t>(o)] * ddtc_[sf];
+      } else {
+        phib_[sf] = phi_[sf];
+      }
+    }
+  }
+
+  void build_pressure_matrix() {
+    const double h = grid_.cell_size();
+    std::fill(pmat_.diag.begin(), pmat_.diag.end(), 0.0);
+    for (Index f = 0; f < nfi_; ++f) {
+      const auto sf = static_cast<std::size_t>(f);
+      const auto o = static_cast<std::size_t>(fo_[sf]), n = static_cast<std::size_t>(fn_[sf]);
+      const double k = 0.5 * (rau_[o] + rau_[n]) * h;
+      pmat_.diag[o] += k;
+      pmat_.diag[n] += k;
+      pmat_.upper_coef[3 * o + fa_[sf]] = -k;
+    }
+    for (Index f = nfi_; f < nf_; ++f)
+      if (fkind_[static_cast<std::size_t>(f - nfi_)] == side_outlet) {
+        const auto o = static_cast<std::size_t>(fo_[static_cast<std::size_t>(f)]);
+        pmat_.diag[o] += 2.0 * h * rau_[o];
+      }
+  }
+
+  void pressure_rhs() {
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static) if(m_ >= parallel_min_work)
+#endif
+    for (Index q = 0; q < m_; ++q) {
+      double s = 0.0;
+      for (int k = 0; k < 6; ++k)
+        if (side_[static_cast<std::size_t>(6 * q + k)] != side_wall) s += out_flux(phib_, q, k);
+      rhs_[static_cast<std::size_t>(q)] = -s;
+    }
+  }
+
+  /// phi = phiHbyA - pEqn.flux().
+  void correct_flux() {
+    const double h = grid_.cell_size();
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static) if(nf_ >= parallel_min_work)
+#endif
+    for (Index f = 0; f < nf_; ++f) {
+      const auto sf = static_cast<std::size_t>(f);
+      const auto o = static_cast<std::size_t>(fo_[sf]);
+      if (f < nfi_) {
+        const auto n = static_cast<std::size_t>(fn_[sf]);
+        phi_[sf] = phib_[sf] - 0.5 * (rau_[o] + rau_[n]) * h * (p_[n] - p_[o]);
+      } else if (fkind_[static_cast<std::size_t>(f - nfi_)] == side_outlet) {
+        phi_[sf] = phib_[sf] + 2.0 * h * rau_[o] * p_[o];
+      }
+    }
+  }
+
+  void correct_velocity() {
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static) if(m_ >= parallel_min_work)
+#endif
+    for (Index q = 0; q < m_; ++q) u_.col(q) = hbya_.col(q) - rau_[static_cast<std::size_t>(q)] * gradp_.col(q);
+  }
+
+  void scatter_pressure() {
+    for (Index q = 0; q < m_; ++q) p_grid_[static_cast<std::size_t>(cells_[static_cast<std::size_t>(q)])] = p_[static_cast<std::size_t>(q)];
+  }
+
+  [[nodiscard]] double velocity_scale() const noexcept {
+    double s = inlet_peak_ * inlet_.ramp_factor(t_, ramp_time_);
+    for (Index q = 0; q < m_; ++q) s = std::max(s, u_.col(q).cwiseAbs().maxCoeff());
+    return s > 0.0 ? s : 1.0;
+  }
+  /// max over cells of sum_faces |phi_f| / (2 V) [1/s].
+  [[nodiscard]] double max_cell_rate() const noexcept {
+    double mx = 0.0;
+    for (Index q = 0; q < m_; ++q) {
+      double s = 0.0;
+      for (int k = 0; k < 6; ++k)
+        if (side_[static_cast<std::size_t>(6 * q + k)] != side_wall) s += std::abs(out_flux(phi_, q, k));
+      mx = std::max(mx, s);
+    }
+    return 0.5 * mx / std::pow(grid_.cell_size(), 3);
+  }
+
+  // ---- cell-centred fields with ghosts for the point queries
+  void update_cell_fields(double dt) {
+    const double h = grid_.cell_size();
+    std::swap(uc_, uc_old_);
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static) if(m_ >= parallel_min_work)
+#endif
+    for (Index q = 0; q < m_; ++q) {
+      const auto a = grid_.ijk(cells_[static_cast<std::size_t>(q)]);
+      const Index pc = pad(a[0], a[1], a[2]);
+      uc_.col(pc) = u_.col(q);
+      const double pp = p_[static_cast<std::size_t>(q)];
+      for (int ax = 0; ax < 3; ++ax) {
+        double gsum = 0.0;
+        int gn = 0;
+        for (int up = 0; up < 2; ++up) {
+          const auto s = static_cast<std::size_t>(6 * q + 2 * ax + up);
+          const double sg = up ? 1.0 : -1.0;
+          if (side_[s] == side_interior) {
+            gsum += sg * (p_[static_cast<std::size_t>(nb_[s])] - pp) / h;
+            ++gn;
+          } else if (side_[s] == side_outlet) {
+            gsum += sg * (0.0 - pp) / (0.5 * h);
+            ++gn;
+          }
+        }
+        gq_(ax, pc) = gn > 0 ? gsum / gn : 0.0;
+      }
+    }
+    fill_ghosts(uc_, true);
+    fill_ghosts(gq_, false);
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static) if(m_ >= parallel_min_work)
+#endif
+    for (Index q = 0; q < m_; ++q) {
+      const auto a = grid_.ijk(cells_[static_cast<std::size_t>(q)]);
+      const Index pc = pad(a[0], a[1], a[2]);
+      Eigen::Matrix3d g;  // g(i, j) = d U_i / d x_j
+      for (int j = 0; j < 3; ++j) {
+        std::array<Index, 3> lo = a, hi = a;
+        lo[static_cast<std::size_t>(j)] -= 1;
+        hi[static_cast<std::size_t>(j)] += 1;
+        g.col(j) = (uc_.col(pad(hi[0], hi[1], hi[2])) - uc_.col(pad(lo[0], lo[1], lo[2]))) / (2.0 * h);
+      }
+      vort_.col(pc) = Vec3(g(2, 1) - g(1, 2), g(0, 2) - g(2, 0), g(1, 0) - g(0, 1));
+      const Vec3 u = uc_.col(pc);
+      Vec3 acc = g * u;
+      if (dt > 0.0) acc += (u - Vec3(uc_old_.col(pc))) / dt;
+      dudt_.col(pc) = acc;
+    }
+    fill_ghosts(vort_, false);
+    fill_ghosts(dudt_, false);
+  }
+
+  /// Ghost cells of the padded layer, filled in order of their distance from the fluid (as in
+  /// Piso): velocity mirrored across walls (0 on the wall), 2 U_b - U across inlet faces, copied
+  /// across outlets; other fields copied (zero gradient). Edge and corner ghosts average the
+  /// ghosts filled before them.
+  void setup_ghosts() {
+    const auto n = grid_.counts();
+    const Index np = (n[0] + 2) * (n[1] + 2) * (n[2] + 2);
+    std::vector<std::uint8_t> level(static_cast<std::size_t>(np), 255);
+    for (Index q = 0; q < m_; ++q) {
+      const auto a = grid_.ijk(cells_[static_cast<std::size_t>(q)]);
+      level[static_cast<std::size_t>(pad(a[0], a[1], a[2]))] = 0;
+    }
+    ghosts_.clear();
+    ghost_src_.clear();
+    ghost_begin_.assign(1, 0);
+    for (std::uint8_t lv = 1; lv <= 3; ++lv) {
+      std::vector<Index> now;
+      for (Index k = -1; k <= n[2]; ++k)
+        for (Index j = -1; j <= n[1]; ++j)
+          for (Index i = -1; i <= n[0]; ++i) {
+            const Index pc = pad(i, j, k);
+            if (level[static_cast<std::size_t>(pc)] != 255) continue;
+            const std::array<Index, 3> a{i, j, k};
+            const auto first = ghost_src_.size();
+            for (int d = 0; d < 3; ++d)
+              for (int side = -1; side <= 1; side += 2) {
+                std::array<Index, 3> b = a;
+                b[static_cast<std::size_t>(d)] += side;
+                if (b[static_cast<std::size_t>(d)] < -1 || b[static_cast<std::size_t>(d)] > n[static_cast<std::size_t>(d)]) continue;
+                const Index pb = pad(b[0], b[1], b[2]);
+                if (level[static_cast<std::size_t>(pb)] >= lv) continue;
+                const bool outside = a[static_cast<std::size_t>(d)] < 0 || a[static_cast<std::size_t>(d)] >= n[static_cast<std::size_t>(d)];
+                const bool b_inside = b[static_cast<std::size_t>(d)] >= 0 && b[static_cast<std::size_t>(d)] < n[static_cast<std::size_t>(d)];
+                std::uint8_t kind = 0;  // 0 wall mirror, 1 outlet copy, 2 inlet 2 U_b - U
+                Index face = -1;
+                if (outside && b_inside) {
+                  const int k6 = 2 * d + (side < 0 ? 1 : 0);  // the domain face crossed, seen from b
+                  const auto fk = grid_.scene().faces[static_cast<std::size_t>(k6)];
+                  if (fk == geometry::FaceKind::outlet) kind = 1;
+                  if (fk == geometry::FaceKind::inlet && level[static_cast<std::size_t>(pb)] == 0) {
+                    kind = 2;
+                    const auto q = cmap_[static_cast<std::size_t>(grid_.index(b[0], b[1], b[2]))];
+                    face = sface_[static_cast<std::size_t>(6 * q + k6)];
+                  }
+                }
+                ghost_src_.push_back(GhostSource{pb, face, kind});
+              }
+            if (ghost_src_.size() == first) continue;
+            now.push_back(pc);
+            ghosts_.push_back(pc);
+            ghost_begin_.push_back(ghost_src_.size());
+          }
+      for (Index pc : now) level[static_cast<std::size_t>(pc)] = lv;
+    }
+  }
+
+  void fill_ghosts(Vec3Field& fld, bool velocity) const {
+    for (std::size_t g = 0; g < ghosts_.size(); ++g) {
+      Vec3 s = Vec3::Zero();
+      for (std::size_t q = ghost_begin_[g]; q < ghost_begin_[g + 1]; ++q) {
+        const auto& src = ghost_src_[q];
+        const Vec3 v = fld.col(src.cell);
+        if (!velocity || src.kind == 1) s += v;
+        else if (src.kind == 2) s += 2.0 * inlet_vector(src.face) - v;
+        else s -= v;
+      }
+      fld.col(ghosts_[g]) = s / double(ghost_begin_[g + 1] - ghost_begin_[g]);
+    }
+  }
+
+  [[nodiscard]] Vec3 trilinear(const Vec3Field& fld, const Vec3& x) const noexcept {
+    const auto n = grid_.counts();
+    std::array<Index, 3> i0{};
+    std::array<double, 3> t{};
+    for (int a = 0; a < 3; ++a) {
+      double s = (x[a] - grid_.origin()[a]) / grid_.cell_size() - 0.5;
+      s = std::clamp(s, -0.5, double(n[static_cast<std::size_t>(a)]) - 0.5);
+      Index b = static_cast<Index>(std::floor(s));
+      b = std::clamp<Index>(b, -1, n[static_cast<std::size_t>(a)] - 1);
+      i0[static_cast<std::size_t>(a)] = b;
+      t[static_cast<std::size_t>(a)] = s - double(b);
+    }
+    Vec3 r = Vec3::Zero();
+    for (int c = 0; c < 8; ++c) {
+      const int di = c & 1, dj = (c >> 1) & 1, dk = (c >> 2) & 1;
+      const double w = (di ? t[0] : 1.0 - t[0]) * (dj ? t[1] : 1.0 - t[1]) * (dk ? t[2] : 1.0 - t[2]);
+      r += w * fld.col(pad(i0[0] + di, i0[1] + dj, i0[2] + dk));
+    }
+    return r;
+  }
+
+  Params prm_;
+  Grid grid_;
+  Inlet inlet_;
+  double t_ = 0.0;
+  long steps_ = 0;
+  double ramp_time_ = 1.0, inlet_width_ = 0.0, inlet_peak_ = 0.0;
+  double last_div_ = 0.0;
+  int last_piters_ = 0, last_sweeps_ = 0;
+
+  Index m_ = 0, nfi_ = 0, nf_ = 0;               ///< fluid cells, interior faces, all faces
+  std::vector<std::int32_t> cmap_, cells_;        ///< grid -> compact (-1 blocked), compact -> grid
+  std::vector<std::int32_t> nb_, sface_;          ///< per cell side: neighbour, face (-1 for walls)
+  std::vector<std::uint8_t> side_;                ///< per cell side: interior / wall / inlet / outlet
+  std::vector<std::int32_t> fo_, fn_;             ///< face owner (lower or boundary cell), neighbour (-1)
+  std::vector<std::uint8_t> fa_, fkind_;          ///< face axis; boundary face kind (inlet / outlet)
+  std::vector<std::int8_t> fs_;                   ///< +1 interior; outward sign along the axis for boundary faces
+  std::vector<double> ub_, ubv_;                  ///< inlet: full inward speed; current U_b along the axis
+  std::vector<double> phi_, phi_old_, phib_, ddtc_;
+  Eigen::Matrix<double, 3, Eigen::Dynamic> u_, u_old_, hbya_, b_, gradp_;
+  std::vector<double> ap_, rau_, a_, p_, rhs_;
+  std::vector<std::int32_t> red_, black_;
+
+  std::vector<double> eps_, ksl_, p_grid_;
+  Vec3Field us_, force_;
+
+  SevenPointMatrix pmat_;
+  PcgMic pcg_;
+  PcgMultigrid mg_;
+
+  Vec3Field uc_, uc_old_, gq_, vort_, dudt_;
+  struct GhostSource {
+    Index cell;         ///< padded index of the source
+    Index face;         ///< inlet boundary face (kind 2)
+    std::uint8_t kind;
+  };
+  std::vector<Index> ghosts_;
+  std::vector<std::size_t> ghost_begin_;
+  std::vector<GhostSource> ghost_src_;
+};
+
+static_assert(FluidSolver<CollocatedPiso>);
+
+}  // namespace cfddem::fluid
