@@ -93,6 +93,32 @@ def main():
             n, uc[n]["dt"], uc[n]["steps_to_steady"], uc[n]["t_ss_1e-4_s"], w, c, o.get("dt", float("nan")),
             o.get("steps_ss_0.0001"), "%.2f" % o["t_ss_0.0001"] if o.get("t_ss_0.0001") else "-", w_of, c_of,
             w_of / w, c_of / c))
+    colloc = all(os.path.exists(os.path.join(d, "collocated_%s_%d.log" % (k, n))) for n in ns for k in ("straight", "cavity"))
+    if colloc:
+        cs = {n: last_json(os.path.join(d, "collocated_straight_%d.log" % n)) for n in ns}
+        cc = {n: last_json(os.path.join(d, "collocated_cavity_%d.log" % n)) for n in ns}
+        print("\n## Collocated arrangement (duct_flow --arrangement collocated, icoFoam's discretisation) against OpenFOAM,"
+              " same grid, same dt, first-cell dP (the anchor's definition), both serial")
+        print("| case | N | cells | dt [s] | cfddem collocated | OpenFOAM | collocated / OpenFOAM - 1 | steps | steady | t_ss 1e-4 [s] | wall [s] | wall to ss [s] | OpenFOAM steps to ss | OpenFOAM wall to ss [s] |")
+        print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+        for n in ns:
+            o = of.get("duct_N%02d" % n, {})
+            r = cs[n]
+            ofre = o.get("fRe", float("nan"))
+            print("| straight f Re | %d | %d | %.6g | %.4f | %.4f | %+.3f %% | %d | %s | %.2f | %.1f | %.2f | %s | %s |" % (
+                n, r["cells"], r["dt"], r["f_re_first_cell"], ofre, 100 * (r["f_re_first_cell"] / ofre - 1), r["steps"],
+                r["steady"], r["t_ss_1e-4_s"], r["wall_time_s"], r["wall_time_to_steady_s"], o.get("steps_ss_0.0001"),
+                "%.1f" % o["wall_ss_0.0001"] if o.get("wall_ss_0.0001") else "-"))
+        for n in ns:
+            o = of.get("cav_N%02d" % n, {})
+            r = cc[n]
+            oa = o.get("f_over_f0_analytic", float("nan"))
+            print("| cavity f/f0 | %d | %d | %.6g | %.4f | %.4f | %+.3f %% | %d | %s | %.2f | %.1f | %.2f | %s | %s |" % (
+                n, r["cells"], r["dt"], r["f_over_f0_first_cell"], oa, 100 * (r["f_over_f0_first_cell"] / oa - 1), r["steps"],
+                r["steady"], r["t_ss_1e-4_s"], r["wall_time_s"], r["wall_time_to_steady_s"], o.get("steps_ss_0.0001"),
+                "%.1f" % o["wall_ss_0.0001"] if o.get("wall_ss_0.0001") else "-"))
+        print("(collocated f/f0 with cfddem's inlet-plane dP: %s)" % ", ".join("N %d: %.4f" % (n, cc[n]["f_over_f0"]) for n in ns))
+
     p = os.path.join(d, "cavity_re1241.log")
     if os.path.exists(p):
         r = last_json(p)
@@ -113,6 +139,11 @@ def main():
         h = last_json(os.path.join(d, "cavity_re50_half.log"))
         q = last_json(os.path.join(d, "cavity_re50_quadratic.log"))
         print("| %.4f | %.4f | %.4f | %.4f |" % (of50, h["f_over_f0"], h["f_over_f0_first_cell"], q["f_over_f0"]))
+        pc = os.path.join(d, "collocated_cavity_re50.log")
+        if os.path.exists(pc):
+            c = last_json(pc)
+            print("cfddem --arrangement collocated (dt = 0.5 dx/U as the anchor, first-cell dP): %.4f (%+.3f %% vs OpenFOAM), %d steps, %.1f s wall" % (
+                c["f_over_f0_first_cell"], 100 * (c["f_over_f0_first_cell"] / of50 - 1), c["steps"], c["wall_time_s"]))
 
 
 if __name__ == "__main__":

@@ -7,7 +7,9 @@
 #
 # Usage: bench/fluid/compare_openfoam.sh [path/to/duct_flow]
 #   env: SCRATCH (default /tmp/cfddem_fluid_compare), REUSE_OPENFOAM=1 reuses finished anchor runs,
-#        COURANT (duct_flow dt = COURANT dx / U_avg, default 4), THREADS (duct_flow OpenMP threads, default 1)
+#        COURANT (duct_flow dt = COURANT dx / U_avg, default 4), THREADS (duct_flow OpenMP threads, default 1),
+#        COLLOCATED=0 skips the collocated (icoFoam-equivalent) runs, which use the anchor's dt
+#        (COLLOCATED_COURANT, default 0.11 dx/U_avg at Re 500; 0.5 at Re 50) and stop at t = 30 s or steady.
 set -e
 HERE=$(dirname "$(readlink -f "$0")")
 DUCT_FLOW=${1:-$HERE/../../build/fluid/bin/duct_flow}
@@ -53,6 +55,20 @@ for n in 8 10 12; do
   "$DUCT_FLOW" --case cavity --cells-per-dh $n --re 500 --courant "$COURANT" --threads "$THREADS" --t-end 40 \
       --csv "$OURS/cavity_$n.csv" > "$OURS/cavity_$n.log"
 done
+if [ "${COLLOCATED:-1}" = 1 ]; then
+  CC=${COLLOCATED_COURANT:-0.11}
+  echo "[$(date +%T)] duct_flow --arrangement collocated cavity Re 50 N=8 (dt = 0.5 dx/U, the anchor's)"
+  "$DUCT_FLOW" --arrangement collocated --case cavity --cells-per-dh 8 --re 50 --courant 0.5 --threads "$THREADS" --t-end 200 \
+      > "$OURS/collocated_cavity_re50.log"
+  for n in 8 10 12; do
+    echo "[$(date +%T)] duct_flow --arrangement collocated straight N=$n (dt = $CC dx/U)"
+    "$DUCT_FLOW" --arrangement collocated --case straight --cells-per-dh $n --re 500 --courant "$CC" --threads "$THREADS" \
+        --t-end 15 > "$OURS/collocated_straight_$n.log"
+    echo "[$(date +%T)] duct_flow --arrangement collocated cavity N=$n (dt = $CC dx/U)"
+    "$DUCT_FLOW" --arrangement collocated --case cavity --cells-per-dh $n --re 500 --courant "$CC" --threads "$THREADS" \
+        --t-end 30 > "$OURS/collocated_cavity_$n.log"
+  done
+fi
 echo "[$(date +%T)] duct_flow cavity Re 1241 N=12 (centre plane vs the anchor's symmetric t = 15 s sample)"
 "$DUCT_FLOW" --case cavity --cells-per-dh 12 --re 1241 --courant 1 --threads "$THREADS" --t-end 15 --steady-tol 1e-12 \
     --compare-csv "$ANCHOR/cav_Re1241_N12_t15_symmetric_centreplane.csv" > "$OURS/cavity_re1241.log"

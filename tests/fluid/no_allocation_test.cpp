@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Piso::step must not allocate (COMMON performance rule): count global operator new calls around
+// Piso::step and CollocatedPiso::step must not allocate (COMMON performance rule): count global operator new calls around
 // steps of a developed duct-cavity flow (the throwing paths, which build messages, are not taken),
 // and forbid Eigen's own heap allocations (EIGEN_RUNTIME_NO_MALLOC, with eigen_assert throwing so
 // it works in optimised builds too).
@@ -9,6 +9,7 @@
   do {                  \
     if (!(x)) throw std::runtime_error("Eigen assertion: " #x); \
   } while (false)
+#include <cfddem/fluid/cartesian/collocated_piso.hpp>
 #include <cfddem/fluid/cartesian/piso.hpp>
 #include <cfddem/geometry/duct_cavity.hpp>
 
@@ -42,4 +43,21 @@ TEST_CASE("a PISO step does not allocate", "[fluid][piso][performance]") {
     CHECK(g_news.load() == before);
     CHECK(s.velocity_at(Vec3(0.0, 0.01, -0.02)).z() > 0.0);
   }
+}
+
+TEST_CASE("a collocated PISO step does not allocate", "[fluid][collocated][performance]") {
+  fluid::CollocatedPiso::Params p;
+  p.cell_size = 0.02 / 8;
+  p.nu = 1.0023e-6;
+  fluid::Inlet in;
+  in.u_mean = 0.025;
+  fluid::CollocatedPiso s(geometry::duct_cavity(), in, p);
+  const double dt = 0.5 * p.cell_size / in.u_mean;
+  s.step(dt);  // first step outside the count
+  const long before = g_news.load();
+  Eigen::internal::set_is_malloc_allowed(false);
+  for (int k = 0; k < 5; ++k) s.step(dt);
+  Eigen::internal::set_is_malloc_allowed(true);
+  CHECK(g_news.load() == before);
+  CHECK(s.velocity_at(Vec3(0.0, 0.01, -0.02)).z() > 0.0);
 }
