@@ -107,6 +107,53 @@ TEST_CASE("collocated duct: f Re equals the exact discrete developed solution (h
              WithinRel(u * phi[5 + n * 7] / mean_phi, 1e-3));
 }
 
+TEST_CASE("collocated duct from the series inlet: f Re approaches the discrete value downstream", "[fluid][collocated]") {
+  // The fully developed inlet (converged series sampled at the face centres, as OpenFOAM's anchor)
+  // is not the discrete developed profile, so the flow adjusts over the first Dh (this is why the
+  // anchor's inlet-to-outlet f Re, 53.26 at 12 cells and Re 500, lies below the 2-D value 55.44).
+  // At Re 50 the adjustment is short: f Re over windows of 0.5 Dh must rise monotonically towards
+  // the discrete 55.441 from below and be within 0.5 % of it by 3 Dh.
+  const int n = 12;
+  const Eigen::VectorXd phi = discrete_duct_phi(n);
+  const double f_re_discrete = 2.0 / phi.mean();
+  const double dh = 0.02, nu = 1.0023e-6, re = 50.0, u = re * nu / dh, h = dh / n;
+  fluid::Inlet in;
+  in.u_mean = u;
+  in.start = fluid::StartUp::sudden;
+  fluid::CollocatedPiso::Params p;
+  p.cell_size = h;
+  p.nu = nu;
+  fluid::CollocatedPiso s(geometry::straight_duct(dh, 4.0), in, p);
+  std::vector<double> w_in(static_cast<std::size_t>(n * n), 0.0);
+  for (const auto& cw : s.inlet_speeds()) {
+    const auto a = s.grid().ijk(cw.first);
+    w_in[static_cast<std::size_t>(a[0] + n * a[1])] = cw.second;
+  }
+  s.set_velocity([&](const Vec3& x) {
+    const int i = std::clamp(static_cast<int>(std::floor((x.x() + 0.5 * dh) / h)), 0, n - 1);
+    const int j = std::clamp(static_cast<int>(std::floor(x.y() / h)), 0, n - 1);
+    return Vec3(0.0, 0.0, w_in[static_cast<std::size_t>(i + n * j)]);
+  });
+  const double dt = h / u;
+  auto window_f_re = [&](double z_dh) {
+    const double z1 = (z_dh * n + 0.5) * h, z2 = z1 + 0.5 * dh;
+    return 2.0 * analysis::pressure_drop(s, 2, z1, z2) / (z2 - z1) * dh * dh / (u * nu);
+  };
+  double g_old = 0.0;
+  for (int k = 0; k < 2000; ++k) {
+    s.step(dt);
+    const double g = window_f_re(2.0);
+    if (k > 20 && std::abs(g - g_old) < 1e-10 * g) break;
+    g_old = g;
+  }
+  const double f1 = window_f_re(1.0), f2 = window_f_re(2.0), f3 = window_f_re(3.0);
+  INFO("f Re over [1, 1.5], [2, 2.5], [3, 3.5] Dh: " << f1 << ", " << f2 << ", " << f3);
+  CHECK(f1 < f2);
+  CHECK(f2 < f3);
+  CHECK(f3 < f_re_discrete);
+  CHECK_THAT(f3, WithinRel(f_re_discrete, 5e-3));
+}
+
 TEST_CASE("collocated: face-flux divergence below 1e-10 after every step", "[fluid][collocated]") {
   // duct-cavity scene at 8 cells per Dh (4864 cells, blocked cavity and block), exponential
   // start-up, both pressure preconditioners; the divergence is recomputed from the fluxes
