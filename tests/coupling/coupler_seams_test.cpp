@@ -75,6 +75,7 @@ class StubDem {
     }
     r_[n - 1] = r;
     m_[n - 1] = rho * 4.0 / 3.0 * pi * r * r * r;
+    id_.push_back(n - 1);
   }
   [[nodiscard]] Index particle_count() const { return x_.cols(); }
   [[nodiscard]] const Vec3Field& positions() const { return x_; }
@@ -82,6 +83,7 @@ class StubDem {
   [[nodiscard]] const Vec3Field& angular_velocities() const { return w_; }
   [[nodiscard]] const ScalarField& radii() const { return r_; }
   [[nodiscard]] const ScalarField& masses() const { return m_; }
+  [[nodiscard]] std::span<const std::int64_t> ids() const { return id_; }
   ScalarField& coupling_beta() { return beta_; }
   Vec3Field& coupling_fluid_velocity() { return uf_; }
   Vec3Field& coupling_force() { return fc_; }
@@ -108,6 +110,7 @@ class StubDem {
   double dt_, t_ = 0.0;
   Vec3 g_;
   Vec3Field x_, v_, w_, uf_, fc_, tc_;
+  std::vector<std::int64_t> id_;
   ScalarField r_, m_, beta_, x_add_;
 };
 static_assert(dem::DemEngine<StubDem>);

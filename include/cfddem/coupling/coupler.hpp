@@ -25,10 +25,11 @@
 /// particle-inertia part), Basset history.
 ///
 /// Data are structure-of-arrays held by the coupler and sized when the particle count changes; a
-/// steady loop does not allocate. Per-particle state (Basset history, correction memory, previous
-/// velocity for the added-mass reaction) follows the DEM's particle index: with a DEM that reorders
-/// its particles (dem::Engine with reorder_every > 0) those states are mixed up at a reordering;
-/// use reorder_every = 0 with them.
+/// steady loop does not allocate. Per-particle state kept from one coupling step to the next (Basset
+/// history, correction memory, previous velocity for the added-mass reaction) follows the particle
+/// by the DEM's stable ids: when the ids at the indices change (the DEM reordered, removed or
+/// inserted particles) the coupler moves that state to the new indices (allocating then only), and
+/// a new particle starts without history.
 #pragma once
 
 #include <cfddem/core/error.hpp>
@@ -36,6 +37,7 @@
 #include <cfddem/core/validate.hpp>
 #include <cfddem/coupling/force_set.hpp>
 #include <cfddem/coupling/momentum.hpp>
+#include <cfddem/coupling/particle_remap.hpp>
 #include <cfddem/coupling/time_step_advice.hpp>
 #include <cfddem/coupling/transfer.hpp>
 #include <cfddem/coupling/undisturbed_velocity.hpp>
@@ -55,6 +57,7 @@
 #include <cstddef>
 #include <cstdio>
 #include <optional>
+#include <span>
 #include <string>
 #include <tuple>
 #include <type_traits>
@@ -291,6 +294,7 @@ class Coupler {
   double t_ = 0.0;
   long steps_ = 0;
   bool initialized_ = false, have_v_prev_ = false;
+  IdTracker ids_;
   CouplingBalance balance_;
   TimeStepAdvice advice_;
   // cell fields
@@ -300,12 +304,26 @@ class Coupler {
   ScalarField d_, vol_, eps_p_, beta_, beta_dem_, m_add_;
   Vec3Field u_int_, u_self_, u_f_, f_exp_, f_react_, v_fs_, v_prev_;
 
+  /// Sizes the per-step particle arrays (recomputed every coupling step, nothing to keep).
   void resize_(Index n) {
     if (beta_.size() == n) return;
     for (ScalarField* f : {&d_, &vol_, &eps_p_, &beta_, &beta_dem_, &m_add_}) f->setZero(n);
-    for (Vec3Field* f : {&u_int_, &u_self_, &u_f_, &f_exp_, &f_react_, &v_fs_, &v_prev_}) f->setZero(3, n);
-    have_v_prev_ = false;
-    if (basset_) basset_state_ = basset_->make_state(n);
+    for (Vec3Field* f : {&u_int_, &u_self_, &u_f_, &f_exp_, &f_react_, &v_fs_}) f->setZero(3, n);
+  }
+  /// Moves the state kept across coupling steps to the current indices when the DEM's ids changed.
+  void follow_particles_(Index n) {
+    if (!ids_.update(dem_.ids())) return;
+    const std::span<const Index> old = ids_.old_index_of_new();
+    require(static_cast<Index>(old.size()) == n, "Coupler", "the DEM's ids() must hold particle_count() entries");
+    // previous velocity: a new particle gets its current one (no added-mass reaction at its first step)
+    Vec3Field vp(3, n);
+    for (Index i = 0; i < n; ++i) vp.col(i) = old[i] >= 0 ? Vec3(v_prev_.col(old[i])) : Vec3(dem_.velocities().col(i));
+    v_prev_ = std::move(vp);
+    if (basset_) {
+      if (basset_state_.size() == 0) basset_state_ = basset_->make_state(n);
+      else basset_state_.remap(old);
+    }
+    if constexpr (!correction::is_noop_v<Correction>) correction_.remap(old);
   }
 
   template <std::size_t I>
@@ -355,6 +373,7 @@ class Coupler {
   void couple_() {
     const void_fraction::StructuredCells g = structured_cells(fluid_.cells());
     const Index n = static_cast<Index>(dem_.particle_count());
+    follow_particles_(n);
     resize_(n);
     const Vec3Field& x = dem_.positions();
     const Vec3Field& v = dem_.velocities();

@@ -9,12 +9,14 @@
 #pragma once
 
 #include <cfddem/core/constants.hpp>
+#include <cfddem/core/remap_blocks.hpp>
 #include <cfddem/core/types.hpp>
 #include <cfddem/core/validate.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <concepts>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -36,16 +38,19 @@ struct ParticleState {
   double eps_f = 1.0;                     ///< fluid fraction at the particle [-]
 };
 
-/// An undisturbed-velocity correction. The coupler calls, per coupling step: begin(ctx, n) once;
-/// then per particle p (in any order, possibly from several threads for distinct p):
-/// self_velocity(p, state), and after the forces record(p, J) with the impulse J the particle gives
-/// the fluid during the coming fluid step.
+/// An undisturbed-velocity correction. The coupler calls, per coupling step: remap(old_index_of_new)
+/// if the DEM's particle indices changed since the last step (reordering, removal, insertion: the
+/// correction moves its per-particle memory; -1 marks a new particle); begin(ctx, n) once; then per
+/// particle p (in any order, possibly from several threads for distinct p): self_velocity(p, state),
+/// and after the forces record(p, J) with the impulse J the particle gives the fluid during the
+/// coming fluid step.
 ///
 /// Requirements (one per line):
 template <class C>
 concept UndisturbedVelocityCorrection = requires(C c, const Context& ctx, Index n, Index p, const ParticleState& st,
-                                                 const Vec3& v) {
+                                                 const Vec3& v, std::span<const Index> old_index_of_new) {
   { C::name } -> std::convertible_to<std::string_view>;  // for logs and output headers
+  { c.remap(old_index_of_new) };                          // particle i was old_index_of_new[i] (-1: new)
   { c.begin(ctx, n) };                                    // new coupling step with n particles (may size storage)
   { c.self_velocity(p, st) } -> std::same_as<Vec3>;       // estimated self-induced velocity at p [m/s]
   { c.record(p, v) };                                     // impulse [N s] p gives the fluid in the coming step
@@ -57,6 +62,7 @@ template <class C> inline constexpr bool is_noop_v = requires { requires C::is_n
 struct None {
   static constexpr std::string_view name = "none";
   static constexpr bool is_noop = true;
+  void remap(std::span<const Index>) noexcept {}
   void begin(const Context&, Index) noexcept {}
   [[nodiscard]] Vec3 self_velocity(Index, const ParticleState&) const noexcept { return Vec3::Zero(); }
   void record(Index, const Vec3&) noexcept {}
@@ -125,8 +131,19 @@ class RegularisedStokeslet {
   explicit RegularisedStokeslet(const Params& p) : p_(p) { p_.validate(); }
   [[nodiscard]] const Params& params() const noexcept { return p_; }
 
-  /// Sizes the ring buffers on the first call and when n or the coupling step changes (allocation
-  /// only then). A change of n resets every particle's memory (indices no longer match).
+  /// Moves each particle's memory to its new index (allocates; only when the DEM's indices changed).
+  void remap(std::span<const Index> old_index_of_new) {
+    if (m_ == 0) return;  // nothing recorded yet: begin() sizes the buffers
+    const auto m = static_cast<std::size_t>(m_);
+    remap_blocks(j_, 3 * m, old_index_of_new, 0.0);
+    remap_blocks(xk_, 3 * m, old_index_of_new, 0.0);
+    remap_blocks(tk_, m, old_index_of_new, -static_cast<double>(INFINITY));
+    remap_blocks(x_, 3, old_index_of_new, 0.0);
+    remap_blocks(head_, 1, old_index_of_new, Index{0});
+    n_ = static_cast<Index>(old_index_of_new.size());
+  }
+  /// Sizes the ring buffers on the first call and when the coupling step changes (allocation only
+  /// then). A change of n without a remap() before it resets every particle's memory.
   void begin(const Context& ctx, Index n) {
     ctx_ = ctx;
     const auto m = static_cast<Index>(std::ceil(p_.memory / ctx.dt - 1e-9)) + 1;

@@ -7,7 +7,9 @@
 
 #include <concepts>
 #include <cstdint>
+#include <span>
 #include <string>
+#include <vector>
 
 namespace cfddem::dem {
 
@@ -22,7 +24,8 @@ struct TimeStepLimits {
 
 /// A DEM engine the coupler can drive. All fields are structure of arrays, one column/entry per
 /// particle index i in [0, particle_count()); indices may change between calls of step() (removal,
-/// reordering), so the coupler re-reads the views after each step() call.
+/// reordering), so the coupler re-reads the views after each step() call and follows its
+/// per-particle state (history force, correction memory) by the stable ids.
 template <class E>
 concept DemEngine = requires(E e, const E ce, int n) {
   { ce.particle_count() } -> std::convertible_to<Index>;              // number of particles now
@@ -31,6 +34,7 @@ concept DemEngine = requires(E e, const E ce, int n) {
   { ce.angular_velocities() } -> std::same_as<const Vec3Field&>;      // omega [rad/s]
   { ce.radii() } -> std::same_as<const ScalarField&>;                 // r [m]
   { ce.masses() } -> std::same_as<const ScalarField&>;                // m [kg]
+  { ce.ids() } -> std::convertible_to<std::span<const std::int64_t>>; // stable id per index, never reused
   { e.coupling_beta() } -> std::same_as<ScalarField&>;                // implicit drag beta [kg/s], F += beta (u_f - v_now) every DEM step
   { e.coupling_fluid_velocity() } -> std::same_as<Vec3Field&>;        // u_f [m/s] used with beta
   { e.coupling_force() } -> std::same_as<Vec3Field&>;                 // explicit force [N], frozen over the interval
@@ -48,12 +52,14 @@ namespace concept_check {
 struct PlaceholderDemEngine {
   Vec3Field f3;
   ScalarField f1;
+  std::vector<std::int64_t> id;
   [[nodiscard]] Index particle_count() const { return 0; }
   [[nodiscard]] const Vec3Field& positions() const { return f3; }
   [[nodiscard]] const Vec3Field& velocities() const { return f3; }
   [[nodiscard]] const Vec3Field& angular_velocities() const { return f3; }
   [[nodiscard]] const ScalarField& radii() const { return f1; }
   [[nodiscard]] const ScalarField& masses() const { return f1; }
+  [[nodiscard]] std::span<const std::int64_t> ids() const { return id; }
   ScalarField& coupling_beta() { return f1; }
   Vec3Field& coupling_fluid_velocity() { return f3; }
   Vec3Field& coupling_force() { return f3; }

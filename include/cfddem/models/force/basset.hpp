@@ -5,10 +5,12 @@
 
 #include <cfddem/core/constants.hpp>
 #include <cfddem/core/error.hpp>
+#include <cfddem/core/remap_blocks.hpp>
 #include <cfddem/core/types.hpp>
 #include <cfddem/core/validate.hpp>
 
 #include <cmath>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -58,6 +60,17 @@ class BassetHistory {
       for (Index c = 0; c < 3 * nw_; ++c) g_[idx(3 * nw_ * p + c)] = 0.0;
       for (Index c = 0; c < 3 * m_; ++c) y_[idx(3 * m_ * p + c)] = 0.0;
       for (Index c = 0; c < 3; ++c) u_prev_[idx(3 * p + c)] = 0.0;
+    }
+
+    /// Moves the histories to new particle indices (the DEM reordered, removed or added particles):
+    /// particle i gets the history of old index old_index_of_new[i], a fresh one where that is -1.
+    void remap(std::span<const Index> old_index_of_new) {
+      const auto nw = static_cast<std::size_t>(nw_), m = static_cast<std::size_t>(m_);
+      remap_blocks(g_, 3 * nw, old_index_of_new, 0.0);
+      remap_blocks(y_, 3 * m, old_index_of_new, 0.0);
+      remap_blocks(u_prev_, 3, old_index_of_new, 0.0);
+      remap_blocks(steps_, 1, old_index_of_new, 0LL);
+      n_ = static_cast<Index>(old_index_of_new.size());
     }
 
    private:
