@@ -131,7 +131,6 @@ dem::Engine<> make_engine(const Setup& s, const geometry::Scene& sc, double h) {
   ep.dt = s.dt_dem;
   ep.gravity = s.gravity();
   ep.skin = 0.25 * s.d;
-  ep.reorder_every = 0;  // per-particle coupling state follows the index
   // Soft glass (5 MPa): nothing touches before the sphere has fallen the timed height; the low
   // modulus keeps the Rayleigh limit above dt_dem.
   dem::Engine<> e(sc, dem::MaterialTable({Material{s.rho_p, 5e6, 0.25}}), ep);

@@ -34,7 +34,6 @@ inline dem::Engine<> engine(const geometry::Scene& s, double dt_dem = 1e-5, doub
   ep.dt = dt_dem;
   ep.gravity = gravity;
   ep.skin = skin;
-  ep.reorder_every = 0;
   return dem::Engine<>(s, dem::MaterialTable({Material{rho_p, 5e6, 0.25}}), ep);
 }
 
