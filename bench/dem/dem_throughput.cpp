@@ -17,6 +17,7 @@
 #include <initializer_list>
 #include <string>
 
+#include <time.h>
 #include <unistd.h>
 
 #ifdef _OPENMP
@@ -37,9 +38,18 @@ void prefer_passive_omp_wait(char** argv) {
   ::execv("/proc/self/exe", argv);  // returns only on failure: then continue as we are
 }
 
+/// CPU time of the process [s] (all threads): on a shared machine it is less sensitive than wall time
+/// to other jobs, though not to their cache traffic.
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 void usage() {
   std::printf(
       "Usage: dem_throughput [--bed FILE] [--steps N] [--threads T] [--contact liggghts|cfddem]\n"
+      "                      [--kernel simd|scalar]\n"
       "  Times N DEM steps of the settled cavity bed with the LIGGGHTS anchor case-B settings\n"
       "  (anchors/liggghts/RESULTS.md section 5) and prints one JSON object on the last line.\n"
       "  --bed FILE    particle CSV id,x,y,z,radius[,vx,vy,vz,omegax,omegay,omegaz]\n"
@@ -47,7 +57,9 @@ void usage() {
       "  --steps N     timed steps (default 10000, as the anchor's timed runs)\n"
       "  --threads T   OpenMP threads (default 1)\n"
       "  --contact C   liggghts (default: tensile end, half-step dashpot, as LIGGGHTS 3.8) or\n"
-      "                cfddem (the engine's default contact treatment)\n");
+      "                cfddem (the engine's default contact treatment)\n"
+      "  --kernel K    simd (default: AVX2 pair lanes where the CPU has them) or scalar\n"
+      "                (EngineParams::simd = false; bitwise the same trajectory)\n");
 }
 
 }  // namespace
@@ -69,6 +81,7 @@ int main(int argc, char** argv) {
   long long steps = 10000;
   int threads = 1;
   std::string contact_name = "liggghts";
+  std::string kernel = "simd";
   try {
     for (int a = 1; a < argc; ++a) {
       const std::string arg = argv[a];
@@ -87,6 +100,8 @@ int main(int argc, char** argv) {
         threads = std::stoi(value());
       } else if (arg == "--contact") {
         contact_name = value();
+      } else if (arg == "--kernel") {
+        kernel = value();
       } else {
         throw InvalidArgument("dem_throughput: unknown argument '" + arg + "' (see --help)");
       }
@@ -95,6 +110,7 @@ int main(int argc, char** argv) {
     require(threads > 0, "dem_throughput", "--threads must be positive");
     require(contact_name == "liggghts" || contact_name == "cfddem", "dem_throughput",
             "--contact must be liggghts or cfddem");
+    require(kernel == "simd" || kernel == "scalar", "dem_throughput", "--kernel must be simd or scalar");
     if (bed.empty()) bed = bench::find_shared_file("settled_cavity.csv");
     require(!bed.empty(), "dem_throughput",
             "settled_cavity.csv not found (looked in $CFDDEM_SHARED/data, <source>/../shared/data, ../shared/data); "
@@ -110,8 +126,10 @@ int main(int argc, char** argv) {
     const geometry::Scene scene = bench::case_b_scene();
     const auto contact_params =
         contact_name == "liggghts" ? dem::contact::HertzMindlin::Params::liggghts() : dem::contact::HertzMindlin::Params{};
-    dem::Engine<dem::contact::HertzMindlin, dem::rolling::Cdt> engine(scene, bench::case_b_materials(),
-                                                                      bench::case_b_params(), contact_params);
+    dem::EngineParams engine_params = bench::case_b_params();
+    engine_params.simd = kernel == "simd";
+    dem::Engine<dem::contact::HertzMindlin, dem::rolling::Cdt> engine(scene, bench::case_b_materials(), engine_params,
+                                                                      contact_params);
     for (Index i = 0; i < t.size(); ++i) {
       if (t.has_velocity)
         engine.add_particle(0, t.radius[i], t.x.col(i), t.v.col(i), t.omega.col(i));
@@ -131,6 +149,7 @@ int main(int argc, char** argv) {
     io::Progress progress("dem_throughput", static_cast<double>(steps), stderr, 10.0);
     const long long chunk = std::max(1LL, steps / 20);
     const auto t0 = std::chrono::steady_clock::now();
+    const double cpu0 = cpu_seconds();
     for (long long done = 0; done < steps;) {
       const long long k = std::min(chunk, steps - done);
       engine.step(static_cast<int>(k));
@@ -138,16 +157,20 @@ int main(int argc, char** argv) {
       progress.update(static_cast<double>(done));
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double cpu = cpu_seconds() - cpu0;
     const dem::ContactCounts c1 = engine.contact_counts();
     const double ps = static_cast<double>(n) * static_cast<double>(steps) / wall;
     std::printf(
         "{\"program\": \"dem_throughput\", \"bed\": \"%s\", \"contact\": \"%s\", \"rolling\": \"cdt\", \"particles\": %lld, "
-        "\"steps\": %lld, \"threads\": %d, \"wall_time_s\": %.6g, \"particle_steps_per_second\": %.6g, "
+        "\"steps\": %lld, \"threads\": %d, \"kernel\": \"%s\", \"wall_time_s\": %.6g, \"cpu_time_s\": %.6g, "
+        "\"particle_steps_per_second\": %.6g, \"particle_steps_per_cpu_second\": %.6g, "
         "\"seconds_per_particle_step\": %.6g, \"contacts_per_particle\": %.6g, \"all_contacts_per_particle\": %.6g, "
         "\"pp_contacts\": %lld, \"wall_contacts\": %lld, \"pp_contacts_end\": %lld, \"wall_contacts_end\": %lld, "
         "\"neighbor_pairs\": %lld, \"rebuilds_timed\": %lld, \"kinetic_energy_start_J\": %.6g, "
         "\"kinetic_energy_end_J\": %.6g, \"state_hash\": \"%016llx\", \"omp_wait_policy\": \"%s\"}\n",
-        bed.c_str(), contact_name.c_str(), static_cast<long long>(n), steps, threads, wall, ps, 1.0 / ps,
+        bed.c_str(), contact_name.c_str(), static_cast<long long>(n), steps, threads,
+        engine.uses_simd() ? "simd" : "scalar", wall, cpu, ps, static_cast<double>(n) * static_cast<double>(steps) / cpu,
+        1.0 / ps,
         2.0 * static_cast<double>(g0.pairs) / static_cast<double>(n),
         (2.0 * static_cast<double>(g0.pairs) + static_cast<double>(g0.walls)) / static_cast<double>(n),
         static_cast<long long>(g0.pairs), static_cast<long long>(g0.walls), static_cast<long long>(c1.particle_pairs),

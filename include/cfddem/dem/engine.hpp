@@ -19,6 +19,7 @@
 #include <cfddem/core/validate.hpp>
 #include <cfddem/dem/concepts.hpp>
 #include <cfddem/dem/contact/hertz_mindlin.hpp>
+#include <cfddem/dem/contact/pair_lanes.hpp>
 #include <cfddem/dem/integrate/velocity_verlet.hpp>
 #include <cfddem/dem/material_table.hpp>
 #include <cfddem/dem/neighbor/cell_list.hpp>
@@ -39,6 +40,7 @@
 #include <limits>
 #include <span>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -66,6 +68,10 @@ struct EngineParams {
   /// below a few thousand particles a step is too short to pay for the barriers (and on a loaded
   /// machine every barrier can wait a scheduler time slice).
   int particles_per_thread = 2000;
+  /// Evaluate the particle-pair contacts four at a time in AVX2 lanes (contact/pair_lanes.hpp) when
+  /// the CPU has AVX2 and the laws allow it (HertzMindlin with rolling::None or rolling::Cdt);
+  /// false: one contact at a time. Both give bitwise identical results.
+  bool simd = true;
 
   void validate() const {
     constexpr std::string_view o = "EngineParams";
@@ -115,6 +121,7 @@ class Engine {
         pair_hist_(History{history_zero<typename Contact::History>(), history_zero<typename Rolling::History>(), -2}),
         wall_hist_(History{history_zero<typename Contact::History>(), history_zero<typename Rolling::History>(), -2}) {
     params_.validate();
+    lanes_ = lanes_supported_ && params_.simd && contact::avx2_available();
     require(materials_.type_count() > 0, "Engine", "the material table is empty");
     materials_.check_type(params_.wall_type, "EngineParams: wall_type");
     const int nt = materials_.type_count();
@@ -233,6 +240,8 @@ class Engine {
   /// Neighbour-list builds so far.
   [[nodiscard]] std::int64_t rebuild_count() const noexcept { return rebuilds_; }
   [[nodiscard]] const VerletList& neighbor_list() const noexcept { return list_; }
+  /// Whether the pair contacts run in the AVX2 lane kernel (EngineParams::simd, CPU and laws permitting).
+  [[nodiscard]] bool uses_simd() const noexcept { return lanes_; }
 
   // ---- coupling hooks (per particle index; they move with their particle) ----
   [[nodiscard]] ScalarField& coupling_beta() noexcept { return p_.beta; }
@@ -312,6 +321,24 @@ class Engine {
     double delta, r_eff, m_eff, ci, cj;
   };
   std::vector<PairGeometry> geo_;                 // per-thread scratch, row_cap_ each
+  /// The lane kernel exists for these laws only (others run the scalar loop).
+  static constexpr bool lanes_supported_ =
+      std::is_same_v<Contact, contact::HertzMindlin> &&
+      (std::is_same_v<Rolling, rolling::Cdt> || std::is_same_v<Rolling, rolling::None>);
+  /// Touching pairs handed to the lane kernel at a time (whole rows: a chunk ends after the row that
+  /// reaches it, so its capacity is lane_chunk_ + the longest row).
+  static constexpr std::size_t lane_chunk_ = 128;
+  /// Per-thread scratch of the lane path: the compacted touching pairs of a run of rows and the
+  /// kernel's per-pair outputs.
+  struct LaneScratch {
+    std::vector<Index> i, j, k;
+    std::vector<const contact::PairCoefficients*> c;
+    std::vector<typename Contact::History*> xi;
+    std::vector<double> out;
+    std::size_t stride = 0;
+  };
+  std::vector<LaneScratch> lane_;                 // per thread (lane path only)
+  bool lanes_ = false;
   std::int64_t eval_ = 0;                         // force evaluations so far (history stamps)
   std::int64_t steps_ = 0, deleted_ = 0, rebuilds_ = 0;
   bool forces_valid_ = false, list_valid_ = false;
@@ -409,6 +436,21 @@ class Engine {
       }
     if (touch_.size() < static_cast<std::size_t>(nt) * row_cap_) touch_.resize(static_cast<std::size_t>(nt) * row_cap_);
     if (geo_.size() < static_cast<std::size_t>(nt) * row_cap_) geo_.resize(static_cast<std::size_t>(nt) * row_cap_);
+    if (lanes_) {
+      if (lane_.size() < static_cast<std::size_t>(nt)) lane_.resize(static_cast<std::size_t>(nt));
+      const std::size_t cap = (lane_chunk_ + row_cap_ + 3) / 4 * 4;
+      for (int t = 0; t < nt; ++t) {
+        LaneScratch& s = lane_[static_cast<std::size_t>(t)];
+        if (s.stride >= cap) continue;
+        s.i.resize(cap);
+        s.j.resize(cap);
+        s.k.resize(cap);
+        s.c.resize(cap);
+        s.xi.resize(cap);
+        s.out.resize(contact::out_components * cap);
+        s.stride = cap;
+      }
+    }
   }
 
   /// Thread @p t's block: body and coupling forces, zeroed force buffer.
@@ -436,10 +478,18 @@ class Engine {
     }
     Index* touch = touch_.data() + static_cast<std::size_t>(t) * row_cap_;
     PairGeometry* geo = geo_.data() + static_cast<std::size_t>(t) * row_cap_;
-    if (t == 0)
-      contacts_rows_(i0, i1, p_.force, p_.torque, touch, geo);
-    else
-      contacts_rows_(i0, i1, fbuf_[static_cast<std::size_t>(t - 1)], tbuf_[static_cast<std::size_t>(t - 1)], touch, geo);
+    {
+      Vec3Field& Fo = t == 0 ? p_.force : fbuf_[static_cast<std::size_t>(t - 1)];
+      Vec3Field& To = t == 0 ? p_.torque : tbuf_[static_cast<std::size_t>(t - 1)];
+      if constexpr (lanes_supported_) {
+        if (lanes_)
+          contacts_rows_lanes_(i0, i1, Fo, To, lane_[static_cast<std::size_t>(t)]);
+        else
+          contacts_rows_(i0, i1, Fo, To, touch, geo);
+      } else {
+        contacts_rows_(i0, i1, Fo, To, touch, geo);
+      }
+    }
 #ifdef _OPENMP
 #pragma omp barrier
 #endif
@@ -592,7 +642,14 @@ class Engine {
     prepare_buffers_(nt);
     if (nt == 1) {
       integrate::body_and_coupling_forces(p_, params_.gravity, 0, n);
-      contacts_rows_(0, n, p_.force, p_.torque, touch_.data(), geo_.data());
+      if constexpr (lanes_supported_) {
+        if (lanes_)
+          contacts_rows_lanes_(0, n, p_.force, p_.torque, lane_[0]);
+        else
+          contacts_rows_(0, n, p_.force, p_.torque, touch_.data(), geo_.data());
+      } else {
+        contacts_rows_(0, n, p_.force, p_.torque, touch_.data(), geo_.data());
+      }
       if (kick) integrate::half_kick(p_, params_.dt, 0, n);
       return;
     }
@@ -607,8 +664,6 @@ class Engine {
   CFDDEM_DEM_HOT void contacts_rows_(Index i0, Index i1, Vec3Field& F, Vec3Field& T, Index* touch, PairGeometry* geo) {
     const Index* off = list_.offsets().data();
     const Index* nb = list_.neighbors().data();
-    const Index* woff = wall_list_.offsets().data();
-    const int* wl = wall_list_.walls().data();
     const int ntypes = materials_.type_count();
     const double dt = params_.dt;
     const History zero = pair_hist_.zero();
@@ -624,7 +679,6 @@ class Engine {
       const V3 xi = V3::load(X + 3 * i);
       const double ri = R[i], mi = M[i];
       const contact::PairCoefficients* crow = coeff_.data() + static_cast<std::size_t>(type[i] * ntypes);
-      V3 fi{}, tqi{};
       // Pass 1, branch-free: compact the touching slots of row i (two thirds of the listed pairs of a
       // settled bed do not touch, and an unpredictable branch per pair cost more than the test).
       Index nt_row = 0;
@@ -686,30 +740,135 @@ class Engine {
           tr.add_to(Tp + 3 * j);
         }
       }
-      // Walls.
-      const contact::PairCoefficients& cw = crow[params_.wall_type];
-      const Index w1 = woff[i + 1];
-      for (Index k = woff[i]; k < w1; ++k) {
-        const WallContact wc = walls_.contact(wl[k], xi.eigen());
-        const double delta = ri - wc.gap;
-        if (delta <= 0.0) continue;
-        History& h = wall_hist_[k];
+      walls_row_(i, Fp, Tp);
+    }
+  }
+
+  /// Wall contacts of particle @p i, added to its force and torque after its pair contacts.
+  CFDDEM_DEM_INLINE void walls_row_(Index i, double* Fp, double* Tp) {
+    const Index* woff = wall_list_.offsets().data();
+    const Index w0 = woff[i], w1 = woff[i + 1];
+    if (w0 == w1) return;
+    const int* wl = wall_list_.walls().data();
+    const double dt = params_.dt;
+    const History zero = wall_hist_.zero();
+    const double* V = p_.v.data();
+    const double* W = p_.omega.data();
+    const V3 xi = V3::load(p_.x.data() + 3 * i);
+    const double ri = p_.radius[i], mi = p_.mass[i];
+    const contact::PairCoefficients& cw =
+        coeff_[static_cast<std::size_t>(p_.type[static_cast<std::size_t>(i)] * materials_.type_count() + params_.wall_type)];
+    V3 fi{}, tqi{};
+    for (Index k = w0; k < w1; ++k) {
+      const WallContact wc = walls_.contact(wl[k], xi.eigen());
+      const double delta = ri - wc.gap;
+      if (delta <= 0.0) continue;
+      History& h = wall_hist_[k];
+      if (h.touched != eval_ - 1) h = zero;
+      h.touched = eval_;
+      const double ci = ri - 0.5 * delta;
+      const V3 wi = V3::load(W + 3 * i);
+      const V3 n(wc.n);
+      const contact::ContactInput in{n, delta, ri, mi, ci, 0.0, V3::load(V + 3 * i), ci * wi};
+      const contact::ContactOutput out = contact_.evaluate(cw, in, h.t, dt);
+      fi += out.force_i;
+      tqi -= ci * out.n_cross_ft;
+      if constexpr (Rolling::enabled) {
+        const rolling::RollingInput rin{n, wi, out.k_n, delta, out.f_n, ri, ri, ci, mi * ri * ri, 0.0, cw.mu_r, cw.eta_r, dt};
+        tqi -= rolling_.template torque<true>(rin, h.r);
+      }
+    }
+    fi.add_to(Fp + 3 * i);
+    tqi.add_to(Tp + 3 * i);
+  }
+
+  /// The lane path of contacts_rows_ (same contributions in the same order per particle, hence
+  /// bitwise the same sums): the touching pairs of a run of rows are compacted into @p s, evaluated
+  /// by contact::pair_forces_avx2 four at a time, and added to F and T pair by pair in list order;
+  /// then the rows' wall contacts. A row's force is complete once its own pairs are added (later
+  /// rows only touch particles j > row), so deferring its walls to the end of the chunk keeps the
+  /// order of every particle's additions.
+  void contacts_rows_lanes_(Index i0, Index i1, Vec3Field& F, Vec3Field& T, LaneScratch& s) {
+    const Index* off = list_.offsets().data();
+    const Index* nb = list_.neighbors().data();
+    const int ntypes = materials_.type_count();
+    const History zero = pair_hist_.zero();
+    const double* X = p_.x.data();
+    const double* R = p_.radius.data();
+    const int* type = p_.type.data();
+    double* Fp = F.data();
+    double* Tp = T.data();
+    Index* si = s.i.data();
+    Index* sj = s.j.data();
+    Index* sk = s.k.data();
+    const std::size_t S = s.stride;
+    contact::PairBatch b;
+    b.x = X;
+    b.v = p_.v.data();
+    b.w = p_.omega.data();
+    b.r = R;
+    b.m = p_.mass.data();
+    b.i = si;
+    b.j = sj;
+    b.c = s.c.data();
+    b.xi = s.xi.data();
+    b.dt = params_.dt;
+    std::size_t c = 0;
+    Index row0 = i0;
+    for (Index i = i0; i < i1; ++i) {
+      const V3 xi = V3::load(X + 3 * i);
+      const double ri = R[i];
+      for (Index k = off[i], k1 = off[i + 1]; k < k1; ++k) {  // branch-free compaction, as contacts_rows_
+        const Index j = nb[k];
+        const V3 d = xi - V3::load(X + 3 * j);
+        const double rs = ri + R[j];
+        si[c] = i;
+        sk[c] = k;
+        c += norm2(d) < rs * rs ? 1 : 0;
+      }
+      if (c < lane_chunk_ && i + 1 < i1) continue;
+      // Flush rows [row0, i]: histories (zeroed when new), coefficients, kernel, scatter, walls.
+      for (std::size_t q = 0; q < c; ++q) {
+        const Index k = sk[q];
+        const Index j = nb[k];
+        sj[q] = j;
+        History& h = pair_hist_[k];
         if (h.touched != eval_ - 1) h = zero;
         h.touched = eval_;
-        const double ci = ri - 0.5 * delta;
-        const V3 wi = V3::load(W + 3 * i);
-        const V3 n(wc.n);
-        const contact::ContactInput in{n, delta, ri, mi, ci, 0.0, V3::load(V + 3 * i), ci * wi};
-        const contact::ContactOutput out = contact_.evaluate(cw, in, h.t, dt);
-        fi += out.force_i;
-        tqi -= ci * out.n_cross_ft;
-        if constexpr (Rolling::enabled) {
-          const rolling::RollingInput rin{n, wi, out.k_n, delta, out.f_n, ri, ri, ci, mi * ri * ri, 0.0, cw.mu_r, cw.eta_r, dt};
-          tqi -= rolling_.template torque<true>(rin, h.r);
-        }
+        s.xi[q] = &h.t;
+        s.c[q] = coeff_.data() + static_cast<std::size_t>(type[si[q]] * ntypes + type[j]);
       }
-      fi.add_to(Fp + 3 * i);
-      tqi.add_to(Tp + 3 * i);
+      b.n = c;
+#if CFDDEM_PAIR_LANES_AVX2
+      contact::pair_forces_avx2<Rolling::enabled>(contact_, b, s.out.data(), S);
+#else
+      contact::pair_forces_scalar<Rolling::enabled>(contact_, b, s.out.data(), S);
+#endif
+      const double* o = s.out.data();
+      for (std::size_t q = 0; q < c; ++q) {
+        double* fi = Fp + 3 * si[q];
+        double* fj = Fp + 3 * sj[q];
+        double* ti = Tp + 3 * si[q];
+        double* tj = Tp + 3 * sj[q];
+        for (int a = 0; a < 3; ++a) {
+          const double f = o[(contact::out_force + a) * S + q];
+          fi[a] += f;
+          fj[a] -= f;
+        }
+        for (int a = 0; a < 3; ++a) {
+          ti[a] -= o[(contact::out_torque_i + a) * S + q];
+          tj[a] -= o[(contact::out_torque_j + a) * S + q];
+        }
+        if constexpr (Rolling::enabled)
+          for (int a = 0; a < 3; ++a) {
+            const double tr = o[(contact::out_rolling + a) * S + q];
+            ti[a] -= tr;
+            tj[a] += tr;
+          }
+      }
+      for (Index r = row0; r <= i; ++r) walls_row_(r, Fp, Tp);
+      c = 0;
+      row0 = i + 1;
     }
   }
 

@@ -1,0 +1,324 @@
+// SPDX-License-Identifier: MIT
+/// @file pair_lanes.hpp  Batched particle-particle kernel of the Hertz-Mindlin law (+ optional CDT
+/// rolling torque): n touching pairs in, per-pair forces and torques out (structure of arrays), the
+/// tangential histories updated in place. Two implementations with identical arithmetic:
+///
+/// - pair_forces_scalar: one pair at a time through HertzMindlin::evaluate and Cdt::torque (the
+///   reference, compiled everywhere);
+/// - pair_forces_avx2: four pairs per AVX2 lane group (x86-64, GCC or clang; chosen at run time with
+///   avx2_available()). Positions, velocities and spins are gathered with 3-wide masked loads and a
+///   4x4 transpose; the law's branches (clipping, Coulomb cap, zero spin) become blends. Every lane
+///   performs the same IEEE operations in the same order as the scalar code (no FMA: the function
+///   is compiled for "avx2" only, which does not include FMA), so the results are bitwise equal to
+///   the scalar kernel's (tests/dem/pair_lanes_test.cpp checks it on random contacts, Coulomb-capped
+///   ones included).
+///
+/// Why: on the settled case-B bed the per-contact chain of square roots and divisions (four roots,
+/// two divisions per pair) is latency-bound when evaluated one contact at a time; in lanes the
+/// engine pays each latency once per four contacts.
+#pragma once
+
+#include <cfddem/core/types.hpp>
+#include <cfddem/dem/contact/hertz_mindlin.hpp>
+#include <cfddem/dem/contact/v3.hpp>
+#include <cfddem/dem/rolling/cdt.hpp>
+
+#include <cmath>
+#include <cstddef>
+
+/// Whether the AVX2 lane kernel is compiled (x86-64 with GCC or clang; -DCFDDEM_NO_SIMD turns it off).
+#if (defined(__GNUC__) || defined(__clang__)) && defined(__x86_64__) && !defined(CFDDEM_NO_SIMD)
+#define CFDDEM_PAIR_LANES_AVX2 1
+#include <immintrin.h>
+#else
+#define CFDDEM_PAIR_LANES_AVX2 0
+#endif
+
+namespace cfddem::dem::contact {
+
+/// Inputs of a batch of n touching particle pairs (all arrays indexed by the pair q < n).
+struct PairBatch {
+  const double* x = nullptr;  ///< positions, 3 doubles per particle [m]
+  const double* v = nullptr;  ///< velocities [m/s]
+  const double* w = nullptr;  ///< angular velocities [rad/s]
+  const double* r = nullptr;  ///< radii [m]
+  const double* m = nullptr;  ///< masses [kg]
+  const Index* i = nullptr;   ///< first particle of pair q
+  const Index* j = nullptr;   ///< second particle (the normal points from j to i)
+  const PairCoefficients* const* c = nullptr;  ///< type-pair constants of pair q
+  V3* const* xi = nullptr;    ///< tangential spring of pair q (read and updated)
+  std::size_t n = 0;          ///< number of pairs (every pair must overlap: delta > 0)
+  double dt = 0.0;            ///< time step [s]
+};
+
+/// Output components: out[comp * stride + q] for pair q.
+enum PairOutComponent : int {
+  out_force = 0,       ///< 0..2: force on i (-force on j) [N]
+  out_torque_i = 3,    ///< 3..5: c_i n x F_t (subtract from the torque of i) [N m]
+  out_torque_j = 6,    ///< 6..8: c_j n x F_t (subtract from the torque of j) [N m]
+  out_rolling = 9,     ///< 9..11: CDT torque T_r (-T_r on i, +T_r on j) [N m]; zero without rolling
+  out_components = 12
+};
+
+/// Reference kernel: the engine's per-contact arithmetic (pass 1b geometry, HertzMindlin::evaluate,
+/// Cdt::torque) for each pair in turn. @p WithCdt adds the CDT rolling torque.
+template <bool WithCdt>
+inline void pair_forces_scalar(const HertzMindlin& law, const PairBatch& b, double* out, std::size_t stride) noexcept {
+  const rolling::Cdt cdt;
+  for (std::size_t q = 0; q < b.n; ++q) {
+    const Index i = b.i[q], j = b.j[q];
+    const double ri = b.r[i], rj = b.r[j], mi = b.m[i], mj = b.m[j];
+    const V3 d = V3::load(b.x + 3 * i) - V3::load(b.x + 3 * j);
+    const double rs = ri + rj;
+    const double dist = std::sqrt(norm2(d));
+    const double delta = rs - dist;
+    const double ms = mi + mj;
+    const double inv = 1.0 / (dist * rs * ms);
+    const V3 nrm = (rs * ms * inv) * d;
+    const double r_eff = ri * rj * dist * ms * inv, m_eff = mi * mj * dist * rs * inv;
+    const double ci = ri - 0.5 * delta, cj = rj - 0.5 * delta;
+    const PairCoefficients& c = *b.c[q];
+    const ContactInput in{nrm,
+                          delta,
+                          r_eff,
+                          m_eff,
+                          ci,
+                          cj,
+                          V3::load(b.v + 3 * i) - V3::load(b.v + 3 * j),
+                          ci * V3::load(b.w + 3 * i) + cj * V3::load(b.w + 3 * j)};
+    const ContactOutput o = law.evaluate(c, in, *b.xi[q], b.dt);
+    const V3 ti = ci * o.n_cross_ft, tj = cj * o.n_cross_ft;
+    V3 tr{};
+    if constexpr (WithCdt) {
+      rolling::NoHistory h;
+      const rolling::RollingInput rin{nrm, V3::load(b.w + 3 * i) - V3::load(b.w + 3 * j), o.k_n, delta, o.f_n, r_eff, ri, ci,
+                                      mi * ri * ri, mj * rj * rj, c.mu_r, c.eta_r, b.dt};
+      tr = cdt.torque<false>(rin, h);
+    }
+    const double vals[out_components] = {o.force_i.x, o.force_i.y, o.force_i.z, ti.x, ti.y, ti.z,
+                                         tj.x,        tj.y,        tj.z,        tr.x, tr.y, tr.z};
+    for (int k = 0; k < out_components; ++k) out[static_cast<std::size_t>(k) * stride + q] = vals[k];
+  }
+}
+
+#if CFDDEM_PAIR_LANES_AVX2
+
+/// Whether this CPU runs the AVX2 kernel (checked once).
+[[nodiscard]] inline bool avx2_available() noexcept {
+  static const bool has = __builtin_cpu_supports("avx2");
+  return has;
+}
+
+namespace detail {
+#define CFDDEM_AVX2_INLINE __attribute__((target("avx2"), always_inline)) inline
+
+struct L3 {
+  __m256d x, y, z;
+};
+
+/// Lanes (p[3 a_0 + c], ..., p[3 a_3 + c]) for c = 0, 1, 2: four masked 3-wide loads (never past a
+/// particle's last component) and a 4x4 transpose.
+CFDDEM_AVX2_INLINE L3 gather3(const double* p, const Index* a) noexcept {
+  const __m256i m3 = _mm256_set_epi64x(0, -1, -1, -1);
+  const __m256d r0 = _mm256_maskload_pd(p + 3 * a[0], m3), r1 = _mm256_maskload_pd(p + 3 * a[1], m3);
+  const __m256d r2 = _mm256_maskload_pd(p + 3 * a[2], m3), r3 = _mm256_maskload_pd(p + 3 * a[3], m3);
+  const __m256d t0 = _mm256_unpacklo_pd(r0, r1), t1 = _mm256_unpackhi_pd(r0, r1);  // x0 x1 z0 z1 | y0 y1 . .
+  const __m256d t2 = _mm256_unpacklo_pd(r2, r3), t3 = _mm256_unpackhi_pd(r2, r3);
+  return L3{_mm256_permute2f128_pd(t0, t2, 0x20), _mm256_permute2f128_pd(t1, t3, 0x20),
+            _mm256_permute2f128_pd(t0, t2, 0x31)};
+}
+CFDDEM_AVX2_INLINE L3 gather3p(V3* const* p) noexcept {
+  const __m256i m3 = _mm256_set_epi64x(0, -1, -1, -1);
+  const __m256d r0 = _mm256_maskload_pd(&p[0]->x, m3), r1 = _mm256_maskload_pd(&p[1]->x, m3);
+  const __m256d r2 = _mm256_maskload_pd(&p[2]->x, m3), r3 = _mm256_maskload_pd(&p[3]->x, m3);
+  const __m256d t0 = _mm256_unpacklo_pd(r0, r1), t1 = _mm256_unpackhi_pd(r0, r1);
+  const __m256d t2 = _mm256_unpacklo_pd(r2, r3), t3 = _mm256_unpackhi_pd(r2, r3);
+  return L3{_mm256_permute2f128_pd(t0, t2, 0x20), _mm256_permute2f128_pd(t1, t3, 0x20),
+            _mm256_permute2f128_pd(t0, t2, 0x31)};
+}
+CFDDEM_AVX2_INLINE __m256d gather1(const double* p, const Index* a) noexcept {
+  return _mm256_set_pd(p[a[3]], p[a[2]], p[a[1]], p[a[0]]);
+}
+CFDDEM_AVX2_INLINE __m256d field(const PairCoefficients* const* c, std::size_t off, bool same) noexcept {
+  auto get = [off](const PairCoefficients* p) {
+    return *reinterpret_cast<const double*>(reinterpret_cast<const char*>(p) + off);
+  };
+  if (same) return _mm256_set1_pd(get(c[0]));
+  return _mm256_set_pd(get(c[3]), get(c[2]), get(c[1]), get(c[0]));
+}
+CFDDEM_AVX2_INLINE __m256d dot3(const L3& a, const L3& b) noexcept {  // (ax bx + ay by) + az bz, as V3 dot
+  return _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(a.x, b.x), _mm256_mul_pd(a.y, b.y)), _mm256_mul_pd(a.z, b.z));
+}
+CFDDEM_AVX2_INLINE L3 scale(__m256d s, const L3& a) noexcept {
+  return L3{_mm256_mul_pd(s, a.x), _mm256_mul_pd(s, a.y), _mm256_mul_pd(s, a.z)};
+}
+CFDDEM_AVX2_INLINE L3 sub(const L3& a, const L3& b) noexcept {
+  return L3{_mm256_sub_pd(a.x, b.x), _mm256_sub_pd(a.y, b.y), _mm256_sub_pd(a.z, b.z)};
+}
+CFDDEM_AVX2_INLINE L3 add(const L3& a, const L3& b) noexcept {
+  return L3{_mm256_add_pd(a.x, b.x), _mm256_add_pd(a.y, b.y), _mm256_add_pd(a.z, b.z)};
+}
+CFDDEM_AVX2_INLINE L3 cross(const L3& a, const L3& b) noexcept {
+  return L3{_mm256_sub_pd(_mm256_mul_pd(a.y, b.z), _mm256_mul_pd(a.z, b.y)),
+            _mm256_sub_pd(_mm256_mul_pd(a.z, b.x), _mm256_mul_pd(a.x, b.z)),
+            _mm256_sub_pd(_mm256_mul_pd(a.x, b.y), _mm256_mul_pd(a.y, b.x))};
+}
+CFDDEM_AVX2_INLINE L3 blend(const L3& a, const L3& b, __m256d m) noexcept {  // m ? b : a
+  return L3{_mm256_blendv_pd(a.x, b.x, m), _mm256_blendv_pd(a.y, b.y, m), _mm256_blendv_pd(a.z, b.z, m)};
+}
+CFDDEM_AVX2_INLINE void store3(double* out, std::size_t stride, std::size_t q, const L3& a) noexcept {
+  _mm256_storeu_pd(out + q, a.x);
+  _mm256_storeu_pd(out + stride + q, a.y);
+  _mm256_storeu_pd(out + 2 * stride + q, a.z);
+}
+/// Writes lane l of @p a to *p[l] (two-wide and scalar stores: the 4th double after a V3 belongs to
+/// someone else).
+CFDDEM_AVX2_INLINE void scatter3p(V3* const* p, const L3& a, int lanes) noexcept {
+  const __m256d t0 = _mm256_unpacklo_pd(a.x, a.y), t1 = _mm256_unpackhi_pd(a.x, a.y);  // x0 y0 x2 y2 | x1 y1 x3 y3
+  alignas(32) double z[4];
+  _mm256_store_pd(z, a.z);
+  _mm_storeu_pd(&p[0]->x, _mm256_castpd256_pd128(t0));
+  p[0]->z = z[0];
+  if (lanes > 1) {
+    _mm_storeu_pd(&p[1]->x, _mm256_castpd256_pd128(t1));
+    p[1]->z = z[1];
+  }
+  if (lanes > 2) {
+    _mm_storeu_pd(&p[2]->x, _mm256_extractf128_pd(t0, 1));
+    p[2]->z = z[2];
+  }
+  if (lanes > 3) {
+    _mm_storeu_pd(&p[3]->x, _mm256_extractf128_pd(t1, 1));
+    p[3]->z = z[3];
+  }
+}
+}  // namespace detail
+
+/// The AVX2 kernel: same contract and (bitwise) same results as pair_forces_scalar. Call only when
+/// avx2_available(). @p out must hold out_components * stride doubles with stride >= n rounded up
+/// to a multiple of 4 (the last group's unused lanes are written with copies of pair n - 1).
+template <bool WithCdt>
+__attribute__((target("avx2"))) void pair_forces_avx2(const HertzMindlin& law, const PairBatch& b, double* out,
+                                                       std::size_t stride) noexcept {
+  using namespace detail;
+  const HertzMindlin::Params& p = law.params();
+  const bool implicit = p.damping == NormalDamping::pair_implicit;
+  const __m256d dt = _mm256_set1_pd(b.dt), hdt = _mm256_set1_pd(0.5 * b.dt), half = _mm256_set1_pd(0.5);
+  const __m256d zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0), mone = _mm256_set1_pd(-1.0);
+  const __m256d sign = _mm256_set1_pd(-0.0);
+  for (std::size_t q0 = 0; q0 < b.n; q0 += 4) {
+    const int lanes = b.n - q0 >= 4 ? 4 : static_cast<int>(b.n - q0);
+    Index I[4], J[4];
+    const PairCoefficients* C[4];
+    V3* H[4];
+    for (int l = 0; l < 4; ++l) {
+      const std::size_t q = q0 + static_cast<std::size_t>(l < lanes ? l : lanes - 1);
+      I[l] = b.i[q];
+      J[l] = b.j[q];
+      C[l] = b.c[q];
+      H[l] = b.xi[q];
+    }
+    const bool same = C[0] == C[1] && C[0] == C[2] && C[0] == C[3];
+    const __m256d kn_s = field(C, offsetof(PairCoefficients, kn_s), same);
+    const __m256d gn_s = field(C, offsetof(PairCoefficients, gn_s), same);
+    const __m256d kt_s = field(C, offsetof(PairCoefficients, kt_s), same);
+    const __m256d gt_s = field(C, offsetof(PairCoefficients, gt_s), same);
+    const __m256d mu = field(C, offsetof(PairCoefficients, mu), same);
+
+    // Geometry (engine pass 1b).
+    const __m256d ri = gather1(b.r, I), rj = gather1(b.r, J), mi = gather1(b.m, I), mj = gather1(b.m, J);
+    const L3 d = sub(gather3(b.x, I), gather3(b.x, J));
+    const __m256d rs = _mm256_add_pd(ri, rj);
+    const __m256d dist = _mm256_sqrt_pd(dot3(d, d));
+    const __m256d delta = _mm256_sub_pd(rs, dist);
+    const __m256d ms = _mm256_add_pd(mi, mj);
+    const __m256d inv = _mm256_div_pd(one, _mm256_mul_pd(_mm256_mul_pd(dist, rs), ms));
+    const L3 n = scale(_mm256_mul_pd(_mm256_mul_pd(rs, ms), inv), d);
+    const __m256d r_eff = _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(ri, rj), dist), ms), inv);
+    const __m256d m_eff = _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(mi, mj), dist), rs), inv);
+    const __m256d ci = _mm256_sub_pd(ri, _mm256_mul_pd(half, delta));
+    const __m256d cj = _mm256_sub_pd(rj, _mm256_mul_pd(half, delta));
+    const L3 wi = gather3(b.w, I), wj = gather3(b.w, J);
+    const L3 vr = sub(gather3(b.v, I), gather3(b.v, J));
+    const L3 os = add(scale(ci, wi), scale(cj, wj));
+
+    // Normal force (HertzMindlin::evaluate).
+    const __m256d sq = _mm256_sqrt_pd(_mm256_mul_pd(r_eff, delta));
+    __m256d k_n = _mm256_mul_pd(kn_s, sq);
+    const __m256d sqm = _mm256_sqrt_pd(_mm256_mul_pd(sq, m_eff));
+    const __m256d gamma_n = _mm256_mul_pd(gn_s, sqm);
+    const __m256d v_n = dot3(vr, n);
+    __m256d f_n = _mm256_sub_pd(_mm256_mul_pd(k_n, delta), _mm256_mul_pd(gamma_n, v_n));
+    if (implicit) {
+      const __m256d s = _mm256_div_pd(m_eff, _mm256_add_pd(m_eff, _mm256_mul_pd(hdt, gamma_n)));
+      f_n = _mm256_mul_pd(f_n, s);
+      k_n = _mm256_mul_pd(k_n, s);
+    }
+    if (!p.tensile) f_n = _mm256_blendv_pd(f_n, zero, _mm256_cmp_pd(f_n, zero, _CMP_LT_OQ));  // std::max(f_n, 0)
+
+    // Tangential spring with history and Coulomb cap.
+    const __m256d k_t = _mm256_mul_pd(kt_s, sq);
+    const L3 v_t = add(sub(vr, scale(v_n, n)), cross(n, os));
+    L3 xi = gather3p(H);
+    xi = add(xi, scale(dt, v_t));
+    xi = sub(xi, scale(dot3(xi, n), n));
+    L3 f_t = scale(_mm256_xor_pd(k_t, sign), xi);
+    const __m256d f_cap = _mm256_mul_pd(mu, _mm256_andnot_pd(sign, f_n));
+    const __m256d fc2 = _mm256_mul_pd(f_cap, f_cap);
+    const __m256d gamma_t = _mm256_mul_pd(gt_s, sqm);
+    const L3 gv = scale(gamma_t, v_t);
+    if (p.cap_total_tangential) {
+      f_t = sub(f_t, gv);
+      const __m256d f2 = dot3(f_t, f_t);
+      const __m256d capped = _mm256_cmp_pd(f2, fc2, _CMP_GT_OQ);
+      if (_mm256_movemask_pd(capped) != 0) {
+        const L3 ftc = scale(_mm256_div_pd(f_cap, _mm256_sqrt_pd(f2)), f_t);
+        const L3 xic = scale(_mm256_div_pd(mone, k_t), add(ftc, gv));
+        f_t = blend(f_t, ftc, capped);
+        xi = blend(xi, xic, capped);
+      }
+    } else {
+      const __m256d ft2 = dot3(f_t, f_t);
+      const __m256d capped = _mm256_cmp_pd(ft2, fc2, _CMP_GT_OQ);
+      const L3 ftd = sub(f_t, gv);
+      if (_mm256_movemask_pd(capped) != 0) {
+        const L3 ftc = scale(_mm256_div_pd(f_cap, _mm256_sqrt_pd(ft2)), f_t);
+        const L3 xic = scale(_mm256_div_pd(mone, k_t), ftc);
+        f_t = blend(ftd, ftc, capped);
+        xi = blend(xi, xic, capped);
+      } else {
+        f_t = ftd;
+      }
+    }
+    scatter3p(H, xi, lanes);
+    const L3 force = add(scale(f_n, n), f_t);
+    const L3 nxft = cross(n, f_t);
+    store3(out + out_force * stride, stride, q0, force);
+    store3(out + out_torque_i * stride, stride, q0, scale(ci, nxft));
+    store3(out + out_torque_j * stride, stride, q0, scale(cj, nxft));
+
+    if constexpr (WithCdt) {  // rolling::Cdt::torque<false>
+      const __m256d mu_r = field(C, offsetof(PairCoefficients, mu_r), same);
+      const L3 wr = sub(wi, wj);
+      const __m256d w2 = dot3(wr, wr);
+      const __m256d spinning = _mm256_cmp_pd(w2, zero, _CMP_GT_OQ);
+      const __m256d s = _mm256_div_pd(
+          _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(mu_r, k_n), delta), r_eff),
+          _mm256_sqrt_pd(_mm256_blendv_pd(one, w2, spinning)));
+      L3 t = scale(s, wr);
+      t = sub(t, scale(dot3(t, n), n));
+      const L3 none{zero, zero, zero};
+      store3(out + out_rolling * stride, stride, q0, blend(none, t, spinning));
+    } else {
+      const L3 none{zero, zero, zero};
+      store3(out + out_rolling * stride, stride, q0, none);
+    }
+  }
+}
+#undef CFDDEM_AVX2_INLINE
+
+#else
+[[nodiscard]] inline bool avx2_available() noexcept { return false; }
+#endif
+
+}  // namespace cfddem::dem::contact
