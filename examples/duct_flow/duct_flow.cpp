@@ -39,9 +39,10 @@ void usage() {
       "options:\n"
       "  --arrangement staggered|collocated  staggered MAC (fluid::Piso, default) or collocated cell-centred U and p\n"
       "                           with icoFoam's PISO and ddtCorr (fluid::CollocatedPiso: upwind, half-cell walls;\n"
-      "                           --convection, --wall do not apply). Use --courant 0.11 for the OpenFOAM anchor's dt\n"
-      "  --courant C              dt = C dx / U_avg (default 4: steady-state runs; use <= 0.5 for accurate transients;\n"
-      "                           the collocated steady state depends on dt, as OpenFOAM's does)\n"
+      "                           --convection, --wall do not apply)\n"
+      "  --courant C              dt = C dx / U_avg (default 4: steady-state runs; use <= 0.5 for accurate transients).\n"
+      "                           Collocated: default 0.11, the OpenFOAM anchor's dt (its steady state depends on dt,\n"
+      "                           as icoFoam's does)\n"
       "  --t-end T                stop at T seconds at the latest (default 15 straight, 40 cavity)\n"
       "  --steady-tol E           steady (and stop) once dP stayed within E (relative) over 5 Dh/U (default 1e-6)\n"
       "  --correctors K           PISO correctors (default 2)\n"
@@ -88,7 +89,11 @@ int main(int argc, char** argv) {
   if (!opt.count("re")) fail("--re is required");
   const int n = std::atoi(opt["cells-per-dh"].c_str());
   const double re = std::atof(opt["re"].c_str());
-  const double courant = std::atof(get("courant", "4").c_str());
+  const std::string arrangement = get("arrangement", "staggered");
+  if (arrangement != "staggered" && arrangement != "collocated") fail("--arrangement must be staggered or collocated");
+  const bool collocated = arrangement == "collocated";
+  // the collocated steady state depends on dt (ddtCorr): default to the OpenFOAM anchor's dt
+  const double courant = std::atof(get("courant", collocated ? "0.11" : "4").c_str());
   const double nu = std::atof(get("nu", "1.0023e-6").c_str());
   const bool straight = kase == "straight";
   const double t_end = std::atof(get("t-end", straight ? "15" : "40").c_str());
@@ -122,9 +127,6 @@ int main(int argc, char** argv) {
     p.wall = get("wall", "quadratic") == "half" ? fluid::WallClosure::half_cell : fluid::WallClosure::quadratic;
     p.pressure_solver = get("pressure-solver", "mg") == "mic" ? fluid::PressureSolver::mic : fluid::PressureSolver::multigrid;
     p.max_courant = std::max(10.0, 10.0 * courant);  // cell Courant peaks near 4 U_avg-based Courant (slot under the block)
-    const std::string arrangement = get("arrangement", "staggered");
-    if (arrangement != "staggered" && arrangement != "collocated") fail("--arrangement must be staggered or collocated");
-    const bool collocated = arrangement == "collocated";
     if (collocated && (opt.count("convection") || opt.count("wall")))
       fail("--convection and --wall apply to the staggered arrangement only (collocated: Gauss upwind and the half-cell wall gradient, as icoFoam)");
     auto run = [&](auto& solver, std::chrono::steady_clock::time_point t_setup0) {
