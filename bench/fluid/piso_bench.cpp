@@ -2,12 +2,15 @@
 // Google Benchmark of the reference fluid solver on the duct-cavity scene at Re 500:
 //   BM_PisoStep          one PISO step (momentum predictor + 2 correctors) from the state after 40 steps
 //                        from rest (restored before every timed step), dt = 2 dx/U
+//   BM_CollocatedPisoStep  one CollocatedPiso (icoFoam-equivalent) step from the state after 200 steps
+//                        from rest at the OpenFOAM anchor's dt = 0.11 dx/U (restored before every step)
 //   BM_PressureSolve     one pressure solve from zero to the last-corrector tolerance (PCG + MIC(0))
 //   BM_PcgMicRelative    PCG + MIC(0) from zero to 1e-10 of max |b| (factorisation included)
 //   BM_PcgMultigridRelative  PCG + aggregation-multigrid V-cycle, same system and tolerance
 //   BM_EigenCgIc         the same system with Eigen's ConjugateGradient + IncompleteCholesky
 //                        (to 1e-10 relative L2 residual), the alternative the design asked us to measure
 // items_per_second = cell updates per second. Arg: cells per Dh.
+#include <cfddem/fluid/cartesian/collocated_piso.hpp>
 #include <cfddem/fluid/cartesian/multigrid.hpp>
 #include <cfddem/fluid/cartesian/piso.hpp>
 #include <cfddem/geometry/duct_cavity.hpp>
@@ -53,6 +56,30 @@ static void BM_PisoStep(benchmark::State& st) {
   st.counters["p_iters"] = s->last_pressure_iterations();
 }
 BENCHMARK(BM_PisoStep)->Arg(8)->Arg(12)->Arg(16)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
+
+static void BM_CollocatedPisoStep(benchmark::State& st) {
+  const int n = int(st.range(0));
+  fluid::CollocatedPiso::Params p;
+  p.cell_size = dh / n;
+  p.nu = nu;
+  fluid::Inlet in;
+  in.u_mean = u_avg;
+  in.start = fluid::StartUp::sudden;
+  fluid::CollocatedPiso s(geometry::duct_cavity(), in, p);
+  const double dt = 0.11 * p.cell_size / u_avg;
+  for (int k = 0; k < 200; ++k) s.step(dt);
+  const fluid::CollocatedPiso base = s;
+  for (auto _ : st) {
+    st.PauseTiming();
+    s = base;
+    st.ResumeTiming();
+    s.step(dt);
+  }
+  st.SetItemsProcessed(st.iterations() * s.grid().fluid_count());
+  st.counters["p_iters"] = s.last_pressure_iterations();
+  st.counters["sweeps"] = s.last_momentum_sweeps();
+}
+BENCHMARK(BM_CollocatedPisoStep)->Arg(8)->Arg(12)->Arg(16)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
 
 static void BM_PressureSolve(benchmark::State& st) {
   auto s = developed(int(st.range(0)));
