@@ -52,7 +52,8 @@ json defaults() {
       {"dpdx", {0.1, 0.3, 0.5, 0.7, 0.9}},
       {"two_way", true},
       {"corrected", true},
-      {"sigma_over_h", 0.7},      // correction width
+      {"sigma_over_h", 0.7},      // correction width (velocity)
+      {"correct_pressure_gradient", true},  // the correction also removes the self-induced grad p
       {"pressure_tol", 1e-9},     // fluid::Piso last-corrector tolerance
       {"momentum_tol", 1e-6},
       {"drag_table", true},       // every drag law x virtual mass x history, ODE
@@ -63,6 +64,7 @@ json defaults() {
 
 struct Setup {
   double d, rho_p, rho_f, nu, g, height, dt_dem, dt_fluid, width, sigma, ptol, mtol;
+  bool correct_grad_p;
   Vec3 gravity() const { return Vec3(0.0, -g, 0.0); }
 };
 
@@ -231,6 +233,7 @@ Result run_two_way(const Setup& s, double dpdx, bool history) {
     if constexpr (std::is_same_v<Correction, correction::RegularisedStokeslet>) {
       correction::RegularisedStokeslet::Params p;
       p.sigma_over_h = s.sigma;
+      p.pressure_gradient = s.correct_grad_p;
       return correction::RegularisedStokeslet(p);
     } else {
       return Correction{};
@@ -321,7 +324,8 @@ int main(int argc, char** argv) {
     for (const auto& o : overrides) apply_override(cfg, o);
     std::filesystem::create_directories(out);
     const Setup s{cfg["d"], cfg["rho_p"], cfg["rho_f"], cfg["nu"], cfg["g"], cfg["fall_height"], cfg["dt_dem"],
-                  cfg["dt_fluid"], cfg["column_width"], cfg["sigma_over_h"], cfg["pressure_tol"], cfg["momentum_tol"]};
+                  cfg["dt_fluid"], cfg["column_width"], cfg["sigma_over_h"], cfg["pressure_tol"], cfg["momentum_tol"],
+                  cfg["correct_pressure_gradient"]};
     const bool vm = cfg["virtual_mass"], hist = cfg["history"];
     const DragChoice chosen = drag_by_name(cfg["drag_law"]);
 

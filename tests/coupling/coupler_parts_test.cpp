@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Parts of the coupler: transfers (consistent reproduces constants, conservative preserves totals),
 // the regularised-impulse kernel of the correction (centre value, divergence free, steady Stokeslet
-// limit), the advice table, and the observers (CSV and VTK series written, null observer skipped).
+// limit) and its self-induced pressure gradient, the advice table, and the observers (CSV and VTK series written, null observer skipped).
 //
 // Hand references:
 // - centre of a projected Gaussian impulse: u = (2/3) J / (rho (2 pi)^(3/2) sigma^3); J = 1e-6 N s,
@@ -88,6 +88,41 @@ TEST_CASE("regularised impulse kernel", "[coupling][correction]") {
   const double tail = h / (std::sqrt(2.0) * std::sqrt(nu * 200.0));
   CHECK_THAT(steady, WithinRel(0.0423291, 1e-5));
   CHECK_THAT(u[2], WithinRel(steady * (1.0 - tail), 0.02));
+}
+
+TEST_CASE("self-induced pressure gradient of the regularised force", "[coupling][correction]") {
+  // Independent reference: the pressure of a Gaussian force blob F g(r) solves lap p = div(F g), so
+  // p = F . grad psi with lap psi = g, i.e. p(x) = (F . x) / (4 pi r^3) [erf(a r) - (2 a r / sqrt(pi))
+  // exp(-a^2 r^2)], a = 1 / (sqrt(2) sigma). Its gradient at the centre by central differences must
+  // equal what the correction subtracts, g(0) F / 3 for the force of the last step.
+  const double h = 2e-3, sigma = 0.76 * h, dt = 1e-3, rho = 1000.0;
+  const Vec3 F(0.2e-5, -2.1e-5, 0.7e-5);  // force the particle gave the fluid [N]
+  auto pressure = [&](const Vec3& x) {
+    const double r = x.norm(), a = 1.0 / (std::sqrt(2.0) * sigma);
+    return F.dot(x) / (4.0 * pi * r * r * r) * (std::erf(a * r) - 2.0 * a * r / std::sqrt(pi) * std::exp(-a * a * r * r));
+  };
+  Vec3 fd;
+  const double e = 1e-2 * sigma;
+  for (int k = 0; k < 3; ++k) {
+    Vec3 d = Vec3::Zero();
+    d[k] = e;
+    fd[k] = (pressure(d) - pressure(-d)) / (2.0 * e);
+  }
+  correction::RegularisedStokeslet c;  // pressure_sigma_over_h = 0.76 by default
+  c.begin(correction::Context{rho, 1e-6, h, dt, 0.0}, 1);
+  CHECK(c.self_pressure_gradient(0).norm() == 0.0);  // nothing recorded yet
+  c.record(0, F * dt);
+  c.begin(correction::Context{rho, 1e-6, h, dt, dt}, 1);
+  const Vec3 gp = c.self_pressure_gradient(0);
+  CHECK((gp - fd).norm() < 1e-3 * fd.norm());
+  // by hand: g(0) / 3 = 1 / (3 (2 pi)^1.5 sigma^3) = 1 / (3 * 15.7496 * 3.5118e-9 m^3) = 6.0266e6 m^-3
+  CHECK_THAT(gp[1], WithinRel(-2.1e-5 * 6.0266e6, 1e-4));
+  correction::RegularisedStokeslet::Params off;
+  off.pressure_gradient = false;
+  correction::RegularisedStokeslet c_off(off);
+  c_off.begin(correction::Context{rho, 1e-6, h, dt, 0.0}, 1);
+  c_off.record(0, F * dt);
+  CHECK(c_off.self_pressure_gradient(0).norm() == 0.0);
 }
 
 TEST_CASE("observers write their series; the null observer is skipped", "[coupling][observer]") {

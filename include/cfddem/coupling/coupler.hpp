@@ -365,7 +365,10 @@ class Coupler {
     in.nu = static_cast<double>(fluid_.viscosity());
     if constexpr (Forces::needs_vorticity) in.vorticity = fluid_.vorticity_at(x);
     if constexpr (Forces::needs_spin) in.spin = dem_.angular_velocities().col(p);
-    if constexpr (Forces::needs_pressure_gradient) in.grad_p = in.rho_f * fluid_.pressure_gradient_at(x);
+    if constexpr (Forces::needs_pressure_gradient) {
+      in.grad_p = in.rho_f * fluid_.pressure_gradient_at(x);
+      if constexpr (!correction::is_noop_v<Correction>) in.grad_p -= correction_.self_pressure_gradient(p);
+    }
     if constexpr (Forces::needs_fluid_acceleration) in.fluid_acceleration = fluid_.acceleration_at(x);
     return in;
   }

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-/// @file undisturbed_velocity.hpp  Undisturbed-velocity corrections: estimates of the fluid velocity a
-/// particle would see without its own disturbance, subtracted from the interpolated velocity before
-/// the force laws are evaluated (the laws assume the undisturbed velocity).
+/// @file undisturbed_velocity.hpp  Undisturbed-velocity corrections: estimates of the fluid velocity
+/// (and pressure gradient) a particle would see without its own disturbance, subtracted from the
+/// interpolated fields before the force laws are evaluated (the laws assume the undisturbed flow).
 ///
 /// In two-way coupled unresolved CFD-DEM a particle's reaction force accelerates the fluid of the
 /// cells it sits in, so the interpolated fluid velocity contains the particle's own wake; the slip and
@@ -42,8 +42,9 @@ struct ParticleState {
 /// if the DEM's particle indices changed since the last step (reordering, removal, insertion: the
 /// correction moves its per-particle memory; -1 marks a new particle); begin(ctx, n) once; then per
 /// particle p (in any order, possibly from several threads for distinct p): self_velocity(p, state),
-/// and after the forces record(p, J) with the impulse J the particle gives the fluid during the
-/// coming fluid step.
+/// self_pressure_gradient(p) (the part of the interpolated pressure gradient the particle's own
+/// force made, for laws that read the pressure gradient), and after the forces record(p, J) with the
+/// impulse J the particle gives the fluid during the coming fluid step.
 ///
 /// Requirements (one per line):
 template <class C>
@@ -53,6 +54,7 @@ concept UndisturbedVelocityCorrection = requires(C c, const Context& ctx, Index 
   { c.remap(old_index_of_new) };                          // particle i was old_index_of_new[i] (-1: new)
   { c.begin(ctx, n) };                                    // new coupling step with n particles (may size storage)
   { c.self_velocity(p, st) } -> std::same_as<Vec3>;       // estimated self-induced velocity at p [m/s]
+  { c.self_pressure_gradient(p) } -> std::same_as<Vec3>;  // estimated self-induced grad p at p [Pa/m]
   { c.record(p, v) };                                     // impulse [N s] p gives the fluid in the coming step
 };
 /// A correction that does nothing declares is_noop; the coupler removes its calls at compile time.
@@ -65,6 +67,7 @@ struct None {
   void remap(std::span<const Index>) noexcept {}
   void begin(const Context&, Index) noexcept {}
   [[nodiscard]] Vec3 self_velocity(Index, const ParticleState&) const noexcept { return Vec3::Zero(); }
+  [[nodiscard]] Vec3 self_pressure_gradient(Index) const noexcept { return Vec3::Zero(); }
   void record(Index, const Vec3&) noexcept {}
 };
 static_assert(UndisturbedVelocityCorrection<None>);
@@ -113,6 +116,14 @@ static_assert(UndisturbedVelocityCorrection<None>);
 /// default 0.7 was set by comparing u_self with the disturbance the solver itself produces in a still
 /// column (d/h = 0.5, fluid velocity at the particle, not the fall time); other fluid solvers need
 /// their own value (docs/coupling.md). Cost: O(memory / dt) per particle per coupling step.
+///
+/// Self-induced pressure gradient: the pressure answers the force at once (incompressible), with
+/// grad p equal to the irrotational part of the force density; for a Gaussian blob of total force F
+/// that is g(0) F / 3 at its centre (by isotropy d_i d_j psi = delta_ij g / 3 there), with F the force
+/// the particle gave the fluid over the last fluid step, i.e. the one the sampled pressure answers.
+/// The width is pressure_sigma_over_h = sqrt(1/12 + 1/2) = 0.76: the MAC face averaging of
+/// fluid::Piso along the force, not fitted. What it approximates: eps_f = 1 in the pressure
+/// equation, no unsteady pressure of the displacement flow.
 class RegularisedStokeslet {
  public:
   static constexpr std::string_view name = "regularised_stokeslet";
@@ -120,11 +131,15 @@ class RegularisedStokeslet {
     double sigma_over_h = 0.7;  ///< regularisation width / cell size [-] (fluid::Piso: 0.7)
     double memory = 1.0;        ///< deposits older than this are forgotten [s]
     bool displacement = true;   ///< include the volume-displacement flow
+    bool pressure_gradient = true;         ///< also estimate the self-induced pressure gradient
+    double pressure_sigma_over_h = 0.76;   ///< its blob width / cell size [-] (fluid::Piso: sqrt(7/12))
     void validate() const {
       require_in_range("RegularisedStokeslet::Params", "sigma_over_h", sigma_over_h, "", 0.05, Bound::closed, 5.0,
                        Bound::closed, "0.7 for fluid::Piso");
       require_positive("RegularisedStokeslet::Params", "memory", memory, "s",
                        "a few times the time a particle takes to cross a cell");
+      require_in_range("RegularisedStokeslet::Params", "pressure_sigma_over_h", pressure_sigma_over_h, "", 0.05,
+                       Bound::closed, 5.0, Bound::closed, "0.76 for fluid::Piso");
     }
   };
   RegularisedStokeslet() : RegularisedStokeslet(Params{}) {}
@@ -139,6 +154,7 @@ class RegularisedStokeslet {
     remap_blocks(xk_, 3 * m, old_index_of_new, 0.0);
     remap_blocks(tk_, m, old_index_of_new, -static_cast<double>(INFINITY));
     remap_blocks(x_, 3, old_index_of_new, 0.0);
+    remap_blocks(f_last_, 3, old_index_of_new, 0.0);
     remap_blocks(head_, 1, old_index_of_new, Index{0});
     n_ = static_cast<Index>(old_index_of_new.size());
   }
@@ -155,6 +171,7 @@ class RegularisedStokeslet {
       xk_.assign(3 * sz, 0.0);
       tk_.assign(sz, -INFINITY);
       x_.assign(static_cast<std::size_t>(3 * n_), 0.0);
+      f_last_.assign(static_cast<std::size_t>(3 * n_), 0.0);
       head_.assign(static_cast<std::size_t>(n_), 0);
     }
   }
@@ -181,6 +198,15 @@ class RegularisedStokeslet {
     }
     return u;
   }
+  /// Self-induced pressure gradient at particle p [Pa/m]: g(0) F / 3 of the blob of width
+  /// pressure_sigma_over_h h, F the force p gave the fluid over the last fluid step (zero if off).
+  [[nodiscard]] Vec3 self_pressure_gradient(Index p) const noexcept {
+    if (!p_.pressure_gradient || f_last_.size() < static_cast<std::size_t>(3 * (p + 1))) return Vec3::Zero();
+    const double s = p_.pressure_sigma_over_h * ctx_.h;
+    const double g0 = 1.0 / (std::pow(2.0 * pi, 1.5) * s * s * s);
+    const double* f = f_last_.data() + 3 * p;
+    return (g0 / 3.0) * Vec3(f[0], f[1], f[2]);
+  }
   /// Stores the impulse @p J [N s] particle p gives the fluid over the coming fluid step (applied at
   /// the step's middle, ctx.time + dt / 2, for the age of the blob).
   void record(Index p, const Vec3& J) noexcept {
@@ -190,6 +216,7 @@ class RegularisedStokeslet {
       j_[3 * q + static_cast<std::size_t>(a)] = J[a];
       xk_[3 * q + static_cast<std::size_t>(a)] = x_[static_cast<std::size_t>(3 * p + a)];
     }
+    for (int a = 0; a < 3; ++a) f_last_[static_cast<std::size_t>(3 * p + a)] = J[a] / ctx_.dt;
     tk_[q] = ctx_.time + 0.5 * ctx_.dt;
     h = (h + 1) % m_;
   }
@@ -198,7 +225,7 @@ class RegularisedStokeslet {
   Params p_;
   Context ctx_;
   Index n_ = -1, m_ = 0;
-  std::vector<double> j_, xk_, tk_, x_;
+  std::vector<double> j_, xk_, tk_, x_, f_last_;
   std::vector<Index> head_;
 };
 static_assert(UndisturbedVelocityCorrection<RegularisedStokeslet>);
