@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 // CollocatedPiso (icoFoam's discretisation): the developed duct against the exact discrete 2-D
-// solution with the half-cell wall gradient, divergence of the face fluxes after every step, rest
-// stays rest, the implicit Ksl slip decay, interpolation of linear fields, and the bad-input
-// errors. The duct-cavity comparison with OpenFOAM itself is bench/fluid/compare_openfoam.sh.
+// solution with the half-cell wall gradient, divergence of the face fluxes after every step (also
+// with eps changing in time), rest stays rest, the implicit Ksl slip decay (also the MODEL.md 8.3
+// one-cell example with eps < 1), uniform eps in model A, interpolation of linear fields, and the
+// bad-input errors. The duct-cavity comparison with OpenFOAM itself is bench/fluid/compare_openfoam.sh.
 #include <cfddem/analysis/friction_factor.hpp>
 #include <cfddem/fluid/cartesian/collocated_piso.hpp>
 #include <cfddem/geometry/duct_cavity.hpp>
@@ -182,13 +183,17 @@ TEST_CASE("collocated: face-flux divergence below 1e-10 after every step", "[flu
   }
 }
 
-TEST_CASE("collocated: fluid at rest stays at rest, with Ksl and Us = 0", "[fluid][collocated]") {
+TEST_CASE("collocated: fluid at rest stays at rest, with Ksl, Us = 0 and a non-uniform eps", "[fluid][collocated]") {
   auto sc = box(0.01, 0.01, 0.01);
   sc.faces[3] = geometry::FaceKind::outlet;  // p = 0 on top
   fluid::CollocatedPiso::Params p;
   p.cell_size = 0.001;
   fluid::CollocatedPiso s(sc, uniform_inlet(1.0), p);
   std::fill(s.exchange_coefficient().begin(), s.exchange_coefficient().end(), 2000.0);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> eps(0.4, 1.0);
+  for (double& e : s.void_fraction()) e = eps(rng);  // constant in time: no d eps/dt source
+  s.initialize_void_fraction();
   for (int k = 0; k < 10; ++k) s.step(0.01);
   for (Index c = 0; c < s.grid().size(); ++c) {
     REQUIRE(s.cell_velocity(c).norm() == 0.0);
@@ -226,6 +231,89 @@ TEST_CASE("collocated: a uniform slip decays at the rate implicit Ksl implies", 
   s.step(0.1);
   const Vec3 after = (before / 0.1 + 0.5 * us + Vec3(0.0, 0.0, 0.05)) / (1.0 / 0.1 + 0.5);
   CHECK((s.cell_velocity(0) - after).norm() < 1e-14);
+}
+
+TEST_CASE("collocated: MODEL.md 8.3 one-cell example with eps < 1 (models A and B)", "[fluid][collocated]") {
+  // alpha = 0.93455, dt = 1e-3, Ksl/rho = 5.9912, U0 = 0.02, Us = 0.01 (MODEL.md 8.3):
+  // U1 = (alpha U0/dt + K Us) / (alpha/dt + K) = 0.0199363005; ten steps of the same recurrence:
+  // 0.0193809576 (hand recurrence in python). The box has outlets on all faces, so a uniform U
+  // feels neither walls nor pressure, in both models.
+  for (auto model : {fluid::ModelType::A, fluid::ModelType::B}) {
+    auto sc = box(0.01, 0.01, 0.01);
+    for (auto& f : sc.faces) f = geometry::FaceKind::outlet;
+    fluid::CollocatedPiso::Params p;
+    p.cell_size = 0.01 / 4;
+    p.model = model;
+    fluid::CollocatedPiso s(sc, uniform_inlet(1.0), p);
+    for (double& e : s.void_fraction()) e = 0.93455;
+    for (double& k : s.exchange_coefficient()) k = 5991.2;  // kg/(m^3 s), rho = 1000
+    s.particle_velocity().row(2).setConstant(0.01);
+    s.set_velocity([](const Vec3&) { return Vec3(0.0, 0.0, 0.02); });
+    s.initialize_void_fraction();
+    s.step(1e-3);
+    for (Index c = 0; c < s.grid().size(); ++c) REQUIRE_THAT(s.cell_velocity(c).z(), WithinAbs(0.0199363005, 1e-10));
+    for (int k = 1; k < 10; ++k) s.step(1e-3);
+    for (Index c = 0; c < s.grid().size(); ++c) {
+      REQUIRE_THAT(s.cell_velocity(c).z(), WithinAbs(0.0193809576, 1e-10));
+      REQUIRE(std::abs(s.cell_velocity(c).x()) + std::abs(s.cell_velocity(c).y()) < 1e-15);
+    }
+    // the superficial flux is eps U h^2
+    CHECK_THAT(s.face_flux()[0], WithinAbs(0.0, 1e-18));  // an x face: no x velocity
+  }
+}
+
+TEST_CASE("collocated: divergence with d eps/dt below 1e-10 when eps changes every step", "[fluid][collocated]") {
+  // duct-cavity at 8 cells per Dh, random eps in [0.6, 1] redrawn every step, so continuity
+  // d eps/dt + div(eps U) = 0 carries a large source; models A and B
+  for (auto model : {fluid::ModelType::A, fluid::ModelType::B}) {
+    fluid::CollocatedPiso::Params p;
+    p.cell_size = 0.02 / 8;
+    p.nu = 1.0023e-6;
+    p.model = model;
+    p.max_courant = 1e3;  // the eps changes drive local cell Courant numbers of about 30
+    auto in = uniform_inlet(0.0250575);
+    in.start = fluid::StartUp::exponential;
+    in.ramp_time = 0.5;
+    fluid::CollocatedPiso s(geometry::duct_cavity(), in, p);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> eps(0.6, 1.0);
+    const double dt = 0.5 * p.cell_size / in.u_mean;
+    for (int k = 0; k < 15; ++k) {
+      for (double& e : s.void_fraction()) e = eps(rng);
+      s.step(dt);
+      REQUIRE(s.last_divergence() < 1e-10);
+      REQUIRE(s.flux_divergence() < 1e-10);
+    }
+  }
+}
+
+TEST_CASE("collocated model A: a uniform eps < 1 gives the eps = 1 flow", "[fluid][collocated]") {
+  // Model A with eps uniform and constant: every term of momentum and continuity carries the same
+  // factor eps (the pressure and viscous terms too), so the interstitial U and p are those of
+  // eps = 1 up to round-off; the fluxes are eps times larger. Duct-cavity, 8 cells per Dh, 20 steps.
+  auto run = [](double eps) {
+    fluid::CollocatedPiso::Params p;
+    p.cell_size = 0.02 / 8;
+    p.nu = 1.0023e-6;
+    auto in = uniform_inlet(0.0250575);
+    in.start = fluid::StartUp::sudden;
+    fluid::CollocatedPiso s(geometry::duct_cavity(), in, p);
+    for (double& e : s.void_fraction()) e = eps;
+    s.initialize_void_fraction();
+    for (int k = 0; k < 20; ++k) s.step(0.11 * p.cell_size / in.u_mean);
+    return s;
+  };
+  const auto a = run(1.0), b = run(0.6);
+  double du = 0.0, dp = 0.0, pmax = 0.0;
+  for (Index c = 0; c < a.grid().size(); ++c) {
+    if (!a.grid().is_fluid(c)) continue;
+    du = std::max(du, (a.cell_velocity(c) - b.cell_velocity(c)).norm());
+    dp = std::max(dp, std::abs(a.pressure()[static_cast<std::size_t>(c)] - b.pressure()[static_cast<std::size_t>(c)]));
+    pmax = std::max(pmax, std::abs(a.pressure()[static_cast<std::size_t>(c)]));
+  }
+  CHECK(du < 1e-9 * 0.0250575);
+  CHECK(dp < 1e-8 * pmax);
+  CHECK_THAT(b.inlet_flow(), WithinRel(0.6 * a.inlet_flow(), 1e-12));
 }
 
 TEST_CASE("collocated: point queries reproduce linear fields exactly", "[fluid][collocated]") {
@@ -273,6 +361,8 @@ TEST_CASE("collocated: bad input is refused with a clear message", "[fluid][coll
   in.start = fluid::StartUp::sudden;
   fluid::CollocatedPiso s(geometry::straight_duct(0.02, 2.0), in, p);
   REQUIRE_THROWS_WITH(s.step(2.0 * p.cell_size / 0.02), Catch::Contains("above max_courant = 1"));
-  s.void_fraction()[5] = 0.6;
-  REQUIRE_THROWS_WITH(s.step(0.1 * p.cell_size / 0.02), Catch::Contains("eps_f = 1 only"));
+  s.void_fraction()[5] = 1.5;
+  REQUIRE_THROWS_WITH(s.step(0.1 * p.cell_size / 0.02), Catch::Contains("void_fraction()[5] = 1.5 out of range (0, 1]"));
+  s.void_fraction()[5] = 0.0;
+  REQUIRE_THROWS_AS(s.step(0.1 * p.cell_size / 0.02), InvalidArgument);
 }

@@ -38,10 +38,19 @@
 /// The steady state is a fixed point of this step, so it depends on dt through rAU and ddtCorr
 /// (as OpenFOAM's does) and not on the solver tolerances.
 ///
-/// Volume-averaged terms: Ksl (implicit, -Ksl/rho (U - Us) as fvm::Sp in UEqn, so it enters
-/// a_P and rAU) and the explicit force density (f/rho in b_P, so in H) are supported. eps_f must
-/// be 1 in every cell: step() throws InvalidArgument otherwise (use fluid::Piso for
-/// volume-averaged flow with eps_f < 1).
+/// Volume-averaged form (MODEL.md 8.3, CFDEMcoupling's cfdemSolverPiso in spirit), fluid fraction
+/// eps per cell, eps_f on faces (two-cell mean; the cell value on boundary faces), phi the
+/// superficial flux eps_f U_f . S_f:
+///   ddt(eps U) + div(phi, U) - laplacian(eps_f nu, U) = -eps grad p - Ksl/rho (U - Us) + f/rho  (A)
+///   model B: laplacian(nu, U) and -grad p;  continuity: V d eps/dt + sum_f phi_f = 0.
+/// Ksl is implicit (in a_P and so in rAU), Ksl Us and f in b_P (so in H). The diagonal also loses
+/// V/dt ((eps - eps^old) - (eps^old - eps^oldold)), CFDEMcoupling's -Sp(ddt(eps)) - Sp(div(phi))
+/// with the discrete continuity of phi^old in place of div(phi^old). The correctors use
+///   phi = eps_f [mean(HbyA) . S_f + mean(eps rAU) ddtCorr] - mean(g eps rAU) h (p_N - p_P),
+///   U = HbyA - rAU g grad p, g = eps (A) or 1 (B), ddtCorr from the interstitial phi^old / eps_f^old,
+/// and the pressure equation laplacian(mean(g eps rAU), p) = div(eps_f phiHbyA) + V d eps/dt.
+/// With eps = 1 every factor is exactly 1.0 and every extra term exactly 0.0 in floating point, so
+/// the step is icoFoam's above, bit for bit. The CFDEMcoupling dev2 viscous term is not included.
 ///
 /// Queries: U, grad p, curl U and DU/Dt at cell centres with ghost values (mirrored U at walls,
 /// 2 U_b - U across inlets, copies elsewhere), trilinear; grad p for the queries is the mean of the
@@ -91,6 +100,8 @@ class CollocatedPiso {
     double pressure_tol = 2e-11;    ///< last corrector: largest cell divergence < tol * U_scale * h^2
     double pressure_rel_tol = 0.05; ///< other correctors: residual reduction factor (OpenFOAM relTol)
     bool ddt_corr = true;           ///< icoFoam's ddtCorr; false drops it (diagnostic, checkerboard-prone)
+    ModelType model = ModelType::A; ///< eps in the pressure and viscous terms (A) or not (B)
+    bool ddt_void_fraction = true;  ///< include d eps/dt in continuity
     int min_cells_across = 4;       ///< refuse inlets narrower than this many cells
 
     void validate() const {
@@ -118,6 +129,8 @@ class CollocatedPiso {
     setup_pressure();
     const Index nc = grid_.size();
     eps_.assign(static_cast<std::size_t>(nc), 1.0);
+    eps_old_ = eps_;
+    eps_oo_ = eps_;
     ksl_.assign(static_cast<std::size_t>(nc), 0.0);
     us_ = Vec3Field::Zero(3, nc);
     force_ = Vec3Field::Zero(3, nc);
@@ -129,6 +142,8 @@ class CollocatedPiso {
     vort_ = uc_;
     dudt_ = uc_;
     setup_ghosts();
+    update_face_eps();
+    std::copy(epsf_.begin(), epsf_.end(), epsf_old_.begin());
     apply_inlet(0.0);
     flux_from_velocity();
     update_cell_fields(0.0);
@@ -161,8 +176,9 @@ class CollocatedPiso {
     return s > 0.0 ? prm_.max_courant / s : INFINITY;
   }
 
-  /// Advances one step of @p dt [s]. Throws InvalidArgument for dt <= 0, dt above the Courant
-  /// limit or eps_f != 1 in a cell; NumericalError when the field is no longer finite.
+  /// Advances one step of @p dt [s] with the void fraction, Ksl, Us and force density as set now
+  /// (d eps/dt from the previous step's eps). Throws InvalidArgument for dt <= 0, dt above the
+  /// Courant limit or eps outside (0, 1] in a fluid cell; NumericalError for a non-finite field.
   void step(double dt) {
     require_positive("CollocatedPiso::step", "dt", dt, "s");
     const double co = dt * std::max(max_cell_rate(), inlet_peak_ * inlet_.ramp_factor(t_ + dt, ramp_time_) / grid_.cell_size());
@@ -174,6 +190,9 @@ class CollocatedPiso {
     const double t_new = t_ + dt;
     std::copy(u_.data(), u_.data() + u_.size(), u_old_.data());
     std::copy(phi_.begin(), phi_.end(), phi_old_.begin());
+    std::copy(epsf_.begin(), epsf_.end(), epsf_old_.begin());
+    update_face_eps();
+    void_fraction_rate(dt);
     apply_inlet(t_new);  // boundary values at the new time; the matrix still uses phi^old
     assemble_momentum(dt);
     gauss_gradient();
@@ -198,6 +217,8 @@ class CollocatedPiso {
     if (!std::isfinite(last_div_))
       throw NumericalError("CollocatedPiso::step: non-finite field at step " + std::to_string(steps_ + 1) +
                            ", t = " + detail::format_value(t_new) + " s");
+    std::copy(eps_old_.begin(), eps_old_.end(), eps_oo_.begin());
+    std::copy(eps_.begin(), eps_.end(), eps_old_.begin());
     t_ = t_new;
     ++steps_;
     scatter_pressure();
@@ -205,8 +226,21 @@ class CollocatedPiso {
   }
 
   // ---------------------------------------------------------------- state access
-  /// Sets U in every fluid cell from @p f (at the cell centre) and the fluxes to interpolate(U).S_f
-  /// (inlet faces keep the inlet flux): OpenFOAM's createPhi. The pressure is left as is.
+  /// Takes the current void fraction as the previous levels too (no d eps/dt in the next step) and
+  /// the fluxes as eps_f interpolate(U).S_f: call after setting the initial eps field.
+  void initialize_void_fraction() {
+    check_void_fraction();
+    std::copy(eps_.begin(), eps_.end(), eps_old_.begin());
+    std::copy(eps_.begin(), eps_.end(), eps_oo_.begin());
+    update_face_eps();
+    std::copy(epsf_.begin(), epsf_.end(), epsf_old_.begin());
+    std::fill(deps_.begin(), deps_.end(), 0.0);
+    apply_inlet(t_);
+    flux_from_velocity();
+  }
+  /// Sets U in every fluid cell from @p f (at the cell centre) and the fluxes to
+  /// eps_f interpolate(U).S_f (inlet faces keep the inlet flux): OpenFOAM's createPhi. The pressure
+  /// is left as is.
   void set_velocity(const std::function<Vec3(const Vec3&)>& f) {
     for (Index q = 0; q < m_; ++q) u_.col(q) = f(grid_.centre(cells_[static_cast<std::size_t>(q)]));
     flux_from_velocity();
@@ -234,12 +268,12 @@ class CollocatedPiso {
         r.emplace_back(cells_[static_cast<std::size_t>(fo_[static_cast<std::size_t>(f)])], ub_[static_cast<std::size_t>(f - nfi_)]);
     return r;
   }
-  /// Face fluxes [m^3/s]: interior faces first (from the lower to the upper cell), then the inlet
-  /// and outlet faces (outward).
+  /// Superficial face fluxes eps_f U_f . S_f [m^3/s]: interior faces first (from the lower to the
+  /// upper cell), then the inlet and outlet faces (outward).
   [[nodiscard]] std::span<const double> face_flux() const noexcept { return phi_; }
   [[nodiscard]] Index interior_face_count() const noexcept { return nfi_; }
-  /// Largest |sum of outward face fluxes| over the fluid cells, relative to U_scale h^2, computed
-  /// from the current fluxes.
+  /// Largest |sum of outward face fluxes + V d eps/dt| over the fluid cells, relative to
+  /// U_scale h^2, computed from the current (superficial) fluxes and the last step's d eps/dt.
   [[nodiscard]] double flux_divergence() const noexcept {
     double mx = 0.0;
 #ifdef _OPENMP
@@ -249,7 +283,7 @@ class CollocatedPiso {
       double s = 0.0;
       for (int k = 0; k < 6; ++k)
         if (side_[static_cast<std::size_t>(6 * q + k)] != side_wall) s += out_flux(phi_, q, k);
-      mx = std::max(mx, std::abs(s));
+      mx = std::max(mx, std::abs(s + deps_[static_cast<std::size_t>(q)]));
     }
     const double h = grid_.cell_size();
     return mx / (velocity_scale() * h * h);
@@ -349,6 +383,8 @@ class CollocatedPiso {
     phi_old_ = phi_;
     phib_ = phi_;
     ddtc_ = phi_;
+    epsf_.assign(sf, 1.0);
+    epsf_old_ = epsf_;
     ub_.assign(sf - static_cast<std::size_t>(nfi_), 0.0);
     ubv_.assign(sf - static_cast<std::size_t>(nfi_), 0.0);
     u_ = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, m_);
@@ -358,6 +394,11 @@ class CollocatedPiso {
     gradp_ = u_;
     ap_.assign(sm, 0.0);
     rau_.assign(sm, 0.0);
+    wrau_.assign(sm, 0.0);
+    erau_.assign(sm, 0.0);
+    gp_.assign(sm, 1.0);
+    deps_.assign(sm, 0.0);
+    dcons_.assign(sm, 0.0);
     a_.assign(6 * sm, 0.0);
     p_.assign(sm, 0.0);
     rhs_.assign(sm, 0.0);
@@ -462,9 +503,29 @@ class CollocatedPiso {
   void check_void_fraction() const {
     for (Index c = 0; c < grid_.size(); ++c) {
       const double e = eps_[static_cast<std::size_t>(c)];
-      if (e != 1.0 && grid_.is_fluid(c))
+      if (!(e > 0.0 && e <= 1.0) && grid_.is_fluid(c))
         throw InvalidArgument("CollocatedPiso::step: void_fraction()[" + std::to_string(c) + "] = " + detail::format_value(e) +
-                              " out of range [1, 1]; the collocated arrangement solves eps_f = 1 only: use fluid::Piso for volume-averaged flow");
+                              " out of range (0, 1]; the fluid fraction of a fluid cell must be positive and at most 1");
+    }
+  }
+
+  /// Face fluid fractions: the two-cell mean inside, the cell value on boundary faces.
+  void update_face_eps() {
+    for (Index f = 0; f < nf_; ++f) {
+      const auto sf = static_cast<std::size_t>(f);
+      const double eo = eps_[static_cast<std::size_t>(cells_[static_cast<std::size_t>(fo_[sf])])];
+      epsf_[sf] = f < nfi_ ? 0.5 * (eo + eps_[static_cast<std::size_t>(cells_[static_cast<std::size_t>(fn_[sf])])]) : eo;
+    }
+  }
+  /// V d eps/dt per cell (continuity) and the momentum consistency term (see assemble_momentum).
+  void void_fraction_rate(double dt) {
+    const double vdt = std::pow(grid_.cell_size(), 3) / dt;
+    for (Index q = 0; q < m_; ++q) {
+      const auto c = static_cast<std::size_t>(cells_[static_cast<std::size_t>(q)]);
+      const double now = eps_[c] - eps_old_[c], before = eps_old_[c] - eps_oo_[c];
+      deps_[static_cast<std::size_t>(q)] = prm_.ddt_void_fraction ? vdt * now : 0.0;
+      // the matrix convects with phi^old, whose divergence balanced the previous eps change
+      dcons_[static_cast<std::size_t>(q)] = vdt * (now - (prm_.ddt_void_fraction ? before : 0.0));
     }
   }
 
@@ -476,7 +537,7 @@ class CollocatedPiso {
       const auto b = static_cast<std::size_t>(f - nfi_);
       if (fkind_[b] != side_inlet) continue;
       ubv_[b] = -double(fs_[static_cast<std::size_t>(f)]) * ub_[b] * fct;  // component along the face axis
-      phi_[static_cast<std::size_t>(f)] = -ub_[b] * fct * h2;
+      phi_[static_cast<std::size_t>(f)] = -epsf_[static_cast<std::size_t>(f)] * ub_[b] * fct * h2;
     }
   }
   [[nodiscard]] Vec3 inlet_vector(Index f) const noexcept {
@@ -485,45 +546,54 @@ class CollocatedPiso {
     return v;
   }
 
-  /// phi = interpolate(U) . S_f (interior: mean; outlet: U_P); inlet faces keep the inlet flux.
+  /// phi = eps_f interpolate(U) . S_f (interior: mean; outlet: U_P); inlet faces keep the inlet flux.
   void flux_from_velocity() {
     const double h2 = grid_.cell_size() * grid_.cell_size();
     for (Index f = 0; f < nf_; ++f) {
       const auto sf = static_cast<std::size_t>(f);
       const int ax = fa_[sf];
-      if (f < nfi_) phi_[sf] = 0.5 * (u_(ax, fo_[sf]) + u_(ax, fn_[sf])) * h2;
-      else if (fkind_[static_cast<std::size_t>(f - nfi_)] == side_outlet) phi_[sf] = double(fs_[sf]) * u_(ax, fo_[sf]) * h2;
+      if (f < nfi_) phi_[sf] = epsf_[sf] * (0.5 * (u_(ax, fo_[sf]) + u_(ax, fn_[sf])) * h2);
+      else if (fkind_[static_cast<std::size_t>(f - nfi_)] == side_outlet) phi_[sf] = epsf_[sf] * (double(fs_[sf]) * u_(ax, fo_[sf]) * h2);
     }
   }
 
+  /// UEqn of ddt(eps U) + div(phi, U) - laplacian(eps_f nu, U) + Ksl/rho U = b (model B: nu
+  /// without eps). The diagonal loses dcons = V/dt ((eps - eps^old) - (eps^old - eps^oldold)): phi^old
+  /// satisfied continuity with the previous eps change, so this keeps a uniform U uniform when eps
+  /// changes in time (CFDEMcoupling's -Sp(ddt(eps)) - Sp(div(phi)), with the discrete continuity
+  /// used for div(phi^old)). With eps = 1 every factor is exactly 1 and dcons = 0: icoFoam's UEqn.
   void assemble_momentum(double dt) {
     const double h = grid_.cell_size(), vol = h * h * h, nu = prm_.nu, rho = prm_.rho;
     const double dnu = nu * h;
+    const bool model_a = prm_.model == ModelType::A;
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static) if(m_ >= parallel_min_work)
 #endif
     for (Index q = 0; q < m_; ++q) {
       const auto c = static_cast<Index>(cells_[static_cast<std::size_t>(q)]);
       const double k = ksl_[static_cast<std::size_t>(c)] / rho;
-      double ap = vol / dt + k * vol;
-      Vec3 b = vol / dt * u_old_.col(q) + k * vol * us_.col(c) + vol / rho * force_.col(c);
+      const double e = eps_[static_cast<std::size_t>(c)], eo = eps_old_[static_cast<std::size_t>(c)];
+      const double ew = model_a ? e : 1.0;  // eps of the cell's wall and inlet faces in the viscous term
+      double ap = e * vol / dt + k * vol - dcons_[static_cast<std::size_t>(q)];
+      Vec3 b = eo * vol / dt * u_old_.col(q) + k * vol * us_.col(c) + vol / rho * force_.col(c);
       double* aq = &a_[static_cast<std::size_t>(6 * q)];
       for (int s = 0; s < 6; ++s) {
         aq[s] = 0.0;
         switch (side_[static_cast<std::size_t>(6 * q + s)]) {
           case side_interior: {
             const double F = out_flux(phi_old_, q, s);
-            ap += std::max(F, 0.0) + dnu;
-            aq[s] = std::max(-F, 0.0) + dnu;
+            const double ef = model_a ? epsf_[static_cast<std::size_t>(sface_[static_cast<std::size_t>(6 * q + s)])] : 1.0;
+            ap += std::max(F, 0.0) + dnu * ef;
+            aq[s] = std::max(-F, 0.0) + dnu * ef;
             break;
           }
-          case side_wall: ap += 2.0 * dnu; break;
+          case side_wall: ap += 2.0 * dnu * ew; break;
           case side_inlet: {
             const auto f = static_cast<Index>(sface_[static_cast<std::size_t>(6 * q + s)]);
             const double F = phi_old_[static_cast<std::size_t>(f)];
             const Vec3 ub = inlet_vector(f);
-            ap += 2.0 * dnu;
-            b += (2.0 * dnu - F) * ub;
+            ap += 2.0 * dnu * ew;
+            b += (2.0 * dnu * ew - F) * ub;
             break;
           }
           case side_outlet: ap += phi_old_[static_cast<std::size_t>(sface_[static_cast<std::size_t>(6 * q + s)])]; break;
@@ -532,6 +602,9 @@ class CollocatedPiso {
       }
       ap_[static_cast<std::size_t>(q)] = ap;
       rau_[static_cast<std::size_t>(q)] = vol / ap;
+      gp_[static_cast<std::size_t>(q)] = model_a ? e : 1.0;
+      wrau_[static_cast<std::size_t>(q)] = (model_a ? e * e : e) * rau_[static_cast<std::size_t>(q)];
+      erau_[static_cast<std::size_t>(q)] = e * rau_[static_cast<std::size_t>(q)];  // ddt coefficient is eps V/dt
       b_.col(q) = b;
     }
   }
@@ -575,7 +648,7 @@ class CollocatedPiso {
 #endif
         for (Index r = 0; r < nl; ++r) {
           const Index q = list[static_cast<std::size_t>(r)];
-          Vec3 s = b_.col(q) - vol * gradp_.col(q);
+          Vec3 s = b_.col(q) - vol * gp_[static_cast<std::size_t>(q)] * gradp_.col(q);
           const double* aq = &a_[static_cast<std::size_t>(6 * q)];
           for (int k = 0; k < 6; ++k)
             if (aq[k] != 0.0) s += aq[k] * u_.col(nb_[static_cast<std::size_t>(6 * q + k)]);
@@ -609,8 +682,9 @@ class CollocatedPiso {
         ddtc_[sf] = 0.0;  // fixed-value U: ddtCouplingCoeff = 0
         continue;
       }
-      const double corr = phi_old_[sf] - interp;
-      const double c = 1.0 - std::min(std::abs(corr) / (std::abs(phi_old_[sf]) + 1e-15), 1.0);
+      const double phi_int = phi_old_[sf] / epsf_old_[sf];  // interstitial flux of the last step
+      const double corr = phi_int - interp;
+      const double c = 1.0 - std::min(std::abs(corr) / (std::abs(phi_int) + 1e-15), 1.0);
       ddtc_[sf] = c * corr / dt;
     }
   }
@@ -628,7 +702,7 @@ class CollocatedPiso {
     }
   }
 
-  /// phiHbyA into phib_ (inlet faces: the inlet flux).
+  /// eps_f phiHbyA into phib_ (inlet faces: the inlet flux).
   void flux_hbya() {
     const double h2 = grid_.cell_size() * grid_.cell_size();
 #ifdef _OPENMP
@@ -640,10 +714,10 @@ class CollocatedPiso {
       const auto o = static_cast<Index>(fo_[sf]);
       if (f < nfi_) {
         const auto n = static_cast<Index>(fn_[sf]);
-        phib_[sf] = 0.5 * (hbya_(ax, o) + hbya_(ax, n)) * h2 +
-                    0.5 * (rau_[static_cast<std::size_t>(o)] + rau_[static_cast<std::size_t>(n)]) * ddtc_[sf];
+        phib_[sf] = epsf_[sf] * (0.5 * (hbya_(ax, o) + hbya_(ax, n)) * h2 +
+                                 0.5 * (erau_[static_cast<std::size_t>(o)] + erau_[static_cast<std::size_t>(n)]) * ddtc_[sf]);
       } else if (fkind_[static_cast<std::size_t>(f - nfi_)] == side_outlet) {
-        phib_[sf] = double(fs_[sf]) * hbya_(ax, o) * h2 + rau_[static_cast<std::size_t>(o)] * ddtc_[sf];
+        phib_[sf] = epsf_[sf] * (double(fs_[sf]) * hbya_(ax, o) * h2 + erau_[static_cast<std::size_t>(o)] * ddtc_[sf]);
       } else {
         phib_[sf] = phi_[sf];
       }
@@ -656,7 +730,7 @@ class CollocatedPiso {
     for (Index f = 0; f < nfi_; ++f) {
       const auto sf = static_cast<std::size_t>(f);
       const auto o = static_cast<std::size_t>(fo_[sf]), n = static_cast<std::size_t>(fn_[sf]);
-      const double k = 0.5 * (rau_[o] + rau_[n]) * h;
+      const double k = 0.5 * (wrau_[o] + wrau_[n]) * h;
       pmat_.diag[o] += k;
       pmat_.diag[n] += k;
       pmat_.upper_coef[3 * o + fa_[sf]] = -k;
@@ -664,7 +738,7 @@ class CollocatedPiso {
     for (Index f = nfi_; f < nf_; ++f)
       if (fkind_[static_cast<std::size_t>(f - nfi_)] == side_outlet) {
         const auto o = static_cast<std::size_t>(fo_[static_cast<std::size_t>(f)]);
-        pmat_.diag[o] += 2.0 * h * rau_[o];
+        pmat_.diag[o] += 2.0 * h * wrau_[o];
       }
   }
 
@@ -676,7 +750,7 @@ class CollocatedPiso {
       double s = 0.0;
       for (int k = 0; k < 6; ++k)
         if (side_[static_cast<std::size_t>(6 * q + k)] != side_wall) s += out_flux(phib_, q, k);
-      rhs_[static_cast<std::size_t>(q)] = -s;
+      rhs_[static_cast<std::size_t>(q)] = -(s + deps_[static_cast<std::size_t>(q)]);
     }
   }
 
@@ -691,9 +765,9 @@ class CollocatedPiso {
       const auto o = static_cast<std::size_t>(fo_[sf]);
       if (f < nfi_) {
         const auto n = static_cast<std::size_t>(fn_[sf]);
-        phi_[sf] = phib_[sf] - 0.5 * (rau_[o] + rau_[n]) * h * (p_[n] - p_[o]);
+        phi_[sf] = phib_[sf] - 0.5 * (wrau_[o] + wrau_[n]) * h * (p_[n] - p_[o]);
       } else if (fkind_[static_cast<std::size_t>(f - nfi_)] == side_outlet) {
-        phi_[sf] = phib_[sf] + 2.0 * h * rau_[o] * p_[o];
+        phi_[sf] = phib_[sf] + 2.0 * h * wrau_[o] * p_[o];
       }
     }
   }
@@ -702,7 +776,8 @@ class CollocatedPiso {
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static) if(m_ >= parallel_min_work)
 #endif
-    for (Index q = 0; q < m_; ++q) u_.col(q) = hbya_.col(q) - rau_[static_cast<std::size_t>(q)] * gradp_.col(q);
+    for (Index q = 0; q < m_; ++q)
+      u_.col(q) = hbya_.col(q) - rau_[static_cast<std::size_t>(q)] * gp_[static_cast<std::size_t>(q)] * gradp_.col(q);
   }
 
   void scatter_pressure() {
@@ -888,12 +963,15 @@ class CollocatedPiso {
   std::vector<std::uint8_t> fa_, fkind_;          ///< face axis; boundary face kind (inlet / outlet)
   std::vector<std::int8_t> fs_;                   ///< +1 interior; outward sign along the axis for boundary faces
   std::vector<double> ub_, ubv_;                  ///< inlet: full inward speed; current U_b along the axis
-  std::vector<double> phi_, phi_old_, phib_, ddtc_;
+  std::vector<double> phi_, phi_old_, phib_, ddtc_;  ///< superficial fluxes eps_f U_f . S_f; ddtCorr
+  std::vector<double> epsf_, epsf_old_;              ///< face fluid fraction now and at the last step
   Eigen::Matrix<double, 3, Eigen::Dynamic> u_, u_old_, hbya_, b_, gradp_;
   std::vector<double> ap_, rau_, a_, p_, rhs_;
+  std::vector<double> wrau_, erau_, gp_;  ///< eps^2 rAU (A) or eps rAU (B); eps rAU (ddtCorr); eps (A) or 1 (B)
+  std::vector<double> deps_, dcons_;                 ///< V d eps/dt (continuity); momentum consistency term
   std::vector<std::int32_t> red_, black_;
 
-  std::vector<double> eps_, ksl_, p_grid_;
+  std::vector<double> eps_, eps_old_, eps_oo_, ksl_, p_grid_;
   Vec3Field us_, force_;
 
   SevenPointMatrix pmat_;
