@@ -438,7 +438,7 @@ class Engine {
     if (geo_.size() < static_cast<std::size_t>(nt) * row_cap_) geo_.resize(static_cast<std::size_t>(nt) * row_cap_);
     if (lanes_) {
       if (lane_.size() < static_cast<std::size_t>(nt)) lane_.resize(static_cast<std::size_t>(nt));
-      const std::size_t cap = (lane_chunk_ + row_cap_ + 3) / 4 * 4;
+      const std::size_t cap = (lane_chunk_ + row_cap_ + 3) / 4 * 4;  // see compact_touching
       for (int t = 0; t < nt; ++t) {
         LaneScratch& s = lane_[static_cast<std::size_t>(t)];
         if (s.stride >= cap) continue;
@@ -784,8 +784,8 @@ class Engine {
 
   /// The lane path of contacts_rows_ (same contributions in the same order per particle, hence
   /// bitwise the same sums): the touching pairs of a run of rows are compacted into @p s, evaluated
-  /// by contact::pair_forces_avx2 four at a time, and added to F and T pair by pair in list order;
-  /// then the rows' wall contacts. A row's force is complete once its own pairs are added (later
+  /// by contact::pair_forces_add_avx2 four at a time and added to F and T pair by pair in list
+  /// order; then the rows' wall contacts. A row's force is complete once its own pairs are added (later
   /// rows only touch particles j > row), so deferring its walls to the end of the chunk keeps the
   /// order of every particle's additions.
   void contacts_rows_lanes_(Index i0, Index i1, Vec3Field& F, Vec3Field& T, LaneScratch& s) {
@@ -801,7 +801,6 @@ class Engine {
     Index* si = s.i.data();
     Index* sj = s.j.data();
     Index* sk = s.k.data();
-    const std::size_t S = s.stride;
     contact::PairBatch b;
     b.x = X;
     b.v = p_.v.data();
@@ -813,21 +812,12 @@ class Engine {
     b.c = s.c.data();
     b.xi = s.xi.data();
     b.dt = params_.dt;
-    std::size_t c = 0;
-    Index row0 = i0;
-    for (Index i = i0; i < i1; ++i) {
-      const V3 xi = V3::load(X + 3 * i);
-      const double ri = R[i];
-      for (Index k = off[i], k1 = off[i + 1]; k < k1; ++k) {  // branch-free compaction, as contacts_rows_
-        const Index j = nb[k];
-        const V3 d = xi - V3::load(X + 3 * j);
-        const double rs = ri + R[j];
-        si[c] = i;
-        sk[c] = k;
-        c += norm2(d) < rs * rs ? 1 : 0;
-      }
-      if (c < lane_chunk_ && i + 1 < i1) continue;
-      // Flush rows [row0, i]: histories (zeroed when new), coefficients, kernel, scatter, walls.
+    for (Index i = i0; i < i1;) {
+      // Compact the touching pairs of rows [row0, i) (branch-free, as contacts_rows_' pass 1).
+      const Index row0 = i;
+      std::size_t c = 0;
+      i = contact::compact_touching(X, R, off, nb, i, i1, lane_chunk_, si, sk, c);
+      // Histories (zeroed when new), coefficients, kernel and sums, then the rows' walls.
       for (std::size_t q = 0; q < c; ++q) {
         const Index k = sk[q];
         const Index j = nb[k];
@@ -840,10 +830,10 @@ class Engine {
       }
       b.n = c;
 #if CFDDEM_PAIR_LANES_AVX2
-      contact::pair_forces_avx2<Rolling::enabled>(contact_, b, s.out.data(), S);
-#else
+      contact::pair_forces_add_avx2<Rolling::enabled>(contact_, b, Fp, Tp);
+#else  // (lanes_ is false without the AVX2 kernel; this keeps the function well-formed)
+      const std::size_t S = s.stride;
       contact::pair_forces_scalar<Rolling::enabled>(contact_, b, s.out.data(), S);
-#endif
       const double* o = s.out.data();
       for (std::size_t q = 0; q < c; ++q) {
         double* fi = Fp + 3 * si[q];
@@ -866,9 +856,8 @@ class Engine {
             tj[a] += tr;
           }
       }
-      for (Index r = row0; r <= i; ++r) walls_row_(r, Fp, Tp);
-      c = 0;
-      row0 = i + 1;
+#endif
+      for (Index r = row0; r < i; ++r) walls_row_(r, Fp, Tp);
     }
   }
 

@@ -5,17 +5,21 @@
 ///
 /// - pair_forces_scalar: one pair at a time through HertzMindlin::evaluate and Cdt::torque (the
 ///   reference, compiled everywhere);
-/// - pair_forces_avx2: four pairs per AVX2 lane group (x86-64, GCC or clang; chosen at run time with
-///   avx2_available()). Positions, velocities and spins are gathered with 3-wide masked loads and a
-///   4x4 transpose; the law's branches (clipping, Coulomb cap, zero spin) become blends. Every lane
-///   performs the same IEEE operations in the same order as the scalar code (no FMA: the function
-///   is compiled for "avx2" only, which does not include FMA), so the results are bitwise equal to
-///   the scalar kernel's (tests/dem/pair_lanes_test.cpp checks it on random contacts, Coulomb-capped
-///   ones included).
+/// - pair_forces_avx2 / pair_forces_add_avx2: four pairs per AVX2 lane group (x86-64, GCC or clang;
+///   chosen at run time with avx2_available()). Positions, velocities and spins are gathered with
+///   3-wide masked loads and a 4x4 transpose; the law's branches (clipping, Coulomb cap, zero spin)
+///   become blends. Up to 16 groups at a time run a first phase (distance, normal, R*, m*, the
+///   square roots) and then the rest of the law, so that the square-root and division latencies of
+///   different groups overlap. The _add_ variant adds the results straight into force and torque
+///   arrays, pair by pair in the engine's order. Every lane performs the same IEEE operations in the
+///   same order as the scalar code (no FMA: the functions are compiled for "avx2" only, which does
+///   not include FMA), so the results are bitwise equal to the scalar kernel's
+///   (tests/dem/pair_lanes_test.cpp checks it on random contacts, Coulomb-capped ones included, and
+///   whole engine trajectories).
 ///
 /// Why: on the settled case-B bed the per-contact chain of square roots and divisions (four roots,
 /// two divisions per pair) is latency-bound when evaluated one contact at a time; in lanes the
-/// engine pays each latency once per four contacts.
+/// engine pays each latency once per four contacts (docs/dem_performance.md has the figures).
 #pragma once
 
 #include <cfddem/core/types.hpp>
@@ -99,6 +103,30 @@ inline void pair_forces_scalar(const HertzMindlin& law, const PairBatch& b, doub
                                          tj.x,        tj.y,        tj.z,        tr.x, tr.y, tr.z};
     for (int k = 0; k < out_components; ++k) out[static_cast<std::size_t>(k) * stride + q] = vals[k];
   }
+}
+
+/// Branch-free compaction of touching listed pairs (the engine's pass 1): appends slot k and row i
+/// of every listed pair (i, nb[k]) of rows i0, i0 + 1, ... with |x_i - x_j|^2 < (r_i + r_j)^2 to
+/// (si, sk) at position c, and stops after the row that brings c to @p limit or more, or at @p i1.
+/// Returns the next row. si and sk must hold limit + (longest row) entries.
+inline Index compact_touching(const double* X, const double* R, const Index* off, const Index* nb, Index i0,
+                                     Index i1, std::size_t limit, Index* si, Index* sk, std::size_t& c) noexcept {
+  Index i = i0;
+  while (i < i1) {
+    const V3 xi = V3::load(X + 3 * i);
+    const double ri = R[i];
+    for (Index k = off[i], k1 = off[i + 1]; k < k1; ++k) {
+      const Index j = nb[k];
+      const V3 d = xi - V3::load(X + 3 * j);
+      const double rs = ri + R[j];
+      si[c] = i;
+      sk[c] = k;
+      c += norm2(d) < rs * rs ? 1 : 0;
+    }
+    ++i;
+    if (c >= limit) break;
+  }
+  return i;
 }
 
 #if CFDDEM_PAIR_LANES_AVX2
@@ -194,127 +222,236 @@ CFDDEM_AVX2_INLINE void scatter3p(V3* const* p, const L3& a, int lanes) noexcept
 }
 }  // namespace detail
 
+namespace detail {
+/// Results of one lane group.
+struct GroupOut {
+  L3 force, torque_i, torque_j, rolling;
+};
+
+/// Particle indices of the group at q0 (lanes past b.n repeat pair b.n - 1).
+CFDDEM_AVX2_INLINE int group_indices(const PairBatch& b, std::size_t q0, Index* I, Index* J) noexcept {
+  const int lanes = b.n - q0 >= 4 ? 4 : static_cast<int>(b.n - q0);
+  for (int l = 0; l < 4; ++l) {
+    const std::size_t q = q0 + static_cast<std::size_t>(l < lanes ? l : lanes - 1);
+    I[l] = b.i[q];
+    J[l] = b.j[q];
+  }
+  return lanes;
+}
+
+/// What the first phase computes for a group: everything up to the square roots (engine pass 1b
+/// plus sqrt(R* delta), sqrt(sqrt(R* delta) m*) and |omega_rel|).
+struct Geo {
+  L3 n, os, wr;
+  __m256d delta, r_eff, m_eff, ci, cj, sq, sqm, w2, sw;
+};
+
+template <bool WithCdt>
+CFDDEM_AVX2_INLINE void pair_geometry_avx2(const PairBatch& b, std::size_t q0, Geo& g) noexcept {
+  const __m256d half = _mm256_set1_pd(0.5), one = _mm256_set1_pd(1.0), zero = _mm256_setzero_pd();
+  Index I[4], J[4];
+  group_indices(b, q0, I, J);
+  const __m256d ri = gather1(b.r, I), rj = gather1(b.r, J), mi = gather1(b.m, I), mj = gather1(b.m, J);
+  const L3 d = sub(gather3(b.x, I), gather3(b.x, J));
+  const __m256d rs = _mm256_add_pd(ri, rj);
+  const __m256d dist = _mm256_sqrt_pd(dot3(d, d));
+  g.delta = _mm256_sub_pd(rs, dist);
+  const __m256d ms = _mm256_add_pd(mi, mj);
+  const __m256d inv = _mm256_div_pd(one, _mm256_mul_pd(_mm256_mul_pd(dist, rs), ms));
+  g.n = scale(_mm256_mul_pd(_mm256_mul_pd(rs, ms), inv), d);
+  g.r_eff = _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(ri, rj), dist), ms), inv);
+  g.m_eff = _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(mi, mj), dist), rs), inv);
+  g.ci = _mm256_sub_pd(ri, _mm256_mul_pd(half, g.delta));
+  g.cj = _mm256_sub_pd(rj, _mm256_mul_pd(half, g.delta));
+  const L3 wi = gather3(b.w, I), wj = gather3(b.w, J);
+  g.os = add(scale(g.ci, wi), scale(g.cj, wj));
+  g.sq = _mm256_sqrt_pd(_mm256_mul_pd(g.r_eff, g.delta));
+  g.sqm = _mm256_sqrt_pd(_mm256_mul_pd(g.sq, g.m_eff));
+  if constexpr (WithCdt) {
+    g.wr = sub(wi, wj);
+    g.w2 = dot3(g.wr, g.wr);
+    g.sw = _mm256_sqrt_pd(_mm256_blendv_pd(one, g.w2, _mm256_cmp_pd(g.w2, zero, _CMP_GT_OQ)));
+  }
+}
+
+/// The rest of the law for the group at q0 (its history is read and written here).
+template <bool WithCdt>
+CFDDEM_AVX2_INLINE GroupOut pair_finish_avx2(const HertzMindlin::Params& p, const PairBatch& b, std::size_t q0,
+                                             const Geo& g, Index* I, Index* J) noexcept {
+  const __m256d dt = _mm256_set1_pd(b.dt), hdt = _mm256_set1_pd(0.5 * b.dt);
+  const __m256d zero = _mm256_setzero_pd(), mone = _mm256_set1_pd(-1.0);
+  const __m256d sign = _mm256_set1_pd(-0.0);
+  const int lanes = group_indices(b, q0, I, J);
+  const PairCoefficients* C[4];
+  V3* H[4];
+  for (int l = 0; l < 4; ++l) {
+    const std::size_t q = q0 + static_cast<std::size_t>(l < lanes ? l : lanes - 1);
+    C[l] = b.c[q];
+    H[l] = b.xi[q];
+  }
+  const bool same = C[0] == C[1] && C[0] == C[2] && C[0] == C[3];
+  const __m256d kn_s = field(C, offsetof(PairCoefficients, kn_s), same);
+  const __m256d gn_s = field(C, offsetof(PairCoefficients, gn_s), same);
+  const __m256d kt_s = field(C, offsetof(PairCoefficients, kt_s), same);
+  const __m256d gt_s = field(C, offsetof(PairCoefficients, gt_s), same);
+  const __m256d mu = field(C, offsetof(PairCoefficients, mu), same);
+  const L3& n = g.n;
+  const L3 vr = sub(gather3(b.v, I), gather3(b.v, J));
+
+  // Normal force (HertzMindlin::evaluate).
+  __m256d k_n = _mm256_mul_pd(kn_s, g.sq);
+  const __m256d gamma_n = _mm256_mul_pd(gn_s, g.sqm);
+  const __m256d v_n = dot3(vr, n);
+  __m256d f_n = _mm256_sub_pd(_mm256_mul_pd(k_n, g.delta), _mm256_mul_pd(gamma_n, v_n));
+  if (p.damping == NormalDamping::pair_implicit) {
+    const __m256d s = _mm256_div_pd(g.m_eff, _mm256_add_pd(g.m_eff, _mm256_mul_pd(hdt, gamma_n)));
+    f_n = _mm256_mul_pd(f_n, s);
+    k_n = _mm256_mul_pd(k_n, s);
+  }
+  if (!p.tensile) f_n = _mm256_blendv_pd(f_n, zero, _mm256_cmp_pd(f_n, zero, _CMP_LT_OQ));  // std::max(f_n, 0)
+
+  // Tangential spring with history and Coulomb cap.
+  const __m256d k_t = _mm256_mul_pd(kt_s, g.sq);
+  const L3 v_t = add(sub(vr, scale(v_n, n)), cross(n, g.os));
+  L3 xi = gather3p(H);
+  xi = add(xi, scale(dt, v_t));
+  xi = sub(xi, scale(dot3(xi, n), n));
+  L3 f_t = scale(_mm256_xor_pd(k_t, sign), xi);
+  const __m256d f_cap = _mm256_mul_pd(mu, _mm256_andnot_pd(sign, f_n));
+  const __m256d fc2 = _mm256_mul_pd(f_cap, f_cap);
+  const __m256d gamma_t = _mm256_mul_pd(gt_s, g.sqm);
+  const L3 gv = scale(gamma_t, v_t);
+  if (p.cap_total_tangential) {
+    f_t = sub(f_t, gv);
+    const __m256d f2 = dot3(f_t, f_t);
+    const __m256d capped = _mm256_cmp_pd(f2, fc2, _CMP_GT_OQ);
+    if (_mm256_movemask_pd(capped) != 0) {
+      const L3 ftc = scale(_mm256_div_pd(f_cap, _mm256_sqrt_pd(f2)), f_t);
+      const L3 xic = scale(_mm256_div_pd(mone, k_t), add(ftc, gv));
+      f_t = blend(f_t, ftc, capped);
+      xi = blend(xi, xic, capped);
+    }
+  } else {
+    const __m256d ft2 = dot3(f_t, f_t);
+    const __m256d capped = _mm256_cmp_pd(ft2, fc2, _CMP_GT_OQ);
+    const L3 ftd = sub(f_t, gv);
+    if (_mm256_movemask_pd(capped) != 0) {
+      const L3 ftc = scale(_mm256_div_pd(f_cap, _mm256_sqrt_pd(ft2)), f_t);
+      const L3 xic = scale(_mm256_div_pd(mone, k_t), ftc);
+      f_t = blend(ftd, ftc, capped);
+      xi = blend(xi, xic, capped);
+    } else {
+      f_t = ftd;
+    }
+  }
+  scatter3p(H, xi, lanes);
+  GroupOut o;
+  o.force = add(scale(f_n, n), f_t);
+  const L3 nxft = cross(n, f_t);
+  o.torque_i = scale(g.ci, nxft);
+  o.torque_j = scale(g.cj, nxft);
+  if constexpr (WithCdt) {  // rolling::Cdt::torque<false>
+    const __m256d mu_r = field(C, offsetof(PairCoefficients, mu_r), same);
+    const __m256d spinning = _mm256_cmp_pd(g.w2, zero, _CMP_GT_OQ);
+    const __m256d s = _mm256_div_pd(_mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(mu_r, k_n), g.delta), g.r_eff), g.sw);
+    L3 t = scale(s, g.wr);
+    t = sub(t, scale(dot3(t, n), n));
+    o.rolling = blend(L3{zero, zero, zero}, t, spinning);
+  } else {
+    o.rolling = L3{zero, zero, zero};
+  }
+  return o;
+}
+
+/// The four (x, y) pairs and z values of a lane vector, lane l at xy[l], z[l].
+struct Rows {
+  __m128d xy[4];
+  alignas(32) double z[4];
+};
+CFDDEM_AVX2_INLINE void rows(const L3& a, Rows& r) noexcept {
+  const __m256d t0 = _mm256_unpacklo_pd(a.x, a.y), t1 = _mm256_unpackhi_pd(a.x, a.y);  // x0 y0 x2 y2 | x1 y1 x3 y3
+  r.xy[0] = _mm256_castpd256_pd128(t0);
+  r.xy[1] = _mm256_castpd256_pd128(t1);
+  r.xy[2] = _mm256_extractf128_pd(t0, 1);
+  r.xy[3] = _mm256_extractf128_pd(t1, 1);
+  _mm256_store_pd(r.z, a.z);
+}
+CFDDEM_AVX2_INLINE void add_row(double* p, const Rows& r, int l) noexcept {
+  _mm_storeu_pd(p, _mm_add_pd(_mm_loadu_pd(p), r.xy[l]));
+  p[2] += r.z[l];
+}
+CFDDEM_AVX2_INLINE void sub_row(double* p, const Rows& r, int l) noexcept {
+  _mm_storeu_pd(p, _mm_sub_pd(_mm_loadu_pd(p), r.xy[l]));
+  p[2] -= r.z[l];
+}
+
+/// Groups per phase: the first phase (square roots and divisions) runs over up to this many groups
+/// before the second, so that the latency chains of different groups overlap.
+inline constexpr std::size_t lane_groups = 16;
+
+template <bool WithCdt, bool Add>
+CFDDEM_AVX2_INLINE void pair_driver_avx2(const HertzMindlin& law, const PairBatch& b, double* out, std::size_t stride,
+                                         double* F, double* T) noexcept {
+  Geo geo[lane_groups];
+  for (std::size_t base = 0; base < b.n; base += 4 * lane_groups) {
+    const std::size_t end = b.n - base > 4 * lane_groups ? base + 4 * lane_groups : b.n;
+    std::size_t g = 0;
+    for (std::size_t q0 = base; q0 < end; q0 += 4, ++g) pair_geometry_avx2<WithCdt>(b, q0, geo[g]);
+    g = 0;
+    for (std::size_t q0 = base; q0 < end; q0 += 4, ++g) {
+      Index I[4], J[4];
+      const GroupOut o = pair_finish_avx2<WithCdt>(law.params(), b, q0, geo[g], I, J);
+      if constexpr (Add) {
+        Rows f, ti, tj, tr;
+        rows(o.force, f);
+        rows(o.torque_i, ti);
+        rows(o.torque_j, tj);
+        if constexpr (WithCdt) rows(o.rolling, tr);
+        const int lanes = b.n - q0 >= 4 ? 4 : static_cast<int>(b.n - q0);
+        for (int l = 0; l < lanes; ++l) {
+          double* Fi = F + 3 * I[l];
+          double* Fj = F + 3 * J[l];
+          double* Ti = T + 3 * I[l];
+          double* Tj = T + 3 * J[l];
+          add_row(Fi, f, l);
+          sub_row(Fj, f, l);
+          sub_row(Ti, ti, l);
+          sub_row(Tj, tj, l);
+          if constexpr (WithCdt) {
+            sub_row(Ti, tr, l);
+            add_row(Tj, tr, l);
+          }
+        }
+      } else {
+        store3(out + out_force * stride, stride, q0, o.force);
+        store3(out + out_torque_i * stride, stride, q0, o.torque_i);
+        store3(out + out_torque_j * stride, stride, q0, o.torque_j);
+        store3(out + out_rolling * stride, stride, q0, o.rolling);
+      }
+    }
+  }
+}
+}  // namespace detail
+
 /// The AVX2 kernel: same contract and (bitwise) same results as pair_forces_scalar. Call only when
 /// avx2_available(). @p out must hold out_components * stride doubles with stride >= n rounded up
 /// to a multiple of 4 (the last group's unused lanes are written with copies of pair n - 1).
 template <bool WithCdt>
 __attribute__((target("avx2"))) void pair_forces_avx2(const HertzMindlin& law, const PairBatch& b, double* out,
                                                        std::size_t stride) noexcept {
-  using namespace detail;
-  const HertzMindlin::Params& p = law.params();
-  const bool implicit = p.damping == NormalDamping::pair_implicit;
-  const __m256d dt = _mm256_set1_pd(b.dt), hdt = _mm256_set1_pd(0.5 * b.dt), half = _mm256_set1_pd(0.5);
-  const __m256d zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0), mone = _mm256_set1_pd(-1.0);
-  const __m256d sign = _mm256_set1_pd(-0.0);
-  for (std::size_t q0 = 0; q0 < b.n; q0 += 4) {
-    const int lanes = b.n - q0 >= 4 ? 4 : static_cast<int>(b.n - q0);
-    Index I[4], J[4];
-    const PairCoefficients* C[4];
-    V3* H[4];
-    for (int l = 0; l < 4; ++l) {
-      const std::size_t q = q0 + static_cast<std::size_t>(l < lanes ? l : lanes - 1);
-      I[l] = b.i[q];
-      J[l] = b.j[q];
-      C[l] = b.c[q];
-      H[l] = b.xi[q];
-    }
-    const bool same = C[0] == C[1] && C[0] == C[2] && C[0] == C[3];
-    const __m256d kn_s = field(C, offsetof(PairCoefficients, kn_s), same);
-    const __m256d gn_s = field(C, offsetof(PairCoefficients, gn_s), same);
-    const __m256d kt_s = field(C, offsetof(PairCoefficients, kt_s), same);
-    const __m256d gt_s = field(C, offsetof(PairCoefficients, gt_s), same);
-    const __m256d mu = field(C, offsetof(PairCoefficients, mu), same);
-
-    // Geometry (engine pass 1b).
-    const __m256d ri = gather1(b.r, I), rj = gather1(b.r, J), mi = gather1(b.m, I), mj = gather1(b.m, J);
-    const L3 d = sub(gather3(b.x, I), gather3(b.x, J));
-    const __m256d rs = _mm256_add_pd(ri, rj);
-    const __m256d dist = _mm256_sqrt_pd(dot3(d, d));
-    const __m256d delta = _mm256_sub_pd(rs, dist);
-    const __m256d ms = _mm256_add_pd(mi, mj);
-    const __m256d inv = _mm256_div_pd(one, _mm256_mul_pd(_mm256_mul_pd(dist, rs), ms));
-    const L3 n = scale(_mm256_mul_pd(_mm256_mul_pd(rs, ms), inv), d);
-    const __m256d r_eff = _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(ri, rj), dist), ms), inv);
-    const __m256d m_eff = _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(mi, mj), dist), rs), inv);
-    const __m256d ci = _mm256_sub_pd(ri, _mm256_mul_pd(half, delta));
-    const __m256d cj = _mm256_sub_pd(rj, _mm256_mul_pd(half, delta));
-    const L3 wi = gather3(b.w, I), wj = gather3(b.w, J);
-    const L3 vr = sub(gather3(b.v, I), gather3(b.v, J));
-    const L3 os = add(scale(ci, wi), scale(cj, wj));
-
-    // Normal force (HertzMindlin::evaluate).
-    const __m256d sq = _mm256_sqrt_pd(_mm256_mul_pd(r_eff, delta));
-    __m256d k_n = _mm256_mul_pd(kn_s, sq);
-    const __m256d sqm = _mm256_sqrt_pd(_mm256_mul_pd(sq, m_eff));
-    const __m256d gamma_n = _mm256_mul_pd(gn_s, sqm);
-    const __m256d v_n = dot3(vr, n);
-    __m256d f_n = _mm256_sub_pd(_mm256_mul_pd(k_n, delta), _mm256_mul_pd(gamma_n, v_n));
-    if (implicit) {
-      const __m256d s = _mm256_div_pd(m_eff, _mm256_add_pd(m_eff, _mm256_mul_pd(hdt, gamma_n)));
-      f_n = _mm256_mul_pd(f_n, s);
-      k_n = _mm256_mul_pd(k_n, s);
-    }
-    if (!p.tensile) f_n = _mm256_blendv_pd(f_n, zero, _mm256_cmp_pd(f_n, zero, _CMP_LT_OQ));  // std::max(f_n, 0)
-
-    // Tangential spring with history and Coulomb cap.
-    const __m256d k_t = _mm256_mul_pd(kt_s, sq);
-    const L3 v_t = add(sub(vr, scale(v_n, n)), cross(n, os));
-    L3 xi = gather3p(H);
-    xi = add(xi, scale(dt, v_t));
-    xi = sub(xi, scale(dot3(xi, n), n));
-    L3 f_t = scale(_mm256_xor_pd(k_t, sign), xi);
-    const __m256d f_cap = _mm256_mul_pd(mu, _mm256_andnot_pd(sign, f_n));
-    const __m256d fc2 = _mm256_mul_pd(f_cap, f_cap);
-    const __m256d gamma_t = _mm256_mul_pd(gt_s, sqm);
-    const L3 gv = scale(gamma_t, v_t);
-    if (p.cap_total_tangential) {
-      f_t = sub(f_t, gv);
-      const __m256d f2 = dot3(f_t, f_t);
-      const __m256d capped = _mm256_cmp_pd(f2, fc2, _CMP_GT_OQ);
-      if (_mm256_movemask_pd(capped) != 0) {
-        const L3 ftc = scale(_mm256_div_pd(f_cap, _mm256_sqrt_pd(f2)), f_t);
-        const L3 xic = scale(_mm256_div_pd(mone, k_t), add(ftc, gv));
-        f_t = blend(f_t, ftc, capped);
-        xi = blend(xi, xic, capped);
-      }
-    } else {
-      const __m256d ft2 = dot3(f_t, f_t);
-      const __m256d capped = _mm256_cmp_pd(ft2, fc2, _CMP_GT_OQ);
-      const L3 ftd = sub(f_t, gv);
-      if (_mm256_movemask_pd(capped) != 0) {
-        const L3 ftc = scale(_mm256_div_pd(f_cap, _mm256_sqrt_pd(ft2)), f_t);
-        const L3 xic = scale(_mm256_div_pd(mone, k_t), ftc);
-        f_t = blend(ftd, ftc, capped);
-        xi = blend(xi, xic, capped);
-      } else {
-        f_t = ftd;
-      }
-    }
-    scatter3p(H, xi, lanes);
-    const L3 force = add(scale(f_n, n), f_t);
-    const L3 nxft = cross(n, f_t);
-    store3(out + out_force * stride, stride, q0, force);
-    store3(out + out_torque_i * stride, stride, q0, scale(ci, nxft));
-    store3(out + out_torque_j * stride, stride, q0, scale(cj, nxft));
-
-    if constexpr (WithCdt) {  // rolling::Cdt::torque<false>
-      const __m256d mu_r = field(C, offsetof(PairCoefficients, mu_r), same);
-      const L3 wr = sub(wi, wj);
-      const __m256d w2 = dot3(wr, wr);
-      const __m256d spinning = _mm256_cmp_pd(w2, zero, _CMP_GT_OQ);
-      const __m256d s = _mm256_div_pd(
-          _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(mu_r, k_n), delta), r_eff),
-          _mm256_sqrt_pd(_mm256_blendv_pd(one, w2, spinning)));
-      L3 t = scale(s, wr);
-      t = sub(t, scale(dot3(t, n), n));
-      const L3 none{zero, zero, zero};
-      store3(out + out_rolling * stride, stride, q0, blend(none, t, spinning));
-    } else {
-      const L3 none{zero, zero, zero};
-      store3(out + out_rolling * stride, stride, q0, none);
-    }
-  }
+  detail::pair_driver_avx2<WithCdt, false>(law, b, out, stride, nullptr, nullptr);
 }
+
+/// The AVX2 kernel adding its results straight into force and torque arrays (3 doubles per
+/// particle), pair by pair in order: for pair q, F_i += F, F_j -= F, T_i -= c_i n x F_t,
+/// T_j -= c_j n x F_t, then (with CDT) T_i -= T_r, T_j += T_r: the engine's scalar order, so the
+/// sums are bitwise those of the scalar loop.
+template <bool WithCdt>
+__attribute__((target("avx2"))) void pair_forces_add_avx2(const HertzMindlin& law, const PairBatch& b, double* F,
+                                                           double* T) noexcept {
+  detail::pair_driver_avx2<WithCdt, true>(law, b, nullptr, 0, F, T);
+}
+
 #undef CFDDEM_AVX2_INLINE
 
 #else
