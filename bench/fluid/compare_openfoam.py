@@ -98,25 +98,23 @@ def main():
         cs = {n: last_json(os.path.join(d, "collocated_straight_%d.log" % n)) for n in ns}
         cc = {n: last_json(os.path.join(d, "collocated_cavity_%d.log" % n)) for n in ns}
         print("\n## Collocated arrangement (duct_flow --arrangement collocated, icoFoam's discretisation) against OpenFOAM,"
-              " same grid, same dt, first-cell dP (the anchor's definition), both serial")
-        print("| case | N | cells | dt [s] | cfddem collocated | OpenFOAM | collocated / OpenFOAM - 1 | steps | steady | t_ss 1e-4 [s] | wall [s] | wall to ss [s] | OpenFOAM steps to ss | OpenFOAM wall to ss [s] |")
-        print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
-        for n in ns:
-            o = of.get("duct_N%02d" % n, {})
-            r = cs[n]
-            ofre = o.get("fRe", float("nan"))
-            print("| straight f Re | %d | %d | %.6g | %.4f | %.4f | %+.3f %% | %d | %s | %.2f | %.1f | %.2f | %s | %s |" % (
-                n, r["cells"], r["dt"], r["f_re_first_cell"], ofre, 100 * (r["f_re_first_cell"] / ofre - 1), r["steps"],
-                r["steady"], r["t_ss_1e-4_s"], r["wall_time_s"], r["wall_time_to_steady_s"], o.get("steps_ss_0.0001"),
-                "%.1f" % o["wall_ss_0.0001"] if o.get("wall_ss_0.0001") else "-"))
-        for n in ns:
-            o = of.get("cav_N%02d" % n, {})
-            r = cc[n]
-            oa = o.get("f_over_f0_analytic", float("nan"))
-            print("| cavity f/f0 | %d | %d | %.6g | %.4f | %.4f | %+.3f %% | %d | %s | %.2f | %.1f | %.2f | %s | %s |" % (
-                n, r["cells"], r["dt"], r["f_over_f0_first_cell"], oa, 100 * (r["f_over_f0_first_cell"] / oa - 1), r["steps"],
-                r["steady"], r["t_ss_1e-4_s"], r["wall_time_s"], r["wall_time_to_steady_s"], o.get("steps_ss_0.0001"),
-                "%.1f" % o["wall_ss_0.0001"] if o.get("wall_ss_0.0001") else "-"))
+              " same grid, same dt, same end time, first-cell dP (the anchor's definition), both serial")
+        print("f Re and f/f0 of both codes with f0 Re = %.4f (the anchor's own tables use 56.91, 3.0e-5 higher);"
+              " OpenFOAM's dP is the mean over the last 10 %% of its run, ours the final value" % FRE)
+        print("| case | N | cells | dt [s] | cfddem collocated | OpenFOAM | dP ratio - 1 | steps | t_ss 1e-4 [s] | wall [s] | CPU [s] | wall to ss [s] | OpenFOAM steps | OpenFOAM t_ss [s] | OpenFOAM wall to ss [s] |")
+        print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+        for kind, runs, key, scale in (("straight f Re", cs, "duct_N%02d", 1.0), ("cavity f/f0", cc, "cav_N%02d", 1.0 / FRE)):
+            for n in ns:
+                o = of.get(key % n, {})
+                r = runs[n]
+                ours = r["f_re_first_cell"] if "f_re_first_cell" in r else r["f_over_f0_first_cell"] * FRE
+                theirs = o.get("fRe", float("nan"))
+                dpr = r["dp_first_cell"] / o["dp"] - 1 if "dp_first_cell" in r and o.get("dp") else ours / theirs - 1
+                print("| %s | %d | %d | %.6g | %.6f | %.6f | %+.1e | %d | %.2f | %.1f | %.1f | %.2f | %s | %s | %s |" % (
+                    kind, n, r["cells"], r["dt"], ours * scale, theirs * scale, dpr, r["steps"], r["t_ss_1e-4_s"],
+                    r["wall_time_s"], r["cpu_time_s"], r["wall_time_to_steady_s"], o.get("nsteps"),
+                    "%.2f" % o["t_ss_0.0001"] if o.get("t_ss_0.0001") else "-",
+                    "%.1f" % o["wall_ss_0.0001"] if o.get("wall_ss_0.0001") else "-"))
         print("(collocated f/f0 with cfddem's inlet-plane dP: %s)" % ", ".join("N %d: %.4f" % (n, cc[n]["f_over_f0"]) for n in ns))
 
     p = os.path.join(d, "cavity_re1241.log")
@@ -142,8 +140,9 @@ def main():
         pc = os.path.join(d, "collocated_cavity_re50.log")
         if os.path.exists(pc):
             c = last_json(pc)
-            print("cfddem --arrangement collocated (dt = 0.5 dx/U as the anchor, first-cell dP): %.4f (%+.3f %% vs OpenFOAM), %d steps, %.1f s wall" % (
-                c["f_over_f0_first_cell"], 100 * (c["f_over_f0_first_cell"] / of50 - 1), c["steps"], c["wall_time_s"]))
+            print("cfddem --arrangement collocated (dt = 0.5 dx/U as the anchor, to t = 200 s, first-cell dP): %.6f against"
+                  " OpenFOAM's final %.6f (ratio - 1 = %+.1e), %d steps, %.1f s wall" % (
+                c["f_over_f0_first_cell"], of50, c["f_over_f0_first_cell"] / of50 - 1, c["steps"], c["wall_time_s"]))
 
 
 if __name__ == "__main__":

@@ -9,7 +9,8 @@
 #   env: SCRATCH (default /tmp/cfddem_fluid_compare), REUSE_OPENFOAM=1 reuses finished anchor runs,
 #        COURANT (duct_flow dt = COURANT dx / U_avg, default 4), THREADS (duct_flow OpenMP threads, default 1),
 #        COLLOCATED=0 skips the collocated (icoFoam-equivalent) runs, which use the anchor's dt
-#        (COLLOCATED_COURANT, default 0.11 dx/U_avg at Re 500; 0.5 at Re 50) and stop at t = 30 s or steady.
+#        (COLLOCATED_COURANT, default 0.11 dx/U_avg at Re 500; 0.5 at Re 50) and run to the anchor's
+#        endTime (straight 15 s, cavity 30 s, Re 50 200 s), so that the final values compare directly.
 set -e
 HERE=$(dirname "$(readlink -f "$0")")
 DUCT_FLOW=${1:-$HERE/../../build/fluid/bin/duct_flow}
@@ -59,14 +60,14 @@ if [ "${COLLOCATED:-1}" = 1 ]; then
   CC=${COLLOCATED_COURANT:-0.11}
   echo "[$(date +%T)] duct_flow --arrangement collocated cavity Re 50 N=8 (dt = 0.5 dx/U, the anchor's)"
   "$DUCT_FLOW" --arrangement collocated --case cavity --cells-per-dh 8 --re 50 --courant 0.5 --threads "$THREADS" --t-end 200 \
-      > "$OURS/collocated_cavity_re50.log"
+      --steady-tol 1e-15 > "$OURS/collocated_cavity_re50.log"
   for n in 8 10 12; do
     echo "[$(date +%T)] duct_flow --arrangement collocated straight N=$n (dt = $CC dx/U)"
     "$DUCT_FLOW" --arrangement collocated --case straight --cells-per-dh $n --re 500 --courant "$CC" --threads "$THREADS" \
         --t-end 15 > "$OURS/collocated_straight_$n.log"
     echo "[$(date +%T)] duct_flow --arrangement collocated cavity N=$n (dt = $CC dx/U)"
     "$DUCT_FLOW" --arrangement collocated --case cavity --cells-per-dh $n --re 500 --courant "$CC" --threads "$THREADS" \
-        --t-end 30 > "$OURS/collocated_cavity_$n.log"
+        --t-end 30 --steady-tol 1e-15 > "$OURS/collocated_cavity_$n.log"
   done
 fi
 echo "[$(date +%T)] duct_flow cavity Re 1241 N=12 (centre plane vs the anchor's symmetric t = 15 s sample)"

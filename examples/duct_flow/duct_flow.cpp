@@ -233,7 +233,7 @@ int main(int argc, char** argv) {
     if (straight) js << "\"f_re\": " << f * re << ", \"f_re_first_cell\": " << f_cell * re << ", ";
     else js << "\"f_over_f0\": " << f * re / analysis::square_duct_f_re << ", \"f_over_f0_first_cell\": "
             << f_cell * re / analysis::square_duct_f_re << ", ";
-    js << "\"dp\": " << dp_end << ", \"steps\": " << solver.steps() << ", \"dt\": " << dt
+    js << "\"dp\": " << dp_end << ", \"dp_first_cell\": " << dp_first_cell << ", \"steps\": " << solver.steps() << ", \"dt\": " << dt
        << ", \"physical_time_s\": " << solver.time() << ", \"wall_time_s\": " << wall_total
        << ", \"steady\": " << (steady ? "true" : "false") << ", \"t_ss_1e-4_s\": " << t_ss
        << ", \"t_ss_1e-3_s\": " << (iss3 < dps.size() ? det.times()[iss3] : -1.0)
