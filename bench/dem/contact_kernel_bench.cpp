@@ -2,7 +2,11 @@
 // Google Benchmark of the pair contact kernel (HertzMindlin::evaluate, optionally + CDT rolling) on
 // 4096 touching contacts with random overlaps (up to 3e-7 m, the settled bed's maximum), normals and
 // velocities, anchor glass spheres. items_per_second = contact evaluations per second.
+// BM_PairBatch_*: the batched kernels of contact/pair_lanes.hpp (geometry from positions included,
+// LIGGGHTS law + CDT), scalar reference against the AVX2 lanes, on 4096 touching pairs among 8192
+// particles.
 #include <cfddem/dem.hpp>
+#include <cfddem/dem/contact/pair_lanes.hpp>
 
 #include <benchmark/benchmark.h>
 
@@ -60,6 +64,85 @@ void run(benchmark::State& state, const contact::HertzMindlin::Params& cp) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(s.in.size()));
 }
 
+struct PairSet {
+  Vec3Field x, v, w;
+  ScalarField r, m;
+  std::vector<Index> i, j;
+  std::vector<const contact::PairCoefficients*> c;
+  std::vector<V3> xi;
+  std::vector<V3*> xp;
+  contact::PairCoefficients coef;
+};
+
+void make_pairs(PairSet& s, std::size_t n, const contact::HertzMindlin& law) {
+  std::mt19937_64 rng(2);
+  auto u = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  const double y = youngs_modulus_for_self_effective(3.3e8, 0.23);
+  s.coef = law.coefficients(Material{2500.0, y, 0.23}, Material{2500.0, y, 0.23}, Interaction{0.69, 0.4, 1.0, 0.0});
+  const auto np = static_cast<Index>(2 * n);
+  s.x.resize(3, np);
+  s.v.resize(3, np);
+  s.w.resize(3, np);
+  s.r.resize(np);
+  s.m.resize(np);
+  for (std::size_t q = 0; q < n; ++q) {
+    const auto a = static_cast<Index>(2 * q), b = a + 1;
+    s.r[a] = s.r[b] = 7e-4;
+    s.m[a] = s.m[b] = 2500.0 * 4.0 / 3.0 * pi * 7e-4 * 7e-4 * 7e-4;
+    Vec3 nrm(u() - 0.5, u() - 0.5, u() - 0.5);
+    nrm.normalize();
+    s.x.col(b) = Vec3(u(), u(), u()) * 0.01;
+    s.x.col(a) = s.x.col(b) + (1.4e-3 - 3e-7 * u() - 1e-9) * nrm;
+    for (const Index k : {a, b}) {
+      s.v.col(k) = Vec3(u() - 0.5, u() - 0.5, u() - 0.5) * 1e-3;
+      s.w.col(k) = Vec3(u() - 0.5, u() - 0.5, u() - 0.5) * 1.0;
+    }
+    s.i.push_back(a);
+    s.j.push_back(b);
+    s.c.push_back(&s.coef);
+    s.xi.push_back(V3(u() - 0.5, u() - 0.5, u() - 0.5) * 1e-8);
+  }
+  for (auto& h : s.xi) s.xp.push_back(&h);
+}
+
+template <bool Avx2>
+void run_batch(benchmark::State& state) {
+  const contact::HertzMindlin law(contact::HertzMindlin::Params::liggghts());
+  PairSet s;
+  const std::size_t n = 4096;
+  make_pairs(s, n, law);
+  contact::PairBatch b;
+  b.x = s.x.data();
+  b.v = s.v.data();
+  b.w = s.w.data();
+  b.r = s.r.data();
+  b.m = s.m.data();
+  b.i = s.i.data();
+  b.j = s.j.data();
+  b.c = s.c.data();
+  b.xi = s.xp.data();
+  b.n = n;
+  b.dt = 4.3e-6;
+  std::vector<double> out(contact::out_components * n);
+  if (Avx2 && !contact::avx2_available()) {
+    state.SkipWithError("no AVX2 on this CPU");
+    return;
+  }
+  for (auto _ : state) {
+#if CFDDEM_PAIR_LANES_AVX2
+    if constexpr (Avx2)
+      contact::pair_forces_avx2<true>(law, b, out.data(), n);
+    else
+      contact::pair_forces_scalar<true>(law, b, out.data(), n);
+#else
+    contact::pair_forces_scalar<true>(law, b, out.data(), n);
+#endif
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(n));
+}
+
 void BM_HertzMindlin_default(benchmark::State& st) { run<false>(st, {}); }
 void BM_HertzMindlin_liggghts(benchmark::State& st) { run<false>(st, contact::HertzMindlin::Params::liggghts()); }
 void BM_HertzMindlin_liggghts_cdt(benchmark::State& st) { run<true>(st, contact::HertzMindlin::Params::liggghts()); }
@@ -68,4 +151,8 @@ void BM_HertzMindlin_liggghts_cdt(benchmark::State& st) { run<true>(st, contact:
 BENCHMARK(BM_HertzMindlin_default);
 BENCHMARK(BM_HertzMindlin_liggghts);
 BENCHMARK(BM_HertzMindlin_liggghts_cdt);
+void BM_PairBatch_scalar(benchmark::State& st) { run_batch<false>(st); }
+void BM_PairBatch_avx2(benchmark::State& st) { run_batch<true>(st); }
+BENCHMARK(BM_PairBatch_scalar);
+BENCHMARK(BM_PairBatch_avx2);
 BENCHMARK_MAIN();
