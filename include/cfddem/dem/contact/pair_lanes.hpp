@@ -133,7 +133,10 @@ inline Index compact_touching(const double* X, const double* R, const Index* off
 
 /// Whether this CPU runs the AVX2 kernel (checked once).
 [[nodiscard]] inline bool avx2_available() noexcept {
-  static const bool has = __builtin_cpu_supports("avx2");
+  static const bool has = [] {
+    __builtin_cpu_init();  // (needed when first called from a static initialiser)
+    return __builtin_cpu_supports("avx2") != 0;
+  }();
   return has;
 }
 
