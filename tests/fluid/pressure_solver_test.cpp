@@ -94,3 +94,44 @@ TEST_CASE("MIC-PCG and multigrid-PCG solve the same masked variable-coefficient 
   CHECK(mg_iters[1] <= mg_iters[0] + 4);              // multigrid barely does
   CHECK(mg_iters[1] < mic_iters[1]);
 }
+
+TEST_CASE("multigrid fast kernels: the same preconditioner as the default kernels", "[fluid][pressure]") {
+  // Params::fast only reorders the floating-point work (padded links, inverse diagonal, the chained
+  // x-link in a register, four partial dot sums): the iterates agree with the default kernels to
+  // round-off, so the iteration counts agree too (within one at a tolerance crossing) and both reach
+  // the same residual target.
+  for (Index n : {8, 16}) {
+    auto s = make_system(n, 11u + unsigned(n));
+    const auto m = s.b.size();
+    std::vector<double> x1(m, 0.0), x2(m, 0.0);
+    fluid::PcgMultigrid slow;
+    fluid::PcgMultigrid::Params fp;
+    fp.fast = true;
+    fluid::PcgMultigrid fast(fp);
+    slow.setup(s.ijk, s.a);
+    slow.update(s.a);
+    fast.setup(s.ijk, s.a);
+    fast.update(s.a);
+    const int i1 = slow.solve(s.a, s.b.data(), x1.data(), 1e-12, 0.0);
+    const int i2 = fast.solve(s.a, s.b.data(), x2.data(), 1e-12, 0.0);
+    CHECK(max_residual(s.a, x2, s.b) <= 1e-12);
+    CHECK(std::abs(i1 - i2) <= 1);
+    // one preconditioner application from the same residual: the same z to round-off
+    std::vector<double> z1(m, 0.0), z2(m, 0.0);
+    slow.vcycle(s.b.data(), z1.data());
+    fast.vcycle(s.b.data(), z2.data());
+    double dz = 0.0, zmax = 0.0;
+    for (std::size_t i = 0; i < m; ++i) {
+      dz = std::max(dz, std::abs(z1[i] - z2[i]));
+      zmax = std::max(zmax, std::abs(z1[i]));
+    }
+    CHECK(dz <= 1e-12 * zmax);
+    // relative stop and the early return when the guess already meets the target
+    std::vector<double> x3 = x2;
+    CHECK(fast.solve(s.a, s.b.data(), x3.data(), 1e-10, 0.0) == 0);
+    std::vector<double> x4(m, 0.0);
+    const int i4 = fast.solve(s.a, s.b.data(), x4.data(), 0.0, 0.05);
+    CHECK(i4 >= 1);
+    CHECK(i4 < i2);
+  }
+}

@@ -478,6 +478,12 @@ class CollocatedPiso {
     return x;
   }
 
+  static PcgMultigrid::Params fast_multigrid() {
+    PcgMultigrid::Params mp;
+    mp.fast = true;  // branch-free kernels; the same preconditioner (multigrid.hpp)
+    return mp;
+  }
+
   void setup_pressure() {
     pmat_.resize(m_);
     pcg_.resize(m_);
@@ -976,7 +982,7 @@ class CollocatedPiso {
 
   SevenPointMatrix pmat_;
   PcgMic pcg_;
-  PcgMultigrid mg_;
+  PcgMultigrid mg_{fast_multigrid()};
 
   Vec3Field uc_, uc_old_, gq_, vort_, dudt_;
   struct GhostSource {

@@ -29,6 +29,13 @@ class PcgMultigrid {
     int coarsest_size = 64;        ///< stop coarsening below this many unknowns
     int coarsest_sweeps = 20;      ///< symmetric Gauss-Seidel sweeps on the coarsest level
     double coarse_scale = 1.0 / 1.8;  ///< Galerkin operators of piecewise-constant aggregation are too stiff
+    /// Branch-free kernels: six padded neighbour links per unknown (absent links point at a zero
+    /// slot), the inverse diagonal, the Gauss-Seidel update with the sequentially dependent x-link
+    /// last (the default sweep is bound by the latency of the division and four dependent
+    /// subtractions per unknown), the matrix product in one gather pass and dot products with four
+    /// partial sums. The same preconditioner and stopping rule with a different rounding, so the
+    /// iterates differ at round-off level; false keeps the original kernels bit for bit (fluid::Piso).
+    bool fast = false;
   };
   PcgMultigrid() : PcgMultigrid(Params{}) {}
   explicit PcgMultigrid(const Params& p) : prm_(p) {}
@@ -76,7 +83,7 @@ class PcgMultigrid {
     }
     for (auto& l : levels_) {
       const auto s = static_cast<std::size_t>(l.a.size());
-      l.x.assign(s, 0.0);
+      l.x.assign(s + 1, 0.0);  // x[s] = 0: the target of absent links in the fast kernels
       l.b.assign(s, 0.0);
       l.r.assign(s, 0.0);
       l.lower.assign(3 * s, -1);
@@ -86,10 +93,27 @@ class PcgMultigrid {
           if (u >= 0) l.lower[3 * static_cast<std::size_t>(u) + ax] = static_cast<std::int32_t>(q);
         }
     }
+    for (auto& l : levels_) {
+      const auto s = static_cast<std::size_t>(l.a.size());
+      l.nb6.assign(prm_.fast ? 6 * s : 0, static_cast<std::int32_t>(s));
+      l.c6.assign(prm_.fast ? 6 * s : 0, 0.0);
+      l.g6.assign(prm_.fast ? 6 * s : 0, 0.0);
+      l.dinv.assign(prm_.fast ? s : 0, 0.0);
+      if (!prm_.fast) continue;
+      // link order: -z +z -y +y (independent of the sweep's last update), then +x, -x
+      for (std::size_t q = 0; q < s; ++q) {
+        const std::int32_t links[6] = {l.lower[3 * q + 2], l.a.upper[3 * q + 2], l.lower[3 * q + 1],
+                                       l.a.upper[3 * q + 1], l.a.upper[3 * q], l.lower[3 * q]};
+        for (std::size_t k = 0; k < 6; ++k)
+          if (links[k] >= 0) l.nb6[6 * q + k] = links[k];
+        // the x-links must join consecutive unknowns for the register chain of sweep_fast
+        if ((links[4] >= 0 && std::size_t(links[4]) != q + 1) || (links[5] >= 0 && std::size_t(links[5]) + 1 != q)) l.chain = false;
+      }
+    }
     const auto n0 = static_cast<std::size_t>(a.size());
     r_.assign(n0, 0.0);
     z_.assign(n0, 0.0);
-    d_.assign(n0, 0.0);
+    d_.assign(n0 + 1, 0.0);  // d_[n] = 0 for the padded links of the fast product
     q_.assign(n0, 0.0);
   }
 
@@ -120,6 +144,8 @@ class PcgMultigrid {
       for (double& v : c.a.diag) v *= prm_.coarse_scale;
       for (double& v : c.a.upper_coef) v *= prm_.coarse_scale;
     }
+    if (prm_.fast)
+      for (auto& l : levels_) fill_fast(l);
   }
 
   [[nodiscard]] int levels() const noexcept { return static_cast<int>(levels_.size()); }
@@ -127,6 +153,7 @@ class PcgMultigrid {
   /// Solves a x = b (a as last passed to update()) from the guess in x; same stopping rule as
   /// PcgMic::solve.
   int solve(const SevenPointMatrix& a, const double* b, double* x, double abs_tol, double rel_tol) {
+    if (prm_.fast) return solve_fast(b, x, abs_tol, rel_tol);
     const Index n = a.size();
     PcgMic::apply_matrix(a, x, q_.data());
     double r0 = 0.0;
@@ -166,8 +193,9 @@ class PcgMultigrid {
   void vcycle(const double* r, double* z) {
     Level& l0 = levels_[0];
     std::copy(r, r + l0.a.size(), l0.b.begin());
-    cycle(0);
-    std::copy(l0.x.begin(), l0.x.end(), z);
+    if (prm_.fast) cycle_fast(0);
+    else cycle(0);
+    std::copy(l0.x.begin(), l0.x.begin() + l0.a.size(), z);
   }
 
  private:
@@ -176,7 +204,151 @@ class PcgMultigrid {
     std::vector<std::int32_t> lower, coarse;
     std::vector<std::array<Index, 3>> ijk;
     std::vector<double> x, b, r;
+    std::vector<std::int32_t> nb6;  ///< fast kernels: padded links (see Params::fast)
+    std::vector<double> c6, dinv;   ///< their coefficients (0 for absent links), 1 / diag
+    std::vector<double> g6;         ///< c6 / diag (the Gauss-Seidel weights)
+    bool chain = true;              ///< x-links join consecutive unknowns (lexicographic order)
   };
+
+  static void fill_fast(Level& l) {
+    const auto s = static_cast<std::size_t>(l.a.size());
+    for (std::size_t q = 0; q < s; ++q) {
+      const std::int32_t lo[3] = {l.lower[3 * q], l.lower[3 * q + 1], l.lower[3 * q + 2]};
+      auto low = [&](std::size_t ax) { return lo[ax] >= 0 ? l.a.upper_coef[3 * static_cast<std::size_t>(lo[ax]) + ax] : 0.0; };
+      auto up = [&](std::size_t ax) { return l.a.upper[3 * q + ax] >= 0 ? l.a.upper_coef[3 * q + ax] : 0.0; };
+      double* c = &l.c6[6 * q];
+      c[0] = low(2);
+      c[1] = up(2);
+      c[2] = low(1);
+      c[3] = up(1);
+      c[4] = up(0);
+      c[5] = low(0);
+      l.dinv[q] = 1.0 / l.a.diag[q];
+      for (std::size_t k = 0; k < 6; ++k) l.g6[6 * q + k] = c[k] * l.dinv[q];
+    }
+  }
+
+  /// Gauss-Seidel update of unknown s with the weights c / diag: the four y/z links and the x-link of
+  /// the other side first, the x-link the sweep has just updated last. That neighbour, when it exists,
+  /// is the previous unknown of the sweep (lexicographic numbering on every level), so it is taken
+  /// from a register: one fused multiply-add per unknown on the dependency chain. An absent link has
+  /// weight 0, so the register value is then multiplied by 0.
+  template <bool Forward>
+  static void sweep_fast(Level& L) {
+    if (L.chain) sweep_fast<Forward, true>(L);
+    else sweep_fast<Forward, false>(L);
+  }
+  template <bool Forward, bool Chain>
+  static void sweep_fast(Level& L) {
+    const Index n = L.a.size();
+    const std::int32_t* nb = L.nb6.data();
+    const double* g = L.g6.data();
+    const double* di = L.dinv.data();
+    const double* b = L.b.data();
+    double* x = L.x.data();
+    double prev = 0.0;
+    for (Index t = 0; t < n; ++t) {
+      const auto s = static_cast<std::size_t>(Forward ? t : n - 1 - t);
+      const std::int32_t* k = nb + 6 * s;
+      const double* gs = g + 6 * s;
+      const double yz = (gs[0] * x[k[0]] + gs[1] * x[k[1]]) + (gs[2] * x[k[2]] + gs[3] * x[k[3]]);
+      double v;
+      if constexpr (Forward) v = (b[s] * di[s] - yz - gs[4] * x[k[4]]) - gs[5] * (Chain ? prev : x[k[5]]);
+      else v = (b[s] * di[s] - yz - gs[5] * x[k[5]]) - gs[4] * (Chain ? prev : x[k[4]]);
+      x[s] = v;
+      prev = v;
+    }
+  }
+
+  /// y = a x over the padded links (x needs the zero slot x[n]).
+  static void apply_fast(const Level& L, const double* x, double* y) {
+    const Index n = L.a.size();
+    const std::int32_t* nb = L.nb6.data();
+    const double* c = L.c6.data();
+    const double* d = L.a.diag.data();
+    for (Index q = 0; q < n; ++q) {
+      const auto s = static_cast<std::size_t>(q);
+      const std::int32_t* k = nb + 6 * s;
+      const double* cs = c + 6 * s;
+      y[s] = d[s] * x[s] + ((cs[0] * x[k[0]] + cs[1] * x[k[1]]) + (cs[2] * x[k[2]] + cs[3] * x[k[3]]) +
+                            (cs[4] * x[k[4]] + cs[5] * x[k[5]]));
+    }
+  }
+
+  static double dot4(const double* x, const double* y, Index n) {
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    Index c = 0;
+    for (; c + 4 <= n; c += 4) {
+      s0 += x[c] * y[c];
+      s1 += x[c + 1] * y[c + 1];
+      s2 += x[c + 2] * y[c + 2];
+      s3 += x[c + 3] * y[c + 3];
+    }
+    for (; c < n; ++c) s0 += x[c] * y[c];
+    return (s0 + s1) + (s2 + s3);
+  }
+
+  void cycle_fast(std::size_t l) {
+    Level& L = levels_[l];
+    std::fill(L.x.begin(), L.x.end(), 0.0);
+    if (l + 1 == levels_.size()) {
+      for (int s = 0; s < prm_.coarsest_sweeps; ++s) {
+        sweep_fast<true>(L);
+        sweep_fast<false>(L);
+      }
+      return;
+    }
+    sweep_fast<true>(L);
+    Level& C = levels_[l + 1];
+    std::fill(C.b.begin(), C.b.end(), 0.0);
+    const Index n = L.a.size();
+    apply_fast(L, L.x.data(), L.r.data());
+    for (Index q = 0; q < n; ++q) {
+      const auto s = static_cast<std::size_t>(q);
+      C.b[static_cast<std::size_t>(L.coarse[s])] += L.b[s] - L.r[s];
+    }
+    cycle_fast(l + 1);
+    for (Index q = 0; q < n; ++q) L.x[static_cast<std::size_t>(q)] += C.x[static_cast<std::size_t>(L.coarse[static_cast<std::size_t>(q)])];
+    sweep_fast<false>(L);
+  }
+
+  int solve_fast(const double* b, double* x, double abs_tol, double rel_tol) {
+    const Level& L0 = levels_[0];
+    const Index n = L0.a.size();
+    std::copy(x, x + n, d_.begin());  // the padded copy of the guess for the product
+    apply_fast(L0, d_.data(), q_.data());
+    double r0 = 0.0;
+    for (Index c = 0; c < n; ++c) {
+      const auto s = static_cast<std::size_t>(c);
+      r_[s] = b[s] - q_[s];
+      r0 = std::max(r0, std::abs(r_[s]));
+    }
+    const double target = std::max(abs_tol, rel_tol * r0);
+    if (r0 <= target) return 0;
+    vcycle(r_.data(), z_.data());
+    std::copy(z_.begin(), z_.end(), d_.begin());
+    double rz = dot4(r_.data(), z_.data(), n);
+    for (int it = 1; it <= prm_.max_iterations; ++it) {
+      apply_fast(L0, d_.data(), q_.data());
+      const double dq = dot4(d_.data(), q_.data(), n);
+      if (!(dq > 0.0)) throw NumericalError("PcgMultigrid::solve: matrix not positive definite at iteration " + std::to_string(it));
+      const double alpha = rz / dq;
+      double rmax = 0.0;
+      for (Index c = 0; c < n; ++c) {
+        const auto s = static_cast<std::size_t>(c);
+        x[s] += alpha * d_[s];
+        r_[s] -= alpha * q_[s];
+        rmax = std::max(rmax, std::abs(r_[s]));
+      }
+      if (rmax <= target) return it;
+      vcycle(r_.data(), z_.data());
+      const double rz_new = dot4(r_.data(), z_.data(), n);
+      const double beta = rz_new / rz;
+      rz = rz_new;
+      for (Index c = 0; c < n; ++c) d_[static_cast<std::size_t>(c)] = z_[static_cast<std::size_t>(c)] + beta * d_[static_cast<std::size_t>(c)];
+    }
+    throw NumericalError("PcgMultigrid::solve: no convergence in " + std::to_string(prm_.max_iterations) + " iterations");
+  }
 
   void cycle(std::size_t l) {
     Level& L = levels_[l];
