@@ -8,7 +8,8 @@
 // plus a table of every drag law with and without virtual mass and history force (ODE and quiescent).
 //
 // Usage: settling_sphere [--out DIR] [--config FILE.json] [key=value ...]   (--help lists the keys)
-// Outputs in DIR: summary.json, drag_table.csv, velocity_<name>.csv, velocity.png (gnuplot), plot.gp.
+// Outputs in DIR: summary.json, drag_table.csv, velocity_<name>.csv (time, distance, speed, 100 ms mean
+// speed), velocity.png and velocity_zoom.png (gnuplot), plot.gp.
 #include <cfddem/coupling/coupling.hpp>
 #include <cfddem/dem/engine.hpp>
 #include <cfddem/fluid/cartesian/piso.hpp>
@@ -280,11 +281,32 @@ std::string tag(const Result& r) {
   return t;
 }
 
+/// Mean speed over [t - w/2, t + w/2] from the distance fallen (the coupled speed oscillates as the
+/// sphere crosses cells: a period of dx / v, 8 to 70 ms here); NAN where the window leaves the record.
+std::vector<double> window_mean_speed(const coupling::FallMeasures& m, double w) {
+  std::vector<double> out(m.t.size(), NAN);
+  std::size_t lo = 0, hi = 0;
+  for (std::size_t k = 0; k < m.t.size(); ++k) {
+    while (lo < k && m.t[lo] < m.t[k] - 0.5 * w) ++lo;
+    while (hi + 1 < m.t.size() && m.t[hi] < m.t[k] + 0.5 * w) ++hi;
+    if (m.t[k] - 0.5 * w >= m.t.front() && m.t[hi] >= m.t[k] + 0.5 * w && hi > lo)
+      out[k] = (m.distance[hi] - m.distance[lo]) / (m.t[hi] - m.t[lo]);
+  }
+  return out;
+}
+
+constexpr double mean_window = 0.1;  // [s], longer than the slowest cell crossing (14 mm / 0.2 m/s)
+
 void write_velocity(const std::string& path, const Result& r) {
   std::ofstream o(path);
-  o << "time_s,distance_m,speed_m_s\n";
+  o << "time_s,distance_m,speed_m_s,speed_mean_100ms_m_s\n";
   o.precision(10);
-  for (std::size_t k = 0; k < r.m.t.size(); ++k) o << r.m.t[k] << ',' << r.m.distance[k] << ',' << r.m.speed[k] << '\n';
+  const std::vector<double> mean = window_mean_speed(r.m, mean_window);
+  for (std::size_t k = 0; k < r.m.t.size(); ++k) {
+    o << r.m.t[k] << ',' << r.m.distance[k] << ',' << r.m.speed[k] << ',';
+    if (std::isfinite(mean[k])) o << mean[k];
+    o << '\n';
+  }
 }
 
 /// key=value into the configuration: the value is parsed as JSON when it can be, else taken as a string.
@@ -407,17 +429,20 @@ int main(int argc, char** argv) {
 
     if (cfg["plot"].get<bool>()) {
       std::ofstream gp(out + "/plot.gp");
-      std::string curves;
-      for (std::size_t k = 0; k < results.size(); ++k)
-        curves += (k ? ", " : "") + std::string("'") + out + "/velocity_" + tag(results[k]) +
-                  ".csv' every ::1 using 1:3 with lines title '" + tag(results[k]) + "'";
+      // full speed history, then the 100 ms window mean near the terminal speed
+      std::string curves, means;
+      for (std::size_t k = 0; k < results.size(); ++k) {
+        const std::string file = "'" + out + "/velocity_" + tag(results[k]) + ".csv' every ::1 ";
+        curves += (k ? ", " : "") + file + "using 1:3 with lines title '" + tag(results[k]) + "'";
+        means += (k ? ", " : "") + file + "using 1:4 with lines lw 2 title '" + tag(results[k]) + "'";
+      }
       const double vt = results.front().m.terminal_velocity;
       gp << "set terminal png size 1000,650 noenhanced\nset datafile separator ','\n"
          << "set xlabel 'time [s]'\nset ylabel 'settling speed [m/s]'\nset key bottom right\nset grid\n"
          << "set output '" << out << "/velocity.png'\n"
          << "set title 'settling sphere d = " << s.d * 1e3 << " mm: speed against time'\nplot " << curves << '\n'
          << "set output '" << out << "/velocity_zoom.png'\nset yrange [" << 0.98 * vt << ":" << 1.02 * vt << "]\n"
-         << "set title 'near the terminal speed (ODE " << vt << " m/s)'\nplot " << curves << '\n';
+         << "set title 'near the terminal speed, mean over 100 ms (ODE " << vt << " m/s)'\nplot " << means << '\n';
       gp.close();
       if (std::system(("gnuplot '" + out + "/plot.gp' 2>/dev/null").c_str()) != 0)
         std::fprintf(stderr, "settling_sphere: gnuplot not available; %s/plot.gp kept for later\n", out.c_str());
