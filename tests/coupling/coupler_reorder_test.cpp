@@ -53,13 +53,7 @@ struct Track {
 Track settle(int reorder_every) {
   const double h = 1.5e-3;
   const geometry::Scene s = settling::column(h, 8, 0.02);
-  fluid::Piso::Params pp;
-  pp.cell_size = h;
-  pp.nu = settling::nu;
-  pp.rho = settling::rho_f;
-  pp.pressure_tol = 1e-11;
-  pp.momentum_tol = 1e-10;
-  fluid::Piso fl(s, fluid::Inlet{}, pp);
+  fluid::Piso fl(s, fluid::Inlet{}, settling::water(h, 1e-11, 1e-10));
   dem::EngineParams ep;
   ep.dt = 1e-5;
   ep.gravity = settling::gravity;

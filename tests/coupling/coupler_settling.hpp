@@ -27,6 +27,17 @@ inline geometry::Scene column(double h, int n_cross, double height) {
   return s;
 }
 
+/// fluid::Piso parameters for water in the column: cells of edge h, the given solver tolerances.
+inline fluid::Piso::Params water(double h, double pressure_tol, double momentum_tol) {
+  fluid::Piso::Params pp;
+  pp.cell_size = h;
+  pp.nu = nu;
+  pp.rho = rho_f;
+  pp.pressure_tol = pressure_tol;
+  pp.momentum_tol = momentum_tol;
+  return pp;
+}
+
 /// A soft glass sphere engine (Young's modulus 5 MPa: no contacts happen before the sphere has fallen
 /// the timed height, and the soft material lets dt = 1e-5 s pass the Rayleigh check).
 inline dem::Engine<> engine(const geometry::Scene& s, double dt_dem = 1e-5, double skin = 0.35e-3) {

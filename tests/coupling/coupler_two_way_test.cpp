@@ -29,13 +29,7 @@ TwoWay two_way(double dpdx) {
   const double h = settling::d / dpdx;
   const int n = static_cast<int>(std::lround(width / h));
   const geometry::Scene s = settling::column(h, n, height);
-  fluid::Piso::Params pp;
-  pp.cell_size = h;
-  pp.nu = settling::nu;
-  pp.rho = settling::rho_f;
-  pp.pressure_tol = 1e-9;
-  pp.momentum_tol = 1e-6;
-  fluid::Piso fl(s, fluid::Inlet{}, pp);
+  fluid::Piso fl(s, fluid::Inlet{}, settling::water(h, 1e-9, 1e-6));
   auto eng = settling::engine(s);
   eng.add_particle(0, 0.5 * settling::d, settling::release(s, h));
   coupling::CouplerParams cp;
