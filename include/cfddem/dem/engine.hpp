@@ -203,7 +203,7 @@ class Engine {
       step_parallel_(n);
       return;
     }
-    for (int s = 0; s < n; ++s) step_once_();
+    step_serial_(n);
   }
 
   // ---- views ----
@@ -402,6 +402,31 @@ class Engine {
     ++steps_;
   }
 
+  /// n steps on one thread: as n step_once_() calls, but the second half kick of each step but the
+  /// last is fused with the next step's first half kick and drift (integrate::kick_kick_drift: the
+  /// same arithmetic, bitwise the same state, one sweep of the particle arrays less per step).
+  void step_serial_(int n) {
+    const double dt = params_.dt;
+    if (!forces_valid_) {
+      if (needs_rebuild_(0.0)) rebuild_();
+      forces_(false);
+      forces_valid_ = true;
+    }
+    double maxd2 = kick_drift_();
+    for (int s = 0; s < n; ++s) {
+      between_(maxd2);
+      const bool last = s + 1 == n;
+      forces_(last);
+      time_ += dt;
+      ++steps_;
+      if (!last) {
+        const Index np = p_.size();
+        const double* xr = (list_valid_ && x_build_.cols() == np) ? x_build_.data() : nullptr;
+        maxd2 = integrate::kick_kick_drift(p_, dt, 0, np, xr);
+      }
+    }
+  }
+
   /// The serial part between drift and forces: outlet deletion, reordering, list rebuild.
   void between_(double maxd2) {
     if (!walls_.outlets().empty()) {
@@ -541,7 +566,11 @@ class Engine {
         const Index n = p_.size();  // constant inside the region
         const double* xr = (list_valid_ && x_build_.cols() == n) ? x_build_.data() : nullptr;
         for (int s = done; s < nsteps; ++s) {
-          m2[static_cast<std::size_t>(t)] = integrate::kick_drift(p_, dt, n * t / nt, n * (t + 1) / nt, xr);
+          // A region starts from a fully kicked state; inside it, the second half kick of a step is
+          // fused with the next step's first half kick and drift (one sweep of the block).
+          m2[static_cast<std::size_t>(t)] =
+              s == done ? integrate::kick_drift(p_, dt, n * t / nt, n * (t + 1) / nt, xr)
+                        : integrate::kick_kick_drift(p_, dt, n * t / nt, n * (t + 1) / nt, xr);
           // Body forces of the block now (they need only the drifted block), so that this barrier
           // and the single's also order them before the contacts: three barriers per step. If the
           // step pauses for serial work, forces_(true) recomputes them.
@@ -558,7 +587,7 @@ class Engine {
             }
           }
           if (paused) break;
-          forces_block_(t, nt, true, true);
+          forces_block_(t, nt, s + 1 == nsteps, true);  // the last step's half kick is not deferred
 #pragma omp master
           {
             time_ += dt;

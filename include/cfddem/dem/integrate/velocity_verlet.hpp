@@ -86,6 +86,41 @@ CFDDEM_DEM_HOT inline double kick_drift(ParticleSet& p, double dt, Index i0, Ind
   return m2;
 }
 
+/// The second half kick of a step followed by the first half kick and the drift of the next, in one
+/// pass over [i0, i1) (the same operations in the same order as half_kick then kick_drift, hence
+/// the same bits, with one sweep of the arrays instead of two). Returns what kick_drift returns.
+CFDDEM_DEM_HOT inline double kick_kick_drift(ParticleSet& p, double dt, Index i0, Index i1, const double* x_ref) noexcept {
+  const double h = 0.5 * dt;
+  double* CFDDEM_RESTRICT x = p.x.data();
+  double* CFDDEM_RESTRICT v = p.v.data();
+  double* CFDDEM_RESTRICT w = p.omega.data();
+  const double* CFDDEM_RESTRICT f = p.force.data();
+  const double* CFDDEM_RESTRICT t = p.torque.data();
+  const double* CFDDEM_RESTRICT m = p.mass.data();
+  const double* CFDDEM_RESTRICT am = p.added_mass.data();
+  const double* CFDDEM_RESTRICT in = p.inertia.data();
+  for (Index i = i0; i < i1; ++i) {
+    const double a = h / (m[i] * (1.0 + am[i])), b = h / in[i];
+    const Index k = 3 * i;
+    for (int c = 0; c < 3; ++c) {
+      const double af = a * f[k + c], bt = b * t[k + c];
+      const double vc = (v[k + c] + af) + af;
+      v[k + c] = vc;
+      w[k + c] = (w[k + c] + bt) + bt;
+      x[k + c] += dt * vc;
+    }
+  }
+  if (!x_ref) return 0.0;
+  const double* CFDDEM_RESTRICT xr = x_ref;
+  double m2 = 0.0;
+  for (Index i = i0; i < i1; ++i) {
+    const double d0 = x[3 * i] - xr[3 * i], d1 = x[3 * i + 1] - xr[3 * i + 1], d2 = x[3 * i + 2] - xr[3 * i + 2];
+    const double d = d0 * d0 + d1 * d1 + d2 * d2;
+    m2 = d > m2 ? d : m2;
+  }
+  return m2;
+}
+
 /// Sets force = m g + beta (u_f - v) + F_coupling and torque = T_coupling over [i0, i1) (the start
 /// of the force accumulation each step; contacts are added afterwards).
 CFDDEM_DEM_HOT inline void body_and_coupling_forces(ParticleSet& p, const Vec3& gravity, Index i0, Index i1) noexcept {
