@@ -222,3 +222,43 @@ TEST_CASE("engine: the SIMD pair path gives bitwise the same trajectory as the s
   Engine<contact::HertzMindlin, rolling::Epsd> e(box_scene(), table(Interaction{0.69, 0.4, 0.3, 0.0}), p);
   CHECK_FALSE(e.uses_simd());
 }
+
+TEST_CASE("engine: step(n) is bitwise n x step(1) (fused half kicks inside step(n))", "[dem][engine][integrate]") {
+  // Inside step(n) the second half kick of a step runs in one sweep with the next step's first half
+  // kick and drift (integrate::kick_kick_drift); step(1) never fuses. Reordering every 40 steps makes
+  // the parallel path pause for serial work (list rebuild) inside the run.
+  for (const int threads : {1, 2}) {
+    CAPTURE(threads);
+#ifdef _OPENMP
+    const int saved = omp_get_max_threads();
+    omp_set_num_threads(threads);
+#endif
+    EngineParams p = params(1e-6);
+    p.gravity = Vec3(0, -9.81, 0);
+    p.reorder_every = 40;
+    p.particles_per_thread = 100;
+    auto make_engine = [&] {
+      Engine<contact::HertzMindlin, rolling::Cdt> eng(box_scene(), table(Interaction{0.69, 0.4, 0.3, 0.0}), p);
+      std::mt19937_64 rng(9);
+      auto u = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+      for (int i = 0; i < 400; ++i) {
+        const int ix = i % 10, iy = i / 100, iz = (i / 10) % 10;
+        eng.add_particle(0, r * (0.97 + 0.06 * u()), Vec3(-0.007 + ix * 1.4e-3, -0.0093 + iy * 1.4e-3, -0.007 + iz * 1.4e-3),
+                         Vec3(u() - 0.5, u() - 0.5, u() - 0.5) * 0.1, Vec3(u() - 0.5, u() - 0.5, u() - 0.5) * 200.0);
+      }
+      return eng;
+    };
+    auto a = make_engine();
+    auto b = make_engine();
+    a.step(150);
+    for (int s = 0; s < 150; ++s) b.step(1);
+#ifdef _OPENMP
+    omp_set_num_threads(saved);
+#endif
+    CHECK(a.rebuild_count() > 2);
+    CHECK(a.step_count() == b.step_count());
+    CHECK((a.positions().array() == b.positions().array()).all());
+    CHECK((a.velocities().array() == b.velocities().array()).all());
+    CHECK((a.angular_velocities().array() == b.angular_velocities().array()).all());
+  }
+}
