@@ -177,9 +177,9 @@ template <fluid::FluidSolver Fluid, dem::DemEngine Dem, class Forces,
           correction::UndisturbedVelocityCorrection Correction = correction::None>
 class Coupler {
   using Models = detail::ForceSetModels<Forces>;
-  static_assert(!Forces::needs_viscous_stress,
-                "Coupler: the FluidSolver concept gives no viscous-stress divergence at a particle; drop "
-                "force::Viscous from the ForceSet (model B needs none)");
+  static_assert(!Forces::needs_viscous_stress || fluid::ViscousStressQuery<Fluid>,
+                "Coupler: a force law of the ForceSet reads the viscous stress (force::Viscous) but the fluid "
+                "solver has no viscous_stress_divergence_at(x) (fluid::ViscousStressQuery)");
   static_assert(detail::is_implicit_coupling_v<MomentumCoupling> || detail::is_explicit_coupling_v<MomentumCoupling>,
                 "Coupler: MomentumCoupling must be coupling::ImplicitCoupling or coupling::ExplicitCoupling (or "
                 "provide the same assemble())");
@@ -370,6 +370,7 @@ class Coupler {
       if constexpr (!correction::is_noop_v<Correction>) in.grad_p -= correction_.self_pressure_gradient(p);
     }
     if constexpr (Forces::needs_fluid_acceleration) in.fluid_acceleration = fluid_.acceleration_at(x);
+    if constexpr (Forces::needs_viscous_stress) in.div_tau = in.rho_f * fluid_.viscous_stress_divergence_at(x);
     return in;
   }
 

@@ -33,4 +33,12 @@ concept FluidSolver = requires(F f, const F cf, const Vec3& x, double dt) {
   { cf.time() } -> std::same_as<double>;                      // current time [s]
 };
 
+/// Optional query of a fluid solver, needed only by force laws that read the viscous stress
+/// (force::Viscous, CFDEMcoupling's viscForce): (1/rho) div tau at x [m/s^2], which for an
+/// incompressible Newtonian fluid is nu lap U (the dev((grad U)^T) part has zero divergence).
+template <class F>
+concept ViscousStressQuery = requires(const F cf, const Vec3& x) {
+  { cf.viscous_stress_divergence_at(x) } -> std::same_as<Vec3>;
+};
+
 }  // namespace cfddem::fluid

@@ -58,6 +58,17 @@ class Prescribed {
     const Vec3 dudt = (field_.velocity(x, t_ + dt) - field_.velocity(x, t_ - dt)) / (2.0 * dt);
     return dudt + gradient(x) * field_.velocity(x, t_);
   }
+  /// nu lap U at x [m/s^2] by central second differences of the field with step delta.
+  [[nodiscard]] Vec3 viscous_stress_divergence_at(const Vec3& x) const {
+    Vec3 lap = Vec3::Zero();
+    const Vec3 u0 = field_.velocity(x, t_);
+    for (int j = 0; j < 3; ++j) {
+      Vec3 e = Vec3::Zero();
+      e[j] = delta_;
+      lap += (field_.velocity(x + e, t_) - 2.0 * u0 + field_.velocity(x - e, t_)) / (delta_ * delta_);
+    }
+    return prm_.nu * lap;
+  }
   [[nodiscard]] double density() const noexcept { return prm_.rho; }
   [[nodiscard]] double viscosity() const noexcept { return prm_.nu; }
   [[nodiscard]] std::span<double> void_fraction() noexcept { return eps_; }
@@ -99,5 +110,6 @@ struct PlaceholderField {
 };
 }  // namespace detail
 static_assert(FluidSolver<Prescribed<detail::PlaceholderField>>);
+static_assert(ViscousStressQuery<Prescribed<detail::PlaceholderField>>);
 
 }  // namespace cfddem::fluid

@@ -43,6 +43,7 @@ class Quiescent {
   [[nodiscard]] Vec3 pressure_gradient_at(const Vec3&) const noexcept { return prm_.gravity; }
   [[nodiscard]] Vec3 vorticity_at(const Vec3&) const noexcept { return Vec3::Zero(); }
   [[nodiscard]] Vec3 acceleration_at(const Vec3&) const noexcept { return Vec3::Zero(); }
+  [[nodiscard]] Vec3 viscous_stress_divergence_at(const Vec3&) const noexcept { return Vec3::Zero(); }
   /// Hydrostatic kinematic pressure relative to the domain origin [m^2/s^2].
   [[nodiscard]] double pressure_at(const Vec3& x) const noexcept { return prm_.gravity.dot(x - grid_.origin()); }
   [[nodiscard]] double density() const noexcept { return prm_.rho; }
@@ -68,5 +69,6 @@ class Quiescent {
 };
 
 static_assert(FluidSolver<Quiescent>);
+static_assert(ViscousStressQuery<Quiescent>);
 
 }  // namespace cfddem::fluid

@@ -136,6 +136,7 @@ class Piso {
     gradp_ = uc_;
     vort_ = uc_;
     dudt_ = uc_;
+    lapu_ = uc_;
     setup_ghosts();
     update_face_eps();
     apply_inlet(0.0);
@@ -150,6 +151,9 @@ class Piso {
   [[nodiscard]] Vec3 pressure_gradient_at(const Vec3& x) const noexcept { return trilinear(gradp_, x); }
   [[nodiscard]] Vec3 vorticity_at(const Vec3& x) const noexcept { return trilinear(vort_, x); }
   [[nodiscard]] Vec3 acceleration_at(const Vec3& x) const noexcept { return trilinear(dudt_, x); }
+  /// nu lap U at x [m/s^2] (fluid::ViscousStressQuery): 7-point Laplacian of the cell-centred U with
+  /// the ghost values (mirrored at walls, i.e. the half-cell closure there), trilinear.
+  [[nodiscard]] Vec3 viscous_stress_divergence_at(const Vec3& x) const noexcept { return prm_.nu * trilinear(lapu_, x); }
   [[nodiscard]] double density() const noexcept { return prm_.rho; }
   [[nodiscard]] double viscosity() const noexcept { return prm_.nu; }
   [[nodiscard]] std::span<double> void_fraction() noexcept { return eps_; }
@@ -967,12 +971,16 @@ class Piso {
       const auto a = grid_.ijk(c);
       const Index pc = pad(a[0], a[1], a[2]);
       Eigen::Matrix3d g;  // g(i, j) = d U_i / d x_j
+      Vec3 lap = Vec3::Zero();
       for (int j = 0; j < 3; ++j) {
         std::array<Index, 3> lo = a, hi = a;
         lo[static_cast<std::size_t>(j)] -= 1;
         hi[static_cast<std::size_t>(j)] += 1;
-        g.col(j) = (uc_.col(pad(hi[0], hi[1], hi[2])) - uc_.col(pad(lo[0], lo[1], lo[2]))) / (2.0 * h);
+        const Vec3 uh = uc_.col(pad(hi[0], hi[1], hi[2])), ul = uc_.col(pad(lo[0], lo[1], lo[2]));
+        g.col(j) = (uh - ul) / (2.0 * h);
+        lap += (uh - 2.0 * Vec3(uc_.col(pc)) + ul) / (h * h);
       }
+      lapu_.col(pc) = lap;
       vort_.col(pc) = Vec3(g(2, 1) - g(1, 2), g(0, 2) - g(2, 0), g(1, 0) - g(0, 1));
       const Vec3 u = uc_.col(pc);
       Vec3 acc = g * u;
@@ -981,6 +989,7 @@ class Piso {
     }
     fill_ghosts(vort_, false);
     fill_ghosts(dudt_, false);
+    fill_ghosts(lapu_, false);
     (void)n;
   }
 
@@ -1113,7 +1122,7 @@ class Piso {
   PcgMultigrid mg_;
   std::vector<double> rhs_, pc_;
 
-  Vec3Field uc_, uc_old_, gradp_, vort_, dudt_;
+  Vec3Field uc_, uc_old_, gradp_, vort_, dudt_, lapu_;
   struct GhostSource {
     Index cell;      ///< padded index of the source
     Index face;      ///< inlet face (kind 2)
@@ -1126,5 +1135,6 @@ class Piso {
 };
 
 static_assert(FluidSolver<Piso>);
+static_assert(ViscousStressQuery<Piso>);
 
 }  // namespace cfddem::fluid
