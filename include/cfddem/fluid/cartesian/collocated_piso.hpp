@@ -392,6 +392,10 @@ class CollocatedPiso {
     hbya_ = u_;
     b_ = u_;
     gradp_ = u_;
+    rhsm_ = u_;
+    nbp_ = nb_;
+    for (std::size_t k = 0; k < nbp_.size(); ++k)
+      if (nbp_[k] < 0) nbp_[k] = static_cast<std::int32_t>(k / 6);
     ap_.assign(sm, 0.0);
     rau_.assign(sm, 0.0);
     wrau_.assign(sm, 0.0);
@@ -642,6 +646,11 @@ class CollocatedPiso {
   int solve_momentum() {
     const double vol = std::pow(grid_.cell_size(), 3);
     const double tol = prm_.momentum_tol * velocity_scale();
+    // the right-hand side without the neighbours, the same in every sweep
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static) if(m_ >= parallel_min_work)
+#endif
+    for (Index q = 0; q < m_; ++q) rhsm_.col(q) = b_.col(q) - vol * gp_[static_cast<std::size_t>(q)] * gradp_.col(q);
     int sweep = 0;
     while (sweep < prm_.momentum_max_sweeps) {
       ++sweep;
@@ -654,11 +663,7 @@ class CollocatedPiso {
 #endif
         for (Index r = 0; r < nl; ++r) {
           const Index q = list[static_cast<std::size_t>(r)];
-          Vec3 s = b_.col(q) - vol * gp_[static_cast<std::size_t>(q)] * gradp_.col(q);
-          const double* aq = &a_[static_cast<std::size_t>(6 * q)];
-          for (int k = 0; k < 6; ++k)
-            if (aq[k] != 0.0) s += aq[k] * u_.col(nb_[static_cast<std::size_t>(6 * q + k)]);
-          const Vec3 v = s / ap_[static_cast<std::size_t>(q)];
+          const Vec3 v = neighbour_sum(q, rhsm_.col(q)) / ap_[static_cast<std::size_t>(q)];
           change = std::max(change, (v - u_.col(q)).cwiseAbs().maxCoeff());
           u_.col(q) = v;
         }
@@ -699,13 +704,24 @@ class CollocatedPiso {
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static) if(m_ >= parallel_min_work)
 #endif
-    for (Index q = 0; q < m_; ++q) {
-      Vec3 s = b_.col(q);
-      const double* aq = &a_[static_cast<std::size_t>(6 * q)];
-      for (int k = 0; k < 6; ++k)
-        if (aq[k] != 0.0) s += aq[k] * u_.col(nb_[static_cast<std::size_t>(6 * q + k)]);
-      hbya_.col(q) = s / ap_[static_cast<std::size_t>(q)];
+    for (Index q = 0; q < m_; ++q) hbya_.col(q) = neighbour_sum(q, b_.col(q)) / ap_[static_cast<std::size_t>(q)];
+  }
+
+  /// @p s + sum_N a_N U_N of compact cell q, added in side order, without branches: the sides
+  /// without a neighbour have a_N = 0 and point at q itself (adding 0 * U_q leaves the sum as it
+  /// is, so the result is that of skipping them).
+  [[nodiscard]] Vec3 neighbour_sum(Index q, const Vec3& s) const noexcept {
+    const double* aq = &a_[static_cast<std::size_t>(6 * q)];
+    const std::int32_t* nq = &nbp_[static_cast<std::size_t>(6 * q)];
+    const double* u = u_.data();
+    double s0 = s[0], s1 = s[1], s2 = s[2];
+    for (int k = 0; k < 6; ++k) {
+      const double* un = u + 3 * nq[k];
+      s0 += aq[k] * un[0];
+      s1 += aq[k] * un[1];
+      s2 += aq[k] * un[2];
     }
+    return Vec3(s0, s1, s2);
   }
 
   /// eps_f phiHbyA into phib_ (inlet faces: the inlet flux).
@@ -964,6 +980,7 @@ class CollocatedPiso {
   Index m_ = 0, nfi_ = 0, nf_ = 0;               ///< fluid cells, interior faces, all faces
   std::vector<std::int32_t> cmap_, cells_;        ///< grid -> compact (-1 blocked), compact -> grid
   std::vector<std::int32_t> nb_, sface_;          ///< per cell side: neighbour, face (-1 for walls)
+  std::vector<std::int32_t> nbp_;                 ///< per cell side: neighbour, or the cell itself
   std::vector<std::uint8_t> side_;                ///< per cell side: interior / wall / inlet / outlet
   std::vector<std::int32_t> fo_, fn_;             ///< face owner (lower or boundary cell), neighbour (-1)
   std::vector<std::uint8_t> fa_, fkind_;          ///< face axis; boundary face kind (inlet / outlet)
@@ -971,7 +988,7 @@ class CollocatedPiso {
   std::vector<double> ub_, ubv_;                  ///< inlet: full inward speed; current U_b along the axis
   std::vector<double> phi_, phi_old_, phib_, ddtc_;  ///< superficial fluxes eps_f U_f . S_f; ddtCorr
   std::vector<double> epsf_, epsf_old_;              ///< face fluid fraction now and at the last step
-  Eigen::Matrix<double, 3, Eigen::Dynamic> u_, u_old_, hbya_, b_, gradp_;
+  Eigen::Matrix<double, 3, Eigen::Dynamic> u_, u_old_, hbya_, b_, gradp_, rhsm_;
   std::vector<double> ap_, rau_, a_, p_, rhs_;
   std::vector<double> wrau_, erau_, gp_;  ///< eps^2 rAU (A) or eps rAU (B); eps rAU (ddtCorr); eps (A) or 1 (B)
   std::vector<double> deps_, dcons_;                 ///< V d eps/dt (continuity); momentum consistency term

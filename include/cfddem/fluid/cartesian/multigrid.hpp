@@ -96,7 +96,6 @@ class PcgMultigrid {
     for (auto& l : levels_) {
       const auto s = static_cast<std::size_t>(l.a.size());
       l.nb6.assign(prm_.fast ? 6 * s : 0, static_cast<std::int32_t>(s));
-      l.c6.assign(prm_.fast ? 6 * s : 0, 0.0);
       l.g6.assign(prm_.fast ? 6 * s : 0, 0.0);
       l.dinv.assign(prm_.fast ? s : 0, 0.0);
       if (!prm_.fast) continue;
@@ -112,7 +111,7 @@ class PcgMultigrid {
     }
     const auto n0 = static_cast<std::size_t>(a.size());
     r_.assign(n0, 0.0);
-    z_.assign(n0, 0.0);
+    z_.assign(n0 + 1, 0.0);  // the level-0 result of the fast V-cycle (zero slot z_[n])
     d_.assign(n0 + 1, 0.0);  // d_[n] = 0 for the padded links of the fast product
     q_.assign(n0, 0.0);
   }
@@ -192,9 +191,13 @@ class PcgMultigrid {
   /// z = M^{-1} r: one symmetric V-cycle (forward GS down, backward GS up), zero initial guess.
   void vcycle(const double* r, double* z) {
     Level& l0 = levels_[0];
+    if (prm_.fast) {
+      cycle_fast(0, r, l0.x.data());
+      std::copy(l0.x.begin(), l0.x.begin() + l0.a.size(), z);
+      return;
+    }
     std::copy(r, r + l0.a.size(), l0.b.begin());
-    if (prm_.fast) cycle_fast(0);
-    else cycle(0);
+    cycle(0);
     std::copy(l0.x.begin(), l0.x.begin() + l0.a.size(), z);
   }
 
@@ -205,8 +208,7 @@ class PcgMultigrid {
     std::vector<std::array<Index, 3>> ijk;
     std::vector<double> x, b, r;
     std::vector<std::int32_t> nb6;  ///< fast kernels: padded links (see Params::fast)
-    std::vector<double> c6, dinv;   ///< their coefficients (0 for absent links), 1 / diag
-    std::vector<double> g6;         ///< c6 / diag (the Gauss-Seidel weights)
+    std::vector<double> g6, dinv;   ///< link coefficient / diag (0 for absent links), 1 / diag
     bool chain = true;              ///< x-links join consecutive unknowns (lexicographic order)
   };
 
@@ -216,13 +218,7 @@ class PcgMultigrid {
       const std::int32_t lo[3] = {l.lower[3 * q], l.lower[3 * q + 1], l.lower[3 * q + 2]};
       auto low = [&](std::size_t ax) { return lo[ax] >= 0 ? l.a.upper_coef[3 * static_cast<std::size_t>(lo[ax]) + ax] : 0.0; };
       auto up = [&](std::size_t ax) { return l.a.upper[3 * q + ax] >= 0 ? l.a.upper_coef[3 * q + ax] : 0.0; };
-      double* c = &l.c6[6 * q];
-      c[0] = low(2);
-      c[1] = up(2);
-      c[2] = low(1);
-      c[3] = up(1);
-      c[4] = up(0);
-      c[5] = low(0);
+      const double c[6] = {low(2), up(2), low(1), up(1), up(0), low(0)};
       l.dinv[q] = 1.0 / l.a.diag[q];
       for (std::size_t k = 0; k < 6; ++k) l.g6[6 * q + k] = c[k] * l.dinv[q];
     }
@@ -233,19 +229,35 @@ class PcgMultigrid {
   /// is the previous unknown of the sweep (lexicographic numbering on every level), so it is taken
   /// from a register: one fused multiply-add per unknown on the dependency chain. An absent link has
   /// weight 0, so the register value is then multiplied by 0.
-  template <bool Forward>
-  static void sweep_fast(Level& L) {
-    if (L.chain) sweep_fast<Forward, true>(L);
-    else sweep_fast<Forward, false>(L);
-  }
-  template <bool Forward, bool Chain>
-  static void sweep_fast(Level& L) {
+  /// The forward sweep from x = 0: only the lower links (-z, -y, -x) carry values.
+  template <bool Chain>
+  static void first_sweep_fast(const Level& L, const double* b, double* x) {
     const Index n = L.a.size();
     const std::int32_t* nb = L.nb6.data();
     const double* g = L.g6.data();
     const double* di = L.dinv.data();
-    const double* b = L.b.data();
-    double* x = L.x.data();
+    double prev = 0.0;
+    for (Index t = 0; t < n; ++t) {
+      const auto s = static_cast<std::size_t>(t);
+      const std::int32_t* k = nb + 6 * s;
+      const double* gs = g + 6 * s;
+      const double v = (b[s] * di[s] - (gs[0] * x[k[0]] + gs[2] * x[k[2]])) - gs[5] * (Chain ? prev : x[k[5]]);
+      x[s] = v;
+      prev = v;
+    }
+  }
+
+  template <bool Forward>
+  static void sweep_fast(const Level& L, const double* b, double* x) {
+    if (L.chain) sweep_fast<Forward, true>(L, b, x);
+    else sweep_fast<Forward, false>(L, b, x);
+  }
+  template <bool Forward, bool Chain>
+  static void sweep_fast(const Level& L, const double* b, double* x) {
+    const Index n = L.a.size();
+    const std::int32_t* nb = L.nb6.data();
+    const double* g = L.g6.data();
+    const double* di = L.dinv.data();
     double prev = 0.0;
     for (Index t = 0; t < n; ++t) {
       const auto s = static_cast<std::size_t>(Forward ? t : n - 1 - t);
@@ -260,18 +272,18 @@ class PcgMultigrid {
     }
   }
 
-  /// y = a x over the padded links (x needs the zero slot x[n]).
+  /// y = a x = diag (x + sum_links g x) over the padded links (x needs the zero slot x[n]).
   static void apply_fast(const Level& L, const double* x, double* y) {
     const Index n = L.a.size();
     const std::int32_t* nb = L.nb6.data();
-    const double* c = L.c6.data();
+    const double* g = L.g6.data();
     const double* d = L.a.diag.data();
     for (Index q = 0; q < n; ++q) {
       const auto s = static_cast<std::size_t>(q);
       const std::int32_t* k = nb + 6 * s;
-      const double* cs = c + 6 * s;
-      y[s] = d[s] * x[s] + ((cs[0] * x[k[0]] + cs[1] * x[k[1]]) + (cs[2] * x[k[2]] + cs[3] * x[k[3]]) +
-                            (cs[4] * x[k[4]] + cs[5] * x[k[5]]));
+      const double* gs = g + 6 * s;
+      y[s] = d[s] * (x[s] + ((gs[0] * x[k[0]] + gs[1] * x[k[1]]) + (gs[2] * x[k[2]] + gs[3] * x[k[3]]) +
+                             (gs[4] * x[k[4]] + gs[5] * x[k[5]])));
     }
   }
 
@@ -288,28 +300,39 @@ class PcgMultigrid {
     return (s0 + s1) + (s2 + s3);
   }
 
-  void cycle_fast(std::size_t l) {
+  /// One V-cycle from level l down with right-hand side L.b and result in L.x (level 0: @p b0 and
+  /// @p x0, x0 with the zero slot x0[n]).
+  void cycle_fast(std::size_t l, const double* b0 = nullptr, double* x0 = nullptr) {
     Level& L = levels_[l];
-    std::fill(L.x.begin(), L.x.end(), 0.0);
+    const double* b = l == 0 && b0 ? b0 : L.b.data();
+    double* x = l == 0 && x0 ? x0 : L.x.data();
+    const Index n = L.a.size();
+    x[n] = 0.0;  // the zero slot; every other entry is written by the first sweep before it is read
+    if (L.chain) first_sweep_fast<true>(L, b, x);
+    else first_sweep_fast<false>(L, b, x);
     if (l + 1 == levels_.size()) {
-      for (int s = 0; s < prm_.coarsest_sweeps; ++s) {
-        sweep_fast<true>(L);
-        sweep_fast<false>(L);
+      sweep_fast<false>(L, b, x);
+      for (int s = 1; s < prm_.coarsest_sweeps; ++s) {
+        sweep_fast<true>(L, b, x);
+        sweep_fast<false>(L, b, x);
       }
       return;
     }
-    sweep_fast<true>(L);
     Level& C = levels_[l + 1];
     std::fill(C.b.begin(), C.b.end(), 0.0);
-    const Index n = L.a.size();
-    apply_fast(L, L.x.data(), L.r.data());
+    // residual after a forward sweep from zero: b - a x = -(upper links) x (the rest cancels)
+    const std::int32_t* nb = L.nb6.data();
+    const double* g = L.g6.data();
+    const double* d = L.a.diag.data();
     for (Index q = 0; q < n; ++q) {
       const auto s = static_cast<std::size_t>(q);
-      C.b[static_cast<std::size_t>(L.coarse[s])] += L.b[s] - L.r[s];
+      const std::int32_t* k = nb + 6 * s;
+      const double* gs = g + 6 * s;
+      C.b[static_cast<std::size_t>(L.coarse[s])] -= d[s] * ((gs[1] * x[k[1]] + gs[3] * x[k[3]]) + gs[4] * x[k[4]]);
     }
     cycle_fast(l + 1);
-    for (Index q = 0; q < n; ++q) L.x[static_cast<std::size_t>(q)] += C.x[static_cast<std::size_t>(L.coarse[static_cast<std::size_t>(q)])];
-    sweep_fast<false>(L);
+    for (Index q = 0; q < n; ++q) x[static_cast<std::size_t>(q)] += C.x[static_cast<std::size_t>(L.coarse[static_cast<std::size_t>(q)])];
+    sweep_fast<false>(L, b, x);
   }
 
   int solve_fast(const double* b, double* x, double abs_tol, double rel_tol) {
@@ -325,23 +348,33 @@ class PcgMultigrid {
     }
     const double target = std::max(abs_tol, rel_tol * r0);
     if (r0 <= target) return 0;
-    vcycle(r_.data(), z_.data());
-    std::copy(z_.begin(), z_.end(), d_.begin());
+    cycle_fast(0, r_.data(), z_.data());
+    std::copy(z_.begin(), z_.begin() + n, d_.begin());
     double rz = dot4(r_.data(), z_.data(), n);
     for (int it = 1; it <= prm_.max_iterations; ++it) {
       apply_fast(L0, d_.data(), q_.data());
       const double dq = dot4(d_.data(), q_.data(), n);
       if (!(dq > 0.0)) throw NumericalError("PcgMultigrid::solve: matrix not positive definite at iteration " + std::to_string(it));
       const double alpha = rz / dq;
-      double rmax = 0.0;
-      for (Index c = 0; c < n; ++c) {
+      double m4[4] = {0.0, 0.0, 0.0, 0.0};  // four partial maxima: no loop-carried max chain
+      Index c = 0;
+      for (; c + 4 <= n; c += 4)
+        for (Index j = 0; j < 4; ++j) {
+          const auto s = static_cast<std::size_t>(c + j);
+          x[s] += alpha * d_[s];
+          const double r = r_[s] - alpha * q_[s];
+          r_[s] = r;
+          m4[j] = std::max(m4[j], std::abs(r));
+        }
+      for (; c < n; ++c) {
         const auto s = static_cast<std::size_t>(c);
         x[s] += alpha * d_[s];
         r_[s] -= alpha * q_[s];
-        rmax = std::max(rmax, std::abs(r_[s]));
+        m4[0] = std::max(m4[0], std::abs(r_[s]));
       }
+      const double rmax = std::max(std::max(m4[0], m4[1]), std::max(m4[2], m4[3]));
       if (rmax <= target) return it;
-      vcycle(r_.data(), z_.data());
+      cycle_fast(0, r_.data(), z_.data());
       const double rz_new = dot4(r_.data(), z_.data(), n);
       const double beta = rz_new / rz;
       rz = rz_new;
