@@ -79,7 +79,8 @@ static void BM_CollocatedPisoStep(benchmark::State& st) {
   st.counters["p_iters"] = s.last_pressure_iterations();
   st.counters["sweeps"] = s.last_momentum_sweeps();
 }
-BENCHMARK(BM_CollocatedPisoStep)->Arg(8)->Arg(12)->Arg(16)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
+// 30 timed steps per repetition (the automatic count gives 3, because the restore is paused), 5 repetitions
+BENCHMARK(BM_CollocatedPisoStep)->Arg(8)->Arg(12)->Arg(16)->Unit(benchmark::kMillisecond)->Iterations(30)->Repetitions(5)->ReportAggregatesOnly(true);
 
 static void BM_PressureSolve(benchmark::State& st) {
   auto s = developed(int(st.range(0)));
