@@ -278,6 +278,10 @@ class PcgMultigrid {
     const std::int32_t* nb = L.nb6.data();
     const double* g = L.g6.data();
     const double* d = L.a.diag.data();
+    // rows are independent: the same result with any number of threads
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static) if(n >= parallel_min_work)
+#endif
     for (Index q = 0; q < n; ++q) {
       const auto s = static_cast<std::size_t>(q);
       const std::int32_t* k = nb + 6 * s;
