@@ -30,11 +30,14 @@ class PcgMultigrid {
     int coarsest_sweeps = 20;      ///< symmetric Gauss-Seidel sweeps on the coarsest level
     double coarse_scale = 1.0 / 1.8;  ///< Galerkin operators of piecewise-constant aggregation are too stiff
     /// Branch-free kernels: six padded neighbour links per unknown (absent links point at a zero
-    /// slot), the inverse diagonal, the Gauss-Seidel update with the sequentially dependent x-link
-    /// last (the default sweep is bound by the latency of the division and four dependent
-    /// subtractions per unknown), the matrix product in one gather pass and dot products with four
-    /// partial sums. The same preconditioner and stopping rule with a different rounding, so the
-    /// iterates differ at round-off level; false keeps the original kernels bit for bit (fluid::Piso).
+    /// slot), the weights link / diag and the inverse diagonal, the Gauss-Seidel update with the
+    /// x-link the sweep has just written kept in a register and applied last (the default sweep is
+    /// bound by the latency of a division and four dependent subtractions per unknown), the forward
+    /// sweep from zero and the residual after it over the lower / upper links only, the V-cycle in
+    /// place, the product in one gather pass, four partial sums and maxima. The same preconditioner
+    /// and stopping rule with a different rounding, so the iterates differ at round-off level
+    /// (requires setup() after construction, as always); false keeps the original kernels bit for
+    /// bit (fluid::Piso). CollocatedPiso uses true: 1.4-1.55x less time per step (docs/fluid.md).
     bool fast = false;
   };
   PcgMultigrid() : PcgMultigrid(Params{}) {}
