@@ -137,8 +137,11 @@ dem::Engine<> make_engine(const Setup& s, const geometry::Scene& sc, double h) {
   // Soft glass (5 MPa): nothing touches before the sphere has fallen the timed height; the low
   // modulus keeps the Rayleigh limit above dt_dem.
   dem::Engine<> e(sc, dem::MaterialTable({Material{s.rho_p, 5e6, 0.25}}), ep);
+  // near the centre of the middle cell column, at the same place relative to the grid for every
+  // d/dx (the disturbance depends on where the sphere sits in its cell; docs/coupling.md)
   const Vec3 hi = sc.domain.hi;
-  e.add_particle(0, 0.5 * s.d, Vec3(0.5 * hi[0] + 0.13 * h, hi[1] - 0.01, 0.5 * hi[2] + 0.21 * h));
+  auto centre = [&](int a, double off) { return (static_cast<double>(std::lround(hi[a] / h) / 2) + 0.5 + off) * h; };
+  e.add_particle(0, 0.5 * s.d, Vec3(centre(0, 0.13), hi[1] - 0.01, centre(2, 0.21)));
   return e;
 }
 

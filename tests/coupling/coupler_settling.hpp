@@ -48,10 +48,14 @@ inline dem::Engine<> engine(const geometry::Scene& s, double dt_dem = 1e-5, doub
   return dem::Engine<>(s, dem::MaterialTable({Material{rho_p, 5e6, 0.25}}), ep);
 }
 
-/// Release point: 0.01 m below the top, slightly off the cell centres.
+/// Release point: 0.01 m below the top, near the centre of the middle cell column (0.13 h and
+/// 0.21 h off its centre), at the same place relative to the grid for every cell size: the
+/// disturbance a particle sees depends on where it sits in its cell (about 5x smaller at
+/// d/dx = 0.9 when it straddles a face, because its force is then spread over four cell columns).
 inline Vec3 release(const geometry::Scene& s, double h) {
   const Vec3 hi = s.domain.hi;
-  return Vec3(0.5 * hi[0] + 0.13 * h, hi[1] - 0.01, 0.5 * hi[2] + 0.21 * h);
+  auto centre = [&](int a, double off) { return (static_cast<double>(std::lround(hi[a] / h) / 2) + 0.5 + off) * h; };
+  return Vec3(centre(0, 0.13), hi[1] - 0.01, centre(2, 0.21));
 }
 
 /// Runs @p c until the sphere (index 0) has fallen @p height; returns its fall measures.

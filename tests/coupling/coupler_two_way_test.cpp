@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Two-way coupled settling with the reference fluid solver (fluid::Piso) in a short column of fixed
-// cross-section (18.67 mm square: 4 x 4 cells at d/dx = 0.3, 8 x 8 at 0.6, 12 x 12 at 0.9; open top), timed
+// cross-section (18.67 mm square: 4 x 4 cells at d/dx = 0.3, 8 x 8 at 0.6, 12 x 12 at 0.9; open top; released
+// near the centre of the middle cell column for every d/dx), timed
 // over 0.06 m, against the isolated-particle ODE for the same forces (coupling/isolated_particle.hpp):
 // without correction the particle's own momentum source speeds up the fluid at the particle and the
 // sphere falls too fast, more so at larger d/dx; the undisturbed-velocity correction removes most of it.
@@ -73,14 +74,21 @@ TEST_CASE("two-way settling: self-induced error grows with d/dx, the correction 
                 100 * err(u3), 100 * err(u6), 100 * err(u9), 100 * err(c3), 100 * err(c6), 100 * err(c9), u3.wake,
                 u6.wake, u9.wake);
   WARN(msg);
-  // the disturbance the particle sees grows with d/dx from 0.3 to 0.6 and the sphere falls too fast.
-  // Measured, not asserted: at 0.9 the net disturbance is smaller again (0.0016 vs 0.0031 m/s) because
-  // the volume-displacement flow (~(d/dx)^3, against the motion) cancels much of the wake (~(d/dx)^2);
-  // see docs/coupling.md.
+  // The disturbance the particle sees (its own wake) grows with d/dx over the whole sweep, and the
+  // sphere falls too fast, more so from 0.3 to 0.6. At 0.9 the fall-time error is reported, not
+  // asserted: the self-induced pressure gradient (about 2 % of the submerged weight there, pushing
+  // up) takes back part of what the wake gives (docs/coupling.md).
   CHECK(u6.wake > u3.wake);
+  CHECK(u9.wake > u6.wake);
   CHECK(err(u6) < err(u3));
+  CHECK(err(u3) < 0.0);
   CHECK(err(u6) < -0.005);
-  // corrected: within 2 % of the ODE up to d/dx = 0.9
+  CHECK(err(u9) < -0.005);
+  // the correction removes most of the error where it is clear of the return flow...
+  CHECK(std::abs(err(c3)) < 0.5 * std::abs(err(u3)));
+  CHECK(std::abs(err(c6)) < 0.5 * std::abs(err(u6)));
+  CHECK(std::abs(err(c9)) < 0.5 * std::abs(err(u9)));
+  // ... and keeps it within 2 % of the ODE up to d/dx = 0.9
   CHECK(std::abs(err(c3)) < 0.02);
   CHECK(std::abs(err(c6)) < 0.02);
   CHECK(std::abs(err(c9)) < 0.02);

@@ -117,6 +117,13 @@ static_assert(UndisturbedVelocityCorrection<None>);
 /// column (d/h = 0.5, fluid velocity at the particle, not the fall time); other fluid solvers need
 /// their own value (docs/coupling.md). Cost: O(memory / dt) per particle per coupling step.
 ///
+/// Volume displacement (`displacement`, off by default): the moving void fraction drives a
+/// regularised potential dipole, -(1/3) V_p g(0) v_rel / eps_f at the particle. Measured against
+/// fluid::Piso with the Divided void fraction (particle at the same place in its cell for every
+/// d/dx), the solver's own velocity at the particle grows steadily with d/dx and shows no such
+/// back-flow: with the term on, u_self at d/dx = 0.9 nearly vanishes while the solver's disturbance
+/// is largest, so the term is kept only as an option (docs/coupling.md).
+///
 /// Self-induced pressure gradient: the pressure answers the force at once (incompressible), with
 /// grad p equal to the irrotational part of the force density; for a Gaussian blob of total force F
 /// that is g(0) F / 3 at its centre (by isotropy d_i d_j psi = delta_ij g / 3 there), with F the force
@@ -130,7 +137,7 @@ class RegularisedStokeslet {
   struct Params {
     double sigma_over_h = 0.7;  ///< regularisation width / cell size [-] (fluid::Piso: 0.7)
     double memory = 1.0;        ///< deposits older than this are forgotten [s]
-    bool displacement = true;   ///< include the volume-displacement flow
+    bool displacement = false;  ///< include the volume-displacement flow (see above: off for Piso)
     bool pressure_gradient = true;         ///< also estimate the self-induced pressure gradient
     double pressure_sigma_over_h = 0.76;   ///< its blob width / cell size [-] (fluid::Piso: sqrt(7/12))
     void validate() const {
