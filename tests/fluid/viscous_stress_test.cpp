@@ -7,6 +7,7 @@
 // F = V_p div tau = (pi/6) 1e-9 m^3 * 0.2 N/m^3 = 1.047198e-10 N along x.
 #include <cfddem/coupling/coupler.hpp>
 #include <cfddem/dem/engine.hpp>
+#include <cfddem/fluid/cartesian/collocated_piso.hpp>
 #include <cfddem/fluid/cartesian/piso.hpp>
 #include <cfddem/fluid/prescribed.hpp>
 #include <cfddem/fluid/quiescent.hpp>
@@ -44,6 +45,16 @@ TEST_CASE("viscous-stress query: nu lap U of a parabolic field", "[fluid][viscou
   // a linear field has none
   piso.set_velocity([](const Vec3& x) { return Vec3(3.0 * x.y() + 1.0, -2.0 * x.z(), x.x()); });
   CHECK(piso.viscous_stress_divergence_at(inner).norm() < 1e-12);
+
+  // CollocatedPiso: the same stencil on its cell-centred U
+  fluid::CollocatedPiso::Params cq;
+  cq.cell_size = 1e-3;
+  cq.nu = nu;
+  fluid::CollocatedPiso col(closed_box(0.01), fluid::Inlet{}, cq);
+  col.set_velocity([](const Vec3& x) { return Parabola{}.velocity(x, 0.0); });
+  CHECK_THAT(col.viscous_stress_divergence_at(inner).x(), WithinRel(nu * 200.0, 1e-9));
+  col.set_velocity([](const Vec3& x) { return Vec3(3.0 * x.y() + 1.0, -2.0 * x.z(), x.x()); });
+  CHECK(col.viscous_stress_divergence_at(inner).norm() < 1e-12);
 
   fluid::Prescribed<Parabola> pres(closed_box(0.01), Parabola{}, fluid::Prescribed<Parabola>::Params{1e-3, nu});
   CHECK_THAT(pres.viscous_stress_divergence_at(Vec3(0.001, 0.003, 0.007)).x(), WithinRel(nu * 200.0, 1e-6));

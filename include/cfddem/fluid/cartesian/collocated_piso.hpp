@@ -141,6 +141,7 @@ class CollocatedPiso {
     gq_ = uc_;
     vort_ = uc_;
     dudt_ = uc_;
+    lapu_ = uc_;
     setup_ghosts();
     update_face_eps();
     std::copy(epsf_.begin(), epsf_.end(), epsf_old_.begin());
@@ -157,6 +158,9 @@ class CollocatedPiso {
   [[nodiscard]] Vec3 pressure_gradient_at(const Vec3& x) const noexcept { return trilinear(gq_, x); }
   [[nodiscard]] Vec3 vorticity_at(const Vec3& x) const noexcept { return trilinear(vort_, x); }
   [[nodiscard]] Vec3 acceleration_at(const Vec3& x) const noexcept { return trilinear(dudt_, x); }
+  /// nu lap U at x [m/s^2] (fluid::ViscousStressQuery): 7-point Laplacian of the cell-centred U with
+  /// the ghost values (mirrored at walls: the half-cell closure the solver itself uses), trilinear.
+  [[nodiscard]] Vec3 viscous_stress_divergence_at(const Vec3& x) const noexcept { return prm_.nu * trilinear(lapu_, x); }
   [[nodiscard]] double density() const noexcept { return prm_.rho; }
   [[nodiscard]] double viscosity() const noexcept { return prm_.nu; }
   [[nodiscard]] std::span<double> void_fraction() noexcept { return eps_; }
@@ -861,13 +865,17 @@ class CollocatedPiso {
       const auto a = grid_.ijk(cells_[static_cast<std::size_t>(q)]);
       const Index pc = pad(a[0], a[1], a[2]);
       Eigen::Matrix3d g;  // g(i, j) = d U_i / d x_j
+      Vec3 lap = Vec3::Zero();
       for (int j = 0; j < 3; ++j) {
         std::array<Index, 3> lo = a, hi = a;
         lo[static_cast<std::size_t>(j)] -= 1;
         hi[static_cast<std::size_t>(j)] += 1;
-        g.col(j) = (uc_.col(pad(hi[0], hi[1], hi[2])) - uc_.col(pad(lo[0], lo[1], lo[2]))) / (2.0 * h);
+        const Vec3 uh = uc_.col(pad(hi[0], hi[1], hi[2])), ul = uc_.col(pad(lo[0], lo[1], lo[2]));
+        g.col(j) = (uh - ul) / (2.0 * h);
+        lap += (uh - 2.0 * Vec3(uc_.col(pc)) + ul) / (h * h);
       }
       vort_.col(pc) = Vec3(g(2, 1) - g(1, 2), g(0, 2) - g(2, 0), g(1, 0) - g(0, 1));
+      lapu_.col(pc) = lap;
       const Vec3 u = uc_.col(pc);
       Vec3 acc = g * u;
       if (dt > 0.0) acc += (u - Vec3(uc_old_.col(pc))) / dt;
@@ -875,6 +883,7 @@ class CollocatedPiso {
     }
     fill_ghosts(vort_, false);
     fill_ghosts(dudt_, false);
+    fill_ghosts(lapu_, false);
   }
 
   /// Ghost cells of the padded layer, filled in order of their distance from the fluid (as in
@@ -1001,7 +1010,7 @@ class CollocatedPiso {
   PcgMic pcg_;
   PcgMultigrid mg_{fast_multigrid()};
 
-  Vec3Field uc_, uc_old_, gq_, vort_, dudt_;
+  Vec3Field uc_, uc_old_, gq_, vort_, dudt_, lapu_;
   struct GhostSource {
     Index cell;         ///< padded index of the source
     Index face;         ///< inlet boundary face (kind 2)
@@ -1013,5 +1022,6 @@ class CollocatedPiso {
 };
 
 static_assert(FluidSolver<CollocatedPiso>);
+static_assert(ViscousStressQuery<CollocatedPiso>);
 
 }  // namespace cfddem::fluid
