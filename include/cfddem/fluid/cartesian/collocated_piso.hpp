@@ -65,6 +65,7 @@
 #include <cfddem/fluid/boundary.hpp>
 #include <cfddem/fluid/cartesian/multigrid.hpp>
 #include <cfddem/fluid/cartesian/piso.hpp>
+#include <cfddem/fluid/cartesian/padded_field.hpp>
 #include <cfddem/fluid/cartesian/pressure_solver.hpp>
 #include <cfddem/fluid/concepts.hpp>
 #include <cfddem/fluid/grid.hpp>
@@ -310,9 +311,7 @@ class CollocatedPiso {
  private:
   enum : std::uint8_t { side_interior = 0, side_wall = 1, side_inlet = 2, side_outlet = 3 };
 
-  [[nodiscard]] Index pad(Index i, Index j, Index k) const noexcept {
-    return (i + 1) + (grid_.count(0) + 2) * ((j + 1) + (grid_.count(1) + 2) * (k + 1));
-  }
+  [[nodiscard]] Index pad(Index i, Index j, Index k) const noexcept { return padded_index(grid_, i, j, k); }
   /// Outward flux of compact cell q through its side k (a face must exist there).
   [[nodiscard]] double out_flux(const std::vector<double>& fl, Index q, int k) const noexcept {
     const auto f = static_cast<std::size_t>(sface_[static_cast<std::size_t>(6 * q + k)]);
@@ -957,24 +956,7 @@ class CollocatedPiso {
   }
 
   [[nodiscard]] Vec3 trilinear(const Vec3Field& fld, const Vec3& x) const noexcept {
-    const auto n = grid_.counts();
-    std::array<Index, 3> i0{};
-    std::array<double, 3> t{};
-    for (int a = 0; a < 3; ++a) {
-      double s = (x[a] - grid_.origin()[a]) / grid_.cell_size() - 0.5;
-      s = std::clamp(s, -0.5, double(n[static_cast<std::size_t>(a)]) - 0.5);
-      Index b = static_cast<Index>(std::floor(s));
-      b = std::clamp<Index>(b, -1, n[static_cast<std::size_t>(a)] - 1);
-      i0[static_cast<std::size_t>(a)] = b;
-      t[static_cast<std::size_t>(a)] = s - double(b);
-    }
-    Vec3 r = Vec3::Zero();
-    for (int c = 0; c < 8; ++c) {
-      const int di = c & 1, dj = (c >> 1) & 1, dk = (c >> 2) & 1;
-      const double w = (di ? t[0] : 1.0 - t[0]) * (dj ? t[1] : 1.0 - t[1]) * (dk ? t[2] : 1.0 - t[2]);
-      r += w * fld.col(pad(i0[0] + di, i0[1] + dj, i0[2] + dk));
-    }
-    return r;
+    return trilinear_padded(grid_, fld, x);
   }
 
   Params prm_;
