@@ -18,11 +18,11 @@ struct System {
   std::vector<std::array<Index, 3>> ijk;
   std::vector<double> b;
 };
-System make_system(Index n, unsigned seed) {
+System make_system(Index n, unsigned seed, double coef_lo = 0.5, double coef_hi = 2.0) {
   // box n x n x 2n cells, the block x, y < n/2 and n/2 <= z < n is solid; Dirichlet (p = 0 beyond
-  // the face) on z = 2n
+  // the face) on z = 2n; face coefficients uniform in [coef_lo, coef_hi]
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> coef(0.5, 2.0), rhs(-1.0, 1.0);
+  std::uniform_real_distribution<double> coef(coef_lo, coef_hi), rhs(-1.0, 1.0);
   auto solid = [&](Index i, Index j, Index k) { return i < n / 2 && j < n / 2 && k >= n / 2 && k < n; };
   std::vector<std::int32_t> id(static_cast<std::size_t>(n * n * 2 * n), -1);
   auto flat = [&](Index i, Index j, Index k) { return static_cast<std::size_t>(i + n * (j + n * k)); };
@@ -134,4 +134,46 @@ TEST_CASE("multigrid fast kernels: the same preconditioner as the default kernel
     CHECK(i4 >= 1);
     CHECK(i4 < i2);
   }
+}
+
+TEST_CASE("multigrid K-cycle with flexible CG: the same solution in fewer iterations", "[fluid][pressure]") {
+  // Params::kcycle replaces each plain coarse visit below the finest level by up to two CG steps
+  // preconditioned by the next level's cycle. The preconditioner is then nonlinear, so the outer CG
+  // uses the flexible beta; the solution must still meet the residual target, agree with the
+  // V-cycle solution, and take fewer outer iterations than the V-cycle (measured 2026-12-14 on this
+  // system: see the INFO line). The coefficients vary by +-10 %, as rAU h does in the collocated
+  // pressure equation (1/a_P, dominated by V/dt).
+  std::array<int, 3> k_iters{};
+  int idx = 0;
+  for (Index n : {8, 16, 24}) {
+    auto s = make_system(n, 23u + unsigned(n), 0.9, 1.1);
+    const auto m = s.b.size();
+    fluid::PcgMultigrid::Params vp;
+    vp.fast = true;
+    fluid::PcgMultigrid::Params kp = vp;
+    kp.kcycle = true;
+    fluid::PcgMultigrid v(vp), k(kp);
+    v.setup(s.ijk, s.a);
+    v.update(s.a);
+    k.setup(s.ijk, s.a);
+    k.update(s.a);
+    std::vector<double> x1(m, 0.0), x2(m, 0.0);
+    const int iv = v.solve(s.a, s.b.data(), x1.data(), 1e-12, 0.0);
+    const int ik = k.solve(s.a, s.b.data(), x2.data(), 1e-12, 0.0);
+    INFO("n = " << n << ": V-cycle " << iv << " iterations, K-cycle " << ik);
+    CHECK(max_residual(s.a, x2, s.b) <= 1e-12);
+    double dmax = 0.0, xmax = 0.0;
+    for (std::size_t i = 0; i < m; ++i) {
+      dmax = std::max(dmax, std::abs(x1[i] - x2[i]));
+      xmax = std::max(xmax, std::abs(x1[i]));
+    }
+    CHECK(dmax <= 1e-9 * xmax);
+    CHECK(ik <= iv);
+    if (n > 8) CHECK(ik < iv);  // n = 8 has only one level between the finest and the coarsest
+    k_iters[static_cast<std::size_t>(idx++)] = ik;
+    // the relative stop works as with the V-cycle
+    std::vector<double> x3(m, 0.0);
+    CHECK(k.solve(s.a, s.b.data(), x3.data(), 0.0, 0.05) < ik);
+  }
+  CHECK(k_iters[2] <= k_iters[1] + 2);  // grid-independent
 }

@@ -74,9 +74,11 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <mutex>
 #include <span>
 #include <string>
 #include <string_view>
@@ -138,7 +140,6 @@ class CollocatedPiso {
     p_grid_.assign(static_cast<std::size_t>(nc), 0.0);
     const Index np = (grid_.count(0) + 2) * (grid_.count(1) + 2) * (grid_.count(2) + 2);
     uc_ = Vec3Field::Zero(3, np);
-    uc_old_ = uc_;
     gq_ = uc_;
     vort_ = uc_;
     dudt_ = uc_;
@@ -155,13 +156,13 @@ class CollocatedPiso {
   [[nodiscard]] CellGridView cells() const noexcept { return grid_.view(); }
   [[nodiscard]] const Grid& grid() const noexcept { return grid_; }
   [[nodiscard]] Index locate(const Vec3& x) const noexcept { return grid_.locate(x); }
-  [[nodiscard]] Vec3 velocity_at(const Vec3& x) const noexcept { return trilinear(uc_, x); }
-  [[nodiscard]] Vec3 pressure_gradient_at(const Vec3& x) const noexcept { return trilinear(gq_, x); }
-  [[nodiscard]] Vec3 vorticity_at(const Vec3& x) const noexcept { return trilinear(vort_, x); }
-  [[nodiscard]] Vec3 acceleration_at(const Vec3& x) const noexcept { return trilinear(dudt_, x); }
+  [[nodiscard]] Vec3 velocity_at(const Vec3& x) const noexcept { return trilinear(query(uc_), x); }
+  [[nodiscard]] Vec3 pressure_gradient_at(const Vec3& x) const noexcept { return trilinear(query(gq_), x); }
+  [[nodiscard]] Vec3 vorticity_at(const Vec3& x) const noexcept { return trilinear(query(vort_), x); }
+  [[nodiscard]] Vec3 acceleration_at(const Vec3& x) const noexcept { return trilinear(query(dudt_), x); }
   /// nu lap U at x [m/s^2] (fluid::ViscousStressQuery): 7-point Laplacian of the cell-centred U with
   /// the ghost values (mirrored at walls: the half-cell closure the solver itself uses), trilinear.
-  [[nodiscard]] Vec3 viscous_stress_divergence_at(const Vec3& x) const noexcept { return prm_.nu * trilinear(lapu_, x); }
+  [[nodiscard]] Vec3 viscous_stress_divergence_at(const Vec3& x) const noexcept { return prm_.nu * trilinear(query(lapu_), x); }
   [[nodiscard]] double density() const noexcept { return prm_.rho; }
   [[nodiscard]] double viscosity() const noexcept { return prm_.nu; }
   [[nodiscard]] std::span<double> void_fraction() noexcept { return eps_; }
@@ -262,7 +263,7 @@ class CollocatedPiso {
   /// Cell-centred velocity of fluid cell @p c (flat grid index).
   [[nodiscard]] Vec3 cell_velocity(Index c) const {
     const auto a = grid_.ijk(c);
-    return uc_.col(pad(a[0], a[1], a[2]));
+    return query(uc_).col(pad(a[0], a[1], a[2]));
   }
   /// The inlet faces: (flat index of the fluid cell behind the face, full normal speed into the
   /// domain [m/s] before the start-up factor).
@@ -284,12 +285,7 @@ class CollocatedPiso {
 #ifdef _OPENMP
 #pragma omp parallel for reduction(max : mx) schedule(static) if(m_ >= parallel_min_work)
 #endif
-    for (Index q = 0; q < m_; ++q) {
-      double s = 0.0;
-      for (int k = 0; k < 6; ++k)
-        if (side_[static_cast<std::size_t>(6 * q + k)] != side_wall) s += out_flux(phi_, q, k);
-      mx = std::max(mx, std::abs(s + deps_[static_cast<std::size_t>(q)]));
-    }
+    for (Index q = 0; q < m_; ++q) mx = std::max(mx, std::abs(cell_outflow(phi_, q) + deps_[static_cast<std::size_t>(q)]));
     const double h = grid_.cell_size();
     return mx / (velocity_scale() * h * h);
   }
@@ -312,6 +308,16 @@ class CollocatedPiso {
   enum : std::uint8_t { side_interior = 0, side_wall = 1, side_inlet = 2, side_outlet = 3 };
 
   [[nodiscard]] Index pad(Index i, Index j, Index k) const noexcept { return padded_index(grid_, i, j, k); }
+  /// Sum of the outward fluxes of compact cell q over its sides in side order, branch-free: walls
+  /// have weight 0 (and point at face 0), so the sum is that of skipping them.
+  [[nodiscard]] double cell_outflow(const std::vector<double>& fl, Index q) const noexcept {
+    const double* w = &sw6_[static_cast<std::size_t>(6 * q)];
+    const std::int32_t* f = &sf6_[static_cast<std::size_t>(6 * q)];
+    const double* v = fl.data();
+    double s = 0.0;
+    for (int k = 0; k < 6; ++k) s += w[k] * v[f[k]];
+    return s;
+  }
   /// Outward flux of compact cell q through its side k (a face must exist there).
   [[nodiscard]] double out_flux(const std::vector<double>& fl, Index q, int k) const noexcept {
     const auto f = static_cast<std::size_t>(sface_[static_cast<std::size_t>(6 * q + k)]);
@@ -395,10 +401,20 @@ class CollocatedPiso {
     hbya_ = u_;
     b_ = u_;
     gradp_ = u_;
-    rhsm_ = u_;
     nbp_ = nb_;
     for (std::size_t k = 0; k < nbp_.size(); ++k)
       if (nbp_[k] < 0) nbp_[k] = static_cast<std::int32_t>(k / 6);
+    sf6_.assign(6 * sm, 0);
+    sw6_.assign(6 * sm, 0.0);
+    gcs6_.assign(6 * sm, 1.0);
+    gcn6_.assign(6 * sm, 0.0);
+    for (std::size_t k = 0; k < 6 * sm; ++k) {
+      if (side_[k] == side_wall) continue;
+      sf6_[k] = sface_[k];
+      sw6_[k] = side_[k] == side_interior && !(k & 1) ? -1.0 : 1.0;  // interior lower side: q is the neighbour
+      if (side_[k] == side_interior) gcs6_[k] = gcn6_[k] = 0.5;
+      if (side_[k] == side_outlet) gcs6_[k] = 0.0;
+    }
     ap_.assign(sm, 0.0);
     rau_.assign(sm, 0.0);
     wrau_.assign(sm, 0.0);
@@ -415,6 +431,15 @@ class CollocatedPiso {
       const auto a = grid_.ijk(cells_[static_cast<std::size_t>(q)]);
       ((a[0] + a[1] + a[2]) % 2 == 0 ? red_ : black_).push_back(static_cast<std::int32_t>(q));
     }
+    rb_ = red_;
+    rb_.insert(rb_.end(), black_.begin(), black_.end());
+    nred_ = static_cast<Index>(red_.size());
+    rb_nb_.resize(6 * sm);
+    for (std::size_t r = 0; r < sm; ++r)
+      for (std::size_t k = 0; k < 6; ++k) rb_nb_[6 * r + k] = nbp_[6 * static_cast<std::size_t>(rb_[r]) + k];
+    rb_a_.assign(6 * sm, 0.0);
+    rb_rhs_.assign(3 * sm, 0.0);
+    rb_ap_.assign(sm, 0.0);
   }
 
   void setup_inlets() {
@@ -488,6 +513,7 @@ class CollocatedPiso {
   static PcgMultigrid::Params fast_multigrid() {
     PcgMultigrid::Params mp;
     mp.fast = true;  // branch-free kernels; the same preconditioner (multigrid.hpp)
+    mp.kcycle = true;  // K-cycle: 4-5 instead of 6-7 CG iterations per corrector (docs/fluid.md)
     return mp;
   }
 
@@ -625,55 +651,91 @@ class CollocatedPiso {
   /// Gauss linear gradient of p into gradp_ (p_f: mean inside, p_P on walls and inlet, 0 on outlets).
   void gauss_gradient() {
     const double h = grid_.cell_size();
+    const double* p = p_.data();
+    double* g = gradp_.data();
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static) if(m_ >= parallel_min_work)
 #endif
     for (Index q = 0; q < m_; ++q) {
-      const double pp = p_[static_cast<std::size_t>(q)];
-      for (int ax = 0; ax < 3; ++ax) {
-        double pf[2];
-        for (int up = 0; up < 2; ++up) {
-          const auto s = static_cast<std::size_t>(6 * q + 2 * ax + up);
-          switch (side_[s]) {
-            case side_interior: pf[up] = 0.5 * (pp + p_[static_cast<std::size_t>(nb_[s])]); break;
-            case side_outlet: pf[up] = 0.0; break;
-            default: pf[up] = pp; break;
-          }
-        }
-        gradp_(ax, q) = (pf[1] - pf[0]) / h;
+      // branch-free face values p_f = cs p_P + cn p_N: (1/2, 1/2) inside, (1, 0) on walls and
+      // inlets, (0, 0) on outlets; 0.5 pp + 0.5 pn is 0.5 (pp + pn) exactly
+      const auto sq = static_cast<std::size_t>(q);
+      const double pp = p[sq];
+      const double* cs = &gcs6_[6 * sq];
+      const std::int32_t* nq = &nbp_[6 * sq];
+      for (std::size_t ax = 0; ax < 3; ++ax) {
+        const double pf0 = cs[2 * ax] * pp + gcn6_[6 * sq + 2 * ax] * p[nq[2 * ax]];
+        const double pf1 = cs[2 * ax + 1] * pp + gcn6_[6 * sq + 2 * ax + 1] * p[nq[2 * ax + 1]];
+        g[3 * sq + ax] = (pf1 - pf0) / h;
       }
     }
   }
 
-  /// Momentum predictor a_P U_P - sum a_N U_N = b_P - V grad p: red-black Gauss-Seidel.
+  /// Momentum predictor a_P U_P - sum a_N U_N = b_P - V grad p: red-black Gauss-Seidel. The
+  /// coefficients, the sweep-invariant right-hand side b - V grad p and a_P are first packed in
+  /// colour order (red cells, then black), so that each half-sweep reads them contiguously; only U
+  /// is gathered. The same operations in the same order as the cell-by-cell form: the same result.
   int solve_momentum() {
     const double vol = std::pow(grid_.cell_size(), 3);
     const double tol = prm_.momentum_tol * velocity_scale();
-    // the right-hand side without the neighbours, the same in every sweep
+    const Index nrb = static_cast<Index>(rb_.size());
+    {
+      const double* gx = gradp_.data();
+      const double* bx = b_.data();
 #ifdef _OPENMP
-#pragma omp parallel for schedule(static) if(m_ >= parallel_min_work)
+#pragma omp parallel for schedule(static) if(nrb >= parallel_min_work)
 #endif
-    for (Index q = 0; q < m_; ++q) rhsm_.col(q) = b_.col(q) - vol * gp_[static_cast<std::size_t>(q)] * gradp_.col(q);
+      for (Index r = 0; r < nrb; ++r) {
+        const auto sr = static_cast<std::size_t>(r);
+        const auto q = static_cast<std::size_t>(rb_[sr]);
+        const double* aq = &a_[6 * q];
+        double* ar = &rb_a_[6 * sr];
+        for (int k = 0; k < 6; ++k) ar[k] = aq[k];
+        const double w = vol * gp_[q];
+        for (int d = 0; d < 3; ++d) rb_rhs_[3 * sr + static_cast<std::size_t>(d)] = bx[3 * q + static_cast<std::size_t>(d)] - w * gx[3 * q + static_cast<std::size_t>(d)];
+        rb_ap_[sr] = ap_[q];
+      }
+    }
     int sweep = 0;
     while (sweep < prm_.momentum_max_sweeps) {
       ++sweep;
-      double change = 0.0;
-      for (int colour = 0; colour < 2; ++colour) {
-        const auto& list = colour == 0 ? red_ : black_;
-        const Index nl = static_cast<Index>(list.size());
-#ifdef _OPENMP
-#pragma omp parallel for reduction(max : change) schedule(static) if(nl >= parallel_min_work)
-#endif
-        for (Index r = 0; r < nl; ++r) {
-          const Index q = list[static_cast<std::size_t>(r)];
-          const Vec3 v = neighbour_sum(q, rhsm_.col(q)) / ap_[static_cast<std::size_t>(q)];
-          change = std::max(change, (v - u_.col(q)).cwiseAbs().maxCoeff());
-          u_.col(q) = v;
-        }
-      }
+      const double change = std::max(colour_sweep(0, nred_), colour_sweep(nred_, nrb));
       if (change <= tol) break;
     }
     return sweep;
+  }
+  /// One Gauss-Seidel pass over the packed cells [r0, r1) of one colour; returns the largest change.
+  double colour_sweep(Index r0, Index r1) {
+    double change = 0.0;
+    double* u = u_.data();
+    const std::int32_t* cell = rb_.data();
+    const std::int32_t* nb = rb_nb_.data();
+    const double* a = rb_a_.data();
+    const double* rhs = rb_rhs_.data();
+    const double* ap = rb_ap_.data();
+#ifdef _OPENMP
+#pragma omp parallel for reduction(max : change) schedule(static) if(r1 - r0 >= parallel_min_work)
+#endif
+    for (Index r = r0; r < r1; ++r) {
+      const auto sr = static_cast<std::size_t>(r);
+      const std::int32_t* nr = nb + 6 * sr;
+      const double* ar = a + 6 * sr;
+      double s0 = rhs[3 * sr], s1 = rhs[3 * sr + 1], s2 = rhs[3 * sr + 2];
+      for (int k = 0; k < 6; ++k) {
+        const double* un = u + 3 * static_cast<std::size_t>(nr[k]);
+        s0 += ar[k] * un[0];
+        s1 += ar[k] * un[1];
+        s2 += ar[k] * un[2];
+      }
+      const double d = ap[sr];
+      double* uq = u + 3 * static_cast<std::size_t>(cell[sr]);
+      const double v0 = s0 / d, v1 = s1 / d, v2 = s2 / d;
+      change = std::max(change, std::max(std::max(std::abs(v0 - uq[0]), std::abs(v1 - uq[1])), std::abs(v2 - uq[2])));
+      uq[0] = v0;
+      uq[1] = v1;
+      uq[2] = v2;
+    }
+    return change;
   }
 
   /// ddtCorr_f without the rAU factor: c_f (phi^old - interpolate(U^old).S_f) / dt.
@@ -683,23 +745,25 @@ class CollocatedPiso {
       std::fill(ddtc_.begin(), ddtc_.end(), 0.0);
       return;
     }
-#ifdef _OPENMP
-#pragma omp parallel for schedule(static) if(nf_ >= parallel_min_work)
-#endif
-    for (Index f = 0; f < nf_; ++f) {
-      const auto sf = static_cast<std::size_t>(f);
-      const int ax = fa_[sf];
-      double interp;
-      if (f < nfi_) interp = 0.5 * (u_old_(ax, fo_[sf]) + u_old_(ax, fn_[sf])) * h2;
-      else if (fkind_[static_cast<std::size_t>(f - nfi_)] == side_outlet) interp = double(fs_[sf]) * u_old_(ax, fo_[sf]) * h2;
-      else {
-        ddtc_[sf] = 0.0;  // fixed-value U: ddtCouplingCoeff = 0
-        continue;
-      }
+    const double* uo = u_old_.data();
+    auto coupled = [&](std::size_t sf, double interp) {
       const double phi_int = phi_old_[sf] / epsf_old_[sf];  // interstitial flux of the last step
       const double corr = phi_int - interp;
       const double c = 1.0 - std::min(std::abs(corr) / (std::abs(phi_int) + 1e-15), 1.0);
       ddtc_[sf] = c * corr / dt;
+    };
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static) if(nf_ >= parallel_min_work)
+#endif
+    for (Index f = 0; f < nfi_; ++f) {
+      const auto sf = static_cast<std::size_t>(f);
+      const std::size_t ax = fa_[sf];
+      coupled(sf, 0.5 * (uo[3 * static_cast<std::size_t>(fo_[sf]) + ax] + uo[3 * static_cast<std::size_t>(fn_[sf]) + ax]) * h2);
+    }
+    for (Index f = nfi_; f < nf_; ++f) {
+      const auto sf = static_cast<std::size_t>(f);
+      if (fkind_[static_cast<std::size_t>(f - nfi_)] == side_outlet) coupled(sf, double(fs_[sf]) * u_old_(fa_[sf], fo_[sf]) * h2);
+      else ddtc_[sf] = 0.0;  // fixed-value U: ddtCouplingCoeff = 0
     }
   }
 
@@ -730,18 +794,21 @@ class CollocatedPiso {
   /// eps_f phiHbyA into phib_ (inlet faces: the inlet flux).
   void flux_hbya() {
     const double h2 = grid_.cell_size() * grid_.cell_size();
+    const double* hb = hbya_.data();
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static) if(nf_ >= parallel_min_work)
 #endif
-    for (Index f = 0; f < nf_; ++f) {
+    for (Index f = 0; f < nfi_; ++f) {
+      const auto sf = static_cast<std::size_t>(f);
+      const std::size_t ax = fa_[sf];
+      const auto o = static_cast<std::size_t>(fo_[sf]), n = static_cast<std::size_t>(fn_[sf]);
+      phib_[sf] = epsf_[sf] * (0.5 * (hb[3 * o + ax] + hb[3 * n + ax]) * h2 + 0.5 * (erau_[o] + erau_[n]) * ddtc_[sf]);
+    }
+    for (Index f = nfi_; f < nf_; ++f) {
       const auto sf = static_cast<std::size_t>(f);
       const int ax = fa_[sf];
       const auto o = static_cast<Index>(fo_[sf]);
-      if (f < nfi_) {
-        const auto n = static_cast<Index>(fn_[sf]);
-        phib_[sf] = epsf_[sf] * (0.5 * (hbya_(ax, o) + hbya_(ax, n)) * h2 +
-                                 0.5 * (erau_[static_cast<std::size_t>(o)] + erau_[static_cast<std::size_t>(n)]) * ddtc_[sf]);
-      } else if (fkind_[static_cast<std::size_t>(f - nfi_)] == side_outlet) {
+      if (fkind_[static_cast<std::size_t>(f - nfi_)] == side_outlet) {
         phib_[sf] = epsf_[sf] * (double(fs_[sf]) * hbya_(ax, o) * h2 + erau_[static_cast<std::size_t>(o)] * ddtc_[sf]);
       } else {
         phib_[sf] = phi_[sf];
@@ -771,12 +838,7 @@ class CollocatedPiso {
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static) if(m_ >= parallel_min_work)
 #endif
-    for (Index q = 0; q < m_; ++q) {
-      double s = 0.0;
-      for (int k = 0; k < 6; ++k)
-        if (side_[static_cast<std::size_t>(6 * q + k)] != side_wall) s += out_flux(phib_, q, k);
-      rhs_[static_cast<std::size_t>(q)] = -(s + deps_[static_cast<std::size_t>(q)]);
-    }
+    for (Index q = 0; q < m_; ++q) rhs_[static_cast<std::size_t>(q)] = -(cell_outflow(phib_, q) + deps_[static_cast<std::size_t>(q)]);
   }
 
   /// phi = phiHbyA - pEqn.flux().
@@ -785,15 +847,15 @@ class CollocatedPiso {
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static) if(nf_ >= parallel_min_work)
 #endif
-    for (Index f = 0; f < nf_; ++f) {
+    for (Index f = 0; f < nfi_; ++f) {
+      const auto sf = static_cast<std::size_t>(f);
+      const auto o = static_cast<std::size_t>(fo_[sf]), n = static_cast<std::size_t>(fn_[sf]);
+      phi_[sf] = phib_[sf] - 0.5 * (wrau_[o] + wrau_[n]) * h * (p_[n] - p_[o]);
+    }
+    for (Index f = nfi_; f < nf_; ++f) {
       const auto sf = static_cast<std::size_t>(f);
       const auto o = static_cast<std::size_t>(fo_[sf]);
-      if (f < nfi_) {
-        const auto n = static_cast<std::size_t>(fn_[sf]);
-        phi_[sf] = phib_[sf] - 0.5 * (wrau_[o] + wrau_[n]) * h * (p_[n] - p_[o]);
-      } else if (fkind_[static_cast<std::size_t>(f - nfi_)] == side_outlet) {
-        phi_[sf] = phib_[sf] + 2.0 * h * wrau_[o] * p_[o];
-      }
+      if (fkind_[static_cast<std::size_t>(f - nfi_)] == side_outlet) phi_[sf] = phib_[sf] + 2.0 * h * wrau_[o] * p_[o];
     }
   }
 
@@ -818,18 +880,37 @@ class CollocatedPiso {
   [[nodiscard]] double max_cell_rate() const noexcept {
     double mx = 0.0;
     for (Index q = 0; q < m_; ++q) {
+      const double* w = &sw6_[static_cast<std::size_t>(6 * q)];
+      const std::int32_t* f = &sf6_[static_cast<std::size_t>(6 * q)];
       double s = 0.0;
-      for (int k = 0; k < 6; ++k)
-        if (side_[static_cast<std::size_t>(6 * q + k)] != side_wall) s += std::abs(out_flux(phi_, q, k));
+      for (int k = 0; k < 6; ++k) s += std::abs(w[k] * phi_[static_cast<std::size_t>(f[k])]);
       mx = std::max(mx, s);
     }
     return 0.5 * mx / std::pow(grid_.cell_size(), 3);
   }
 
   // ---- cell-centred fields with ghosts for the point queries
+  /// Marks the query fields stale; they are recomputed from U, U^old and p on the first query
+  /// (DU/Dt over @p dt, no time term for dt = 0). The step itself never reads them.
   void update_cell_fields(double dt) {
+    query_dt_ = dt;
+    query_state_.ready.store(false, std::memory_order_release);
+  }
+  /// @p fld after the query fields are up to date. Thread-safe (queries run in parallel loops over
+  /// particles): the first caller computes them under the lock, the others wait for it.
+  [[nodiscard]] const Vec3Field& query(const Vec3Field& fld) const noexcept {
+    if (!query_state_.ready.load(std::memory_order_acquire)) {
+      std::lock_guard<std::mutex> lock(query_state_.mutex);
+      if (!query_state_.ready.load(std::memory_order_relaxed)) {
+        compute_cell_fields();
+        query_state_.ready.store(true, std::memory_order_release);
+      }
+    }
+    return fld;
+  }
+  void compute_cell_fields() const {
     const double h = grid_.cell_size();
-    std::swap(uc_, uc_old_);
+    const double dt = query_dt_;
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static) if(m_ >= parallel_min_work)
 #endif
@@ -877,7 +958,7 @@ class CollocatedPiso {
       lapu_.col(pc) = lap;
       const Vec3 u = uc_.col(pc);
       Vec3 acc = g * u;
-      if (dt > 0.0) acc += (u - Vec3(uc_old_.col(pc))) / dt;
+      if (dt > 0.0) acc += (u - Vec3(u_old_.col(q))) / dt;  // U^old: the previous step's cell value
       dudt_.col(pc) = acc;
     }
     fill_ghosts(vort_, false);
@@ -972,6 +1053,9 @@ class CollocatedPiso {
   std::vector<std::int32_t> cmap_, cells_;        ///< grid -> compact (-1 blocked), compact -> grid
   std::vector<std::int32_t> nb_, sface_;          ///< per cell side: neighbour, face (-1 for walls)
   std::vector<std::int32_t> nbp_;                 ///< per cell side: neighbour, or the cell itself
+  std::vector<std::int32_t> sf6_;                 ///< per cell side: face (0 for walls)
+  std::vector<double> sw6_;                       ///< per cell side: outward sign of the face flux (0 for walls)
+  std::vector<double> gcs6_, gcn6_;               ///< per cell side: Gauss face-value weights of p_P and p_N
   std::vector<std::uint8_t> side_;                ///< per cell side: interior / wall / inlet / outlet
   std::vector<std::int32_t> fo_, fn_;             ///< face owner (lower or boundary cell), neighbour (-1)
   std::vector<std::uint8_t> fa_, fkind_;          ///< face axis; boundary face kind (inlet / outlet)
@@ -979,11 +1063,14 @@ class CollocatedPiso {
   std::vector<double> ub_, ubv_;                  ///< inlet: full inward speed; current U_b along the axis
   std::vector<double> phi_, phi_old_, phib_, ddtc_;  ///< superficial fluxes eps_f U_f . S_f; ddtCorr
   std::vector<double> epsf_, epsf_old_;              ///< face fluid fraction now and at the last step
-  Eigen::Matrix<double, 3, Eigen::Dynamic> u_, u_old_, hbya_, b_, gradp_, rhsm_;
+  Eigen::Matrix<double, 3, Eigen::Dynamic> u_, u_old_, hbya_, b_, gradp_;
   std::vector<double> ap_, rau_, a_, p_, rhs_;
   std::vector<double> wrau_, erau_, gp_;  ///< eps^2 rAU (A) or eps rAU (B); eps rAU (ddtCorr); eps (A) or 1 (B)
   std::vector<double> deps_, dcons_;                 ///< V d eps/dt (continuity); momentum consistency term
   std::vector<std::int32_t> red_, black_;
+  std::vector<std::int32_t> rb_, rb_nb_;     ///< cells in colour order (red, then black); their padded links
+  std::vector<double> rb_a_, rb_rhs_, rb_ap_;  ///< a_N, b - V grad p and a_P packed in colour order
+  Index nred_ = 0;
 
   std::vector<double> eps_, eps_old_, eps_oo_, ksl_, p_grid_;
   Vec3Field us_, force_;
@@ -992,7 +1079,21 @@ class CollocatedPiso {
   PcgMic pcg_;
   PcgMultigrid mg_{fast_multigrid()};
 
-  Vec3Field uc_, uc_old_, gq_, vort_, dudt_, lapu_;
+  /// The query fields (padded, with ghosts), computed lazily (update_cell_fields, query).
+  mutable Vec3Field uc_, gq_, vort_, dudt_, lapu_;
+  double query_dt_ = 0.0;
+  /// Copyable ready flag and lock: a copy of the solver recomputes its query fields on first use.
+  struct QueryState {
+    mutable std::atomic<bool> ready{false};
+    mutable std::mutex mutex;
+    QueryState() = default;
+    QueryState(const QueryState&) noexcept {}
+    QueryState& operator=(const QueryState&) noexcept {
+      ready.store(false, std::memory_order_release);
+      return *this;
+    }
+  };
+  QueryState query_state_;
   struct GhostSource {
     Index cell;         ///< padded index of the source
     Index face;         ///< inlet boundary face (kind 2)

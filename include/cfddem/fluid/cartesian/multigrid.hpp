@@ -39,6 +39,13 @@ class PcgMultigrid {
     /// (requires setup() after construction, as always); false keeps the original kernels bit for
     /// bit (fluid::Piso). CollocatedPiso uses true: 1.4-1.55x less time per step (docs/fluid.md).
     bool fast = false;
+    /// With fast: K-cycle (Notay and Vassilevski 2008): on every level below the finest except the
+    /// coarsest, the coarse correction is accelerated by up to two Krylov (conjugate-gradient)
+    /// steps, each preconditioned by the cycle of the next level, instead of one plain visit. The
+    /// preconditioner is then nonlinear, so the outer conjugate gradients use the flexible beta
+    /// (Polak-Ribiere form, FCG(1)).
+    bool kcycle = false;
+    double kcycle_tol = 0.25;  ///< one Krylov step suffices when it reduces the coarse residual by this factor
   };
   PcgMultigrid() : PcgMultigrid(Params{}) {}
   explicit PcgMultigrid(const Params& p) : prm_(p) {}
@@ -101,6 +108,11 @@ class PcgMultigrid {
       l.nb6.assign(prm_.fast ? 6 * s : 0, static_cast<std::int32_t>(s));
       l.g6.assign(prm_.fast ? 6 * s : 0, 0.0);
       l.dinv.assign(prm_.fast ? s : 0, 0.0);
+      const std::size_t sk = prm_.fast && prm_.kcycle ? s : 0;
+      l.kb.assign(sk, 0.0);
+      l.kc1.assign(sk ? sk + 1 : 0, 0.0);  // with the zero slot for the padded product
+      l.kv1.assign(sk, 0.0);
+      l.kv2.assign(sk, 0.0);
       if (!prm_.fast) continue;
       // link order: -z +z -y +y (independent of the sweep's last update), then +x, -x
       for (std::size_t q = 0; q < s; ++q) {
@@ -212,6 +224,7 @@ class PcgMultigrid {
     std::vector<double> x, b, r;
     std::vector<std::int32_t> nb6;  ///< fast kernels: padded links (see Params::fast)
     std::vector<double> g6, dinv;   ///< link coefficient / diag (0 for absent links), 1 / diag
+    std::vector<double> kb, kc1, kv1, kv2;  ///< K-cycle: right-hand side, first iterate, products
     bool chain = true;              ///< x-links join consecutive unknowns (lexicographic order)
   };
 
@@ -337,9 +350,51 @@ class PcgMultigrid {
       const double* gs = g + 6 * s;
       C.b[static_cast<std::size_t>(L.coarse[s])] -= d[s] * ((gs[1] * x[k[1]] + gs[3] * x[k[3]]) + gs[4] * x[k[4]]);
     }
-    cycle_fast(l + 1);
+    if (prm_.kcycle && l + 2 < levels_.size()) kcycle_fast(l + 1);
+    else cycle_fast(l + 1);
     for (Index q = 0; q < n; ++q) x[static_cast<std::size_t>(q)] += C.x[static_cast<std::size_t>(L.coarse[static_cast<std::size_t>(q)])];
     sweep_fast<false>(L, b, x);
+  }
+
+  /// Coarse correction of level c by up to two conjugate-gradient steps preconditioned by its cycle
+  /// (the K-cycle): the right-hand side in C.b, the result in C.x.
+  void kcycle_fast(std::size_t c) {
+    Level& C = levels_[c];
+    const Index n = C.a.size();
+    const auto sn = static_cast<std::size_t>(n);
+    std::copy(C.b.begin(), C.b.end(), C.kb.begin());
+    cycle_fast(c);  // c1 = B rc
+    std::copy(C.x.begin(), C.x.begin() + n, C.kc1.begin());
+    C.kc1[sn] = 0.0;
+    apply_fast(C, C.kc1.data(), C.kv1.data());  // v1 = A c1
+    const double rho1 = dot4(C.kc1.data(), C.kv1.data(), n);
+    const double alpha1 = dot4(C.kc1.data(), C.kb.data(), n);
+    if (!(rho1 > 0.0)) return;  // zero right-hand side: C.x = c1 = 0 already
+    const double a1 = alpha1 / rho1;
+    double rr0 = 0.0, rr1 = 0.0;
+    for (std::size_t q = 0; q < sn; ++q) {
+      const double rt = C.kb[q] - a1 * C.kv1[q];
+      rr0 += C.kb[q] * C.kb[q];
+      rr1 += rt * rt;
+      C.b[q] = rt;
+    }
+    if (rr1 <= prm_.kcycle_tol * prm_.kcycle_tol * rr0) {
+      for (std::size_t q = 0; q < sn; ++q) C.x[q] = a1 * C.kc1[q];
+      return;
+    }
+    cycle_fast(c);  // c2 = B rt
+    C.x[sn] = 0.0;
+    apply_fast(C, C.x.data(), C.kv2.data());  // v2 = A c2
+    const double gamma = dot4(C.x.data(), C.kv1.data(), n);
+    const double beta = dot4(C.x.data(), C.kv2.data(), n);
+    const double alpha2 = dot4(C.x.data(), C.b.data(), n);
+    const double rho2 = beta - gamma * gamma / rho1;
+    if (!(rho2 > 0.0)) {
+      for (std::size_t q = 0; q < sn; ++q) C.x[q] = a1 * C.kc1[q];
+      return;
+    }
+    const double w1 = a1 - gamma * alpha2 / (rho1 * rho2), w2 = alpha2 / rho2;
+    for (std::size_t q = 0; q < sn; ++q) C.x[q] = w1 * C.kc1[q] + w2 * C.x[q];
   }
 
   int solve_fast(const double* b, double* x, double abs_tol, double rel_tol) {
@@ -383,7 +438,9 @@ class PcgMultigrid {
       if (rmax <= target) return it;
       cycle_fast(0, r_.data(), z_.data());
       const double rz_new = dot4(r_.data(), z_.data(), n);
-      const double beta = rz_new / rz;
+      // flexible (Polak-Ribiere) beta for the nonlinear K-cycle: z_new . (r_new - r_old) / rz_old,
+      // with r_new - r_old = -alpha q
+      const double beta = prm_.kcycle ? -alpha * dot4(z_.data(), q_.data(), n) / rz : rz_new / rz;
       rz = rz_new;
       for (Index c = 0; c < n; ++c) d_[static_cast<std::size_t>(c)] = z_[static_cast<std::size_t>(c)] + beta * d_[static_cast<std::size_t>(c)];
     }
