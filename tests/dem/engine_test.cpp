@@ -105,6 +105,7 @@ TEST_CASE("bitwise reproducible run to run on 2 threads", "[dem][engine]") {
   omp_set_num_threads(saved);
 #endif
   CHECK(a.rebuild_count() > 1);
+  CHECK(a.reorder_count() > 1);  // the runs include cell-order sorts after the first build's
   const auto &A = a.particles(), &B = b.particles();
   REQUIRE(A.size() == B.size());
   CHECK(A.id == B.id);

@@ -256,6 +256,7 @@ TEST_CASE("engine: step(n) is bitwise n x step(1) (fused half kicks inside step(
     omp_set_num_threads(saved);
 #endif
     CHECK(a.rebuild_count() > 2);
+    CHECK(a.reorder_count() > 1);
     CHECK(a.step_count() == b.step_count());
     CHECK((a.positions().array() == b.positions().array()).all());
     CHECK((a.velocities().array() == b.velocities().array()).all());

@@ -3,10 +3,13 @@
 /// resistance, scene walls, Verlet neighbour lists, velocity Verlet, coupling hooks, time-step limits.
 ///
 /// One step (as LIGGGHTS nve/sphere): half kick and drift; delete particles past outlet faces;
-/// reorder by cell every reorder_every steps; rebuild neighbour and wall lists when some particle
-/// moved more than skin / 2; forces (gravity, coupling, pair contacts, wall contacts); half kick.
+/// rebuild neighbour and wall lists when some particle moved more than skin / 2, sorting the
+/// particles by cell first at the first build and then at the first rebuild at least reorder_every
+/// steps after the last sort (as LAMMPS' atom sort, done only on reneighbouring steps); forces
+/// (gravity, coupling, pair contacts, wall contacts); half kick.
 ///
-/// Threads (OpenMP): the force loop splits the particle rows into one contiguous block per thread;
+/// Threads (OpenMP): the force loop splits the particle rows into one contiguous run per thread,
+/// balanced by estimated contact work at each rebuild (integration uses equal particle blocks);
 /// thread 0 accumulates into the particle arrays, each other thread into its own buffer, and the
 /// buffers are added in thread order, so results are bitwise reproducible for a given thread count
 /// (no atomics, static schedules only).
@@ -60,7 +63,10 @@ struct EngineParams {
   /// dt = 4.3e-6 s (0.57 of the Rayleigh time); 0.2 is the usual conservative rule.
   double max_dt_fraction = 0.6;
   int wall_type = 0;                   ///< material type of the scene's walls
-  int reorder_every = 1000;            ///< steps between cell-order reorderings (0 = never)
+  /// Least steps between cell-order sorts of the particles (0 = never). The sort is done only where
+  /// the lists are rebuilt anyway: at the first build (so an insertion-order bed starts in cell order)
+  /// and at the first rebuild at least this many steps after the last sort.
+  int reorder_every = 1000;
   /// Radius [m] for a time-step check of every particle type at construction (0 = check only when
   /// particles are added; the check is always repeated for each new smallest radius).
   double reference_radius = 0.0;
@@ -196,7 +202,7 @@ class Engine {
   // ---- time stepping ----
 
   /// Advances @p n velocity-Verlet steps. With more than one thread the n steps run inside one
-  /// OpenMP parallel region (three barriers per step, no fork/join per step).
+  /// OpenMP parallel region (two barriers per step, no fork/join per step).
   void step(int n = 1) {
     if (n <= 0) return;
     if (threads_() > 1) {
@@ -239,6 +245,8 @@ class Engine {
   [[nodiscard]] std::int64_t deleted_count() const noexcept { return deleted_; }
   /// Neighbour-list builds so far.
   [[nodiscard]] std::int64_t rebuild_count() const noexcept { return rebuilds_; }
+  /// Cell-order sorts of the particles so far (each one inside a rebuild).
+  [[nodiscard]] std::int64_t reorder_count() const noexcept { return reorders_; }
   [[nodiscard]] const VerletList& neighbor_list() const noexcept { return list_; }
   /// Whether the pair contacts run in the AVX2 lane kernel (EngineParams::simd, CPU and laws permitting).
   [[nodiscard]] bool uses_simd() const noexcept { return lanes_; }
@@ -311,6 +319,11 @@ class Engine {
   std::vector<double> min_radius_;                // per type, INFINITY when none added
   TimeStepLimits limits_;
   std::vector<Vec3Field> fbuf_, tbuf_;            // per thread > 0
+  /// Contact rows of thread t: [row_split_[t], row_split_[t + 1]), balanced by estimated work (see
+  /// balance_rows_); thread t > 0 writes only columns >= row_split_[t] of its buffers (pairs j > i).
+  std::vector<Index> row_split_;
+  int split_threads_ = 0;
+  std::int64_t split_rebuild_ = -1;
   double time_ = 0.0;
   Vec3Field x_build_;                             // positions at the last neighbour build
   std::size_t row_cap_ = 1;                       // longest neighbour row seen
@@ -321,6 +334,7 @@ class Engine {
     double delta, r_eff, m_eff, ci, cj;
   };
   std::vector<PairGeometry> geo_;                 // per-thread scratch, row_cap_ each
+  std::vector<double> split_cost_;                // balance_rows_ scratch (prefix sums of row work)
   /// The lane kernel exists for these laws only (others run the scalar loop).
   static constexpr bool lanes_supported_ =
       std::is_same_v<Contact, contact::HertzMindlin> &&
@@ -340,7 +354,8 @@ class Engine {
   std::vector<LaneScratch> lane_;                 // per thread (lane path only)
   bool lanes_ = false;
   std::int64_t eval_ = 0;                         // force evaluations so far (history stamps)
-  std::int64_t steps_ = 0, deleted_ = 0, rebuilds_ = 0;
+  std::int64_t steps_ = 0, deleted_ = 0, rebuilds_ = 0, reorders_ = 0;
+  std::int64_t last_reorder_ = -1;  ///< step count at the last cell-order sort (-1: never sorted)
   bool forces_valid_ = false, list_valid_ = false;
 
   // ---- limits ----
@@ -427,7 +442,7 @@ class Engine {
     }
   }
 
-  /// The serial part between drift and forces: outlet deletion, reordering, list rebuild.
+  /// The serial part between drift and forces: outlet deletion, list rebuild (with the sort when due).
   void between_(double maxd2) {
     if (!walls_.outlets().empty()) {
       Index k = 0;
@@ -438,11 +453,6 @@ class Engine {
         }
       if (k > 0) invalidate_();
       deleted_ += k;
-    }
-    if (params_.reorder_every > 0 && steps_ > 0 && steps_ % params_.reorder_every == 0 && p_.size() > 1) {
-      const std::vector<Index> perm = cell_order_permutation(p_.x, 2.0 * p_.radius.maxCoeff() + params_.skin);
-      p_.apply_permutation(perm);
-      invalidate_();
     }
     if (needs_rebuild_(maxd2)) rebuild_();
   }
@@ -456,8 +466,8 @@ class Engine {
     }
     for (int t = 0; t < nt - 1; ++t)
       if (fbuf_[static_cast<std::size_t>(t)].cols() != n) {
-        fbuf_[static_cast<std::size_t>(t)].resize(3, n);
-        tbuf_[static_cast<std::size_t>(t)].resize(3, n);
+        fbuf_[static_cast<std::size_t>(t)].setZero(3, n);
+        tbuf_[static_cast<std::size_t>(t)].setZero(3, n);
       }
     if (touch_.size() < static_cast<std::size_t>(nt) * row_cap_) touch_.resize(static_cast<std::size_t>(nt) * row_cap_);
     if (geo_.size() < static_cast<std::size_t>(nt) * row_cap_) geo_.resize(static_cast<std::size_t>(nt) * row_cap_);
@@ -476,25 +486,66 @@ class Engine {
         s.stride = cap;
       }
     }
+    if (split_threads_ != nt || split_rebuild_ != rebuilds_ || row_split_.empty() || row_split_.back() != n)
+      balance_rows_(nt);
   }
 
-  /// Thread @p t's block: body and coupling forces, zeroed force buffer.
-  void forces_init_(int t, int nt) {
+  /// Splits the contact rows into @p nt contiguous runs of about equal estimated work. Per row the
+  /// estimate is 1 + listed pairs + 10 x touching pairs + 10 x touching walls: from the profile of
+  /// the settled cavity bed, a listed pair costs about 0.026 and a touching pair or wall contact
+  /// about 0.25 in the same units (compaction vs kernel). Touching is judged at the last rebuild's
+  /// positions; the split changes only at rebuilds, so it is deterministic for a thread count.
+  void balance_rows_(int nt) {
     const Index n = p_.size();
-    integrate::body_and_coupling_forces(p_, params_.gravity, n * t / nt, n * (t + 1) / nt);
-    if (t > 0) {
-      fbuf_[static_cast<std::size_t>(t - 1)].setZero();
-      tbuf_[static_cast<std::size_t>(t - 1)].setZero();
+    row_split_.assign(static_cast<std::size_t>(nt) + 1, n);
+    split_threads_ = nt;
+    split_rebuild_ = rebuilds_;
+    for (int t = 0; t < nt; ++t) row_split_[static_cast<std::size_t>(t)] = n * t / nt;
+    const auto& off = list_.offsets();
+    const auto& woff = wall_list_.offsets();
+    if (nt == 1 || !list_valid_ || static_cast<Index>(off.size()) != n + 1 || static_cast<Index>(woff.size()) != n + 1)
+      return;  // uniform split until the next rebuild (a stale list makes the next step rebuild first)
+    const auto& nb = list_.neighbors();
+    const auto& wl = wall_list_.walls();
+    std::vector<double>& cost = split_cost_;
+    cost.resize(static_cast<std::size_t>(n) + 1);
+    cost[0] = 0.0;
+    for (Index i = 0; i < n; ++i) {
+      const Vec3 xi = p_.x.col(i);
+      double c = 1.0;
+      for (Index k = off[static_cast<std::size_t>(i)]; k < off[static_cast<std::size_t>(i) + 1]; ++k) {
+        const Index j = nb[static_cast<std::size_t>(k)];
+        const double rr = p_.radius[i] + p_.radius[j];
+        c += (xi - p_.x.col(j)).squaredNorm() < rr * rr ? 11.0 : 1.0;
+      }
+      for (Index k = woff[static_cast<std::size_t>(i)]; k < woff[static_cast<std::size_t>(i) + 1]; ++k)
+        if (walls_.gap(wl[static_cast<std::size_t>(k)], xi) < p_.radius[i]) c += 10.0;
+      cost[static_cast<std::size_t>(i) + 1] = cost[static_cast<std::size_t>(i)] + c;
+    }
+    Index i = 0;
+    for (int t = 1; t < nt; ++t) {
+      const double target = cost[static_cast<std::size_t>(n)] * t / nt;
+      while (i < n && cost[static_cast<std::size_t>(i)] < target) ++i;
+      row_split_[static_cast<std::size_t>(t)] = i;
     }
   }
 
+  /// Thread @p t's block: body and coupling forces. (The buffers need no zeroing here: they are
+  /// zero between evaluations, cleared by whoever adds them up; a thread zeroing its own buffer at the
+  /// start of a step could overwrite values its neighbour is still adding from the last one.)
+  void forces_init_(int t, int nt) {
+    const Index n = p_.size();
+    integrate::body_and_coupling_forces(p_, params_.gravity, n * t / nt, n * (t + 1) / nt);
+  }
+
   /// Thread @p t's share of the force evaluation (call from inside a parallel region of @p nt
-  /// threads; contains one barrier, two without @p initialised). With @p kick, finishes with the
-  /// second half kick of its block. With @p initialised, the caller has already run
-  /// forces_init_(t, nt) and a barrier since.
+  /// threads; contains one barrier, two without @p initialised): the contacts of its rows
+  /// (row_split_), then the buffer sums and (with @p kick) the second half kick of its particle
+  /// block. With @p initialised, the caller has already run forces_init_(t, nt) and a barrier since.
   void forces_block_(int t, int nt, bool kick, bool initialised = false) {
     const Index n = p_.size();
     const Index i0 = n * t / nt, i1 = n * (t + 1) / nt;
+    const Index r0 = row_split_[static_cast<std::size_t>(t)], r1 = row_split_[static_cast<std::size_t>(t) + 1];
     if (!initialised) {
       forces_init_(t, nt);
 #ifdef _OPENMP
@@ -508,11 +559,11 @@ class Engine {
       Vec3Field& To = t == 0 ? p_.torque : tbuf_[static_cast<std::size_t>(t - 1)];
       if constexpr (lanes_supported_) {
         if (lanes_)
-          contacts_rows_lanes_(i0, i1, Fo, To, lane_[static_cast<std::size_t>(t)]);
+          contacts_rows_lanes_(r0, r1, Fo, To, lane_[static_cast<std::size_t>(t)]);
         else
-          contacts_rows_(i0, i1, Fo, To, touch, geo);
+          contacts_rows_(r0, r1, Fo, To, touch, geo);
       } else {
-        contacts_rows_(i0, i1, Fo, To, touch, geo);
+        contacts_rows_(r0, r1, Fo, To, touch, geo);
       }
     }
 #ifdef _OPENMP
@@ -520,12 +571,14 @@ class Engine {
 #endif
     double* F = p_.force.data();
     double* T = p_.torque.data();
-    for (int s = 0; s < nt - 1; ++s) {
-      const double* fb = fbuf_[static_cast<std::size_t>(s)].data();
-      const double* tb = tbuf_[static_cast<std::size_t>(s)].data();
-      for (Index k = 3 * i0; k < 3 * i1; ++k) {
+    for (int s = 0; s < nt - 1; ++s) {  // buffer s is thread s + 1's, written from its first row on
+      double* fb = fbuf_[static_cast<std::size_t>(s)].data();
+      double* tb = tbuf_[static_cast<std::size_t>(s)].data();
+      for (Index k = 3 * std::max(i0, row_split_[static_cast<std::size_t>(s) + 1]); k < 3 * i1; ++k) {
         F[k] += fb[k];
         T[k] += tb[k];
+        fb[k] = 0.0;  // consumed: zero for the next evaluation
+        tb[k] = 0.0;
       }
     }
     if (kick) integrate::half_kick(p_, params_.dt, i0, i1);
@@ -535,7 +588,6 @@ class Engine {
   /// build and the reordering have parallel regions of their own).
   [[nodiscard]] bool needs_between_(double maxd2) const {
     if (needs_rebuild_(maxd2)) return true;
-    if (params_.reorder_every > 0 && steps_ > 0 && steps_ % params_.reorder_every == 0 && p_.size() > 1) return true;
     if (!walls_.outlets().empty())
       for (Index i = 0; i < p_.size(); ++i)
         if (walls_.past_outlet(p_.x.col(i))) return true;
@@ -543,7 +595,7 @@ class Engine {
   }
 
   /// n steps with one parallel region per run of steps that need no serial work in between; a
-  /// step that needs a rebuild, reordering or deletion finishes outside the region.
+  /// step that needs a rebuild or deletion finishes outside the region.
   void step_parallel_(int nsteps) {
 #ifdef _OPENMP
     const int nt = threads_();
@@ -572,21 +624,24 @@ class Engine {
               s == done ? integrate::kick_drift(p_, dt, n * t / nt, n * (t + 1) / nt, xr)
                         : integrate::kick_kick_drift(p_, dt, n * t / nt, n * (t + 1) / nt, xr);
           // Body forces of the block now (they need only the drifted block), so that this barrier
-          // and the single's also order them before the contacts: three barriers per step. If the
-          // step pauses for serial work, forces_(true) recomputes them.
+          // orders them before the contacts: two barriers per step (this one and the one after the
+          // contacts). If the step pauses for serial work, forces_(true) recomputes them. The master
+          // stamps the evaluation before the barrier (the other threads read eval_ only after it);
+          // a paused step takes the stamp back below.
           forces_init_(t, nt);
+#pragma omp master
+          ++eval_;
 #pragma omp barrier
-#pragma omp single
-          {
-            const double maxd2 = *std::max_element(m2.begin(), m2.end());
-            if (needs_between_(maxd2)) {
+          // Every thread reads all displacements (written before the barrier, rewritten only after
+          // the next one) and takes the same decision, so no extra barrier is needed for it.
+          const double maxd2 = *std::max_element(m2.begin(), m2.end());
+          if (needs_between_(maxd2)) {
+            if (t == 0) {
               paused = true;
               paused_maxd2 = maxd2;
-            } else {
-              ++eval_;
             }
+            break;
           }
-          if (paused) break;
           forces_block_(t, nt, s + 1 == nsteps, true);  // the last step's half kick is not deferred
 #pragma omp master
           {
@@ -598,6 +653,7 @@ class Engine {
       }
       done += completed;
       if (paused) {  // finish the drifted step serially, then continue in a new region
+        --eval_;     // forces_ stamps this evaluation itself
         between_(paused_maxd2);
         forces_(true);
         time_ += dt;
@@ -617,7 +673,18 @@ class Engine {
   [[nodiscard]] bool needs_rebuild_(double maxd2) const noexcept {
     return !list_valid_ || x_build_.cols() != p_.size() || maxd2 > 0.25 * params_.skin * params_.skin;
   }
+  [[nodiscard]] bool reorder_due_() const noexcept {
+    return params_.reorder_every > 0 && p_.size() > 1 &&
+           (last_reorder_ < 0 || steps_ - last_reorder_ >= params_.reorder_every);
+  }
+  /// Rebuilds the neighbour and wall lists (sorting the particles by cell first when due: the
+  /// permutation moves every per-particle array; ids and contact histories are unaffected).
   void rebuild_() {
+    if (reorder_due_()) {
+      p_.apply_permutation(cell_order_permutation(p_.x, 2.0 * p_.radius.maxCoeff() + params_.skin));
+      last_reorder_ = steps_;
+      ++reorders_;
+    }
     const std::span<const std::int64_t> ids(p_.id.data(), p_.id.size());
     list_.build(p_.x, p_.radius, ids);
     pair_hist_.update(list_);
