@@ -201,7 +201,7 @@ class CollocatedPiso {
     void_fraction_rate(dt);
     apply_inlet(t_new);  // boundary values at the new time; the matrix still uses phi^old
     assemble_momentum(dt);
-    gauss_gradient();
+    if (!gradp_current_) gauss_gradient();  // else: the last corrector's, from the same p
     last_sweeps_ = solve_momentum();
     build_pressure_matrix();
     prepare_pressure_solver();
@@ -209,6 +209,7 @@ class CollocatedPiso {
     const double us = velocity_scale();
     const double h = grid_.cell_size();
     last_piters_ = 0;
+    gradp_current_ = false;
     for (int corr = 0; corr < prm_.n_correctors; ++corr) {
       const bool final_corr = corr + 1 == prm_.n_correctors;
       compute_hbya();
@@ -219,6 +220,7 @@ class CollocatedPiso {
       gauss_gradient();
       correct_velocity();
     }
+    gradp_current_ = true;
     last_div_ = flux_divergence();
     if (!std::isfinite(last_div_))
       throw NumericalError("CollocatedPiso::step: non-finite field at step " + std::to_string(steps_ + 1) +
@@ -255,6 +257,7 @@ class CollocatedPiso {
   /// Sets the kinematic pressure of every fluid cell from @p f (for tests of the queries).
   void set_pressure(const std::function<double(const Vec3&)>& f) {
     for (Index q = 0; q < m_; ++q) p_[static_cast<std::size_t>(q)] = f(grid_.centre(cells_[static_cast<std::size_t>(q)]));
+    gradp_current_ = false;
     scatter_pressure();
     update_cell_fields(0.0);
   }
@@ -513,7 +516,8 @@ class CollocatedPiso {
   static PcgMultigrid::Params fast_multigrid() {
     PcgMultigrid::Params mp;
     mp.fast = true;  // branch-free kernels; the same preconditioner (multigrid.hpp)
-    mp.kcycle = true;  // K-cycle: 4-5 instead of 6-7 CG iterations per corrector (docs/fluid.md)
+    mp.kcycle = true;        // K-cycle: fewer CG iterations per corrector (docs/fluid.md)
+    mp.coarsest_sweeps = 10;  // the K-cycle visits the coarsest level up to 2^(levels-2) times per cycle
     return mp;
   }
 
@@ -1082,6 +1086,7 @@ class CollocatedPiso {
   /// The query fields (padded, with ghosts), computed lazily (update_cell_fields, query).
   mutable Vec3Field uc_, gq_, vort_, dudt_, lapu_;
   double query_dt_ = 0.0;
+  bool gradp_current_ = false;  ///< gradp_ is the Gauss gradient of the present p_
   /// Copyable ready flag and lock: a copy of the solver recomputes its query fields on first use.
   struct QueryState {
     mutable std::atomic<bool> ready{false};
