@@ -102,6 +102,10 @@ class CollocatedPiso {
     double momentum_tol = 1e-10;    ///< predictor stops when the largest change per sweep < tol * U_scale
     double pressure_tol = 2e-11;    ///< last corrector: largest cell divergence < tol * U_scale * h^2
     double pressure_rel_tol = 0.05; ///< other correctors: residual reduction factor (OpenFOAM relTol)
+    /// > 0 (diagnostic, multigrid only): the last corrector stops at OpenFOAM's normalised residual
+    /// below this value instead of at pressure_tol (the anchor's pFinal: 1e-7, relTol 0), which does
+    /// not guarantee the divergence the default reaches; 0 (default) keeps the divergence criterion.
+    double openfoam_final_tol = 0.0;
     bool ddt_corr = true;           ///< icoFoam's ddtCorr; false drops it (diagnostic, checkerboard-prone)
     ModelType model = ModelType::A; ///< eps in the pressure and viscous terms (A) or not (B)
     bool ddt_void_fraction = true;  ///< include d eps/dt in continuity
@@ -119,6 +123,9 @@ class CollocatedPiso {
       require_in_range(o, "pressure_tol", pressure_tol, "", 0.0, Bound::open, 1e-3, Bound::closed);
       require_in_range(o, "pressure_rel_tol", pressure_rel_tol, "", 0.0, Bound::closed, 1.0, Bound::open);
       require_in_range(o, "min_cells_across", min_cells_across, "", 1, Bound::closed, 1e6, Bound::closed);
+      require_in_range(o, "openfoam_final_tol", openfoam_final_tol, "", 0.0, Bound::closed, 1.0, Bound::open);
+      require(openfoam_final_tol == 0.0 || pressure_solver == PressureSolver::multigrid, o,
+              "openfoam_final_tol > 0 needs pressure_solver = multigrid");
     }
   };
 
@@ -215,7 +222,8 @@ class CollocatedPiso {
       compute_hbya();
       flux_hbya();
       pressure_rhs();
-      last_piters_ += solve_pressure(prm_.pressure_tol * us * h * h, final_corr ? 0.0 : prm_.pressure_rel_tol);
+      if (final_corr && prm_.openfoam_final_tol > 0.0) last_piters_ += mg_.solve_normalised(rhs_.data(), p_.data(), prm_.openfoam_final_tol);
+      else last_piters_ += solve_pressure(prm_.pressure_tol * us * h * h, final_corr ? 0.0 : prm_.pressure_rel_tol);
       correct_flux();
       gauss_gradient();
       correct_velocity();

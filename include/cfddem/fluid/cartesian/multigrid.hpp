@@ -129,6 +129,7 @@ class PcgMultigrid {
     z_.assign(n0 + 1, 0.0);  // the level-0 result of the fast V-cycle (zero slot z_[n])
     d_.assign(n0 + 1, 0.0);  // d_[n] = 0 for the padded links of the fast product
     q_.assign(n0, 0.0);
+    rowsum_.assign(prm_.fast ? n0 : 0, 0.0);
   }
 
   /// Takes the coefficients of @p a (same structure as at setup) and rebuilds the coarse levels.
@@ -201,6 +202,28 @@ class PcgMultigrid {
       for (Index c = 0; c < n; ++c) d_[static_cast<std::size_t>(c)] = z_[static_cast<std::size_t>(c)] + beta * d_[static_cast<std::size_t>(c)];
     }
     throw NumericalError("PcgMultigrid::solve: no convergence in " + std::to_string(prm_.max_iterations) + " iterations");
+  }
+
+  /// Solves a x = b (fast kernels only) until OpenFOAM's normalised residual
+  /// sum |b - a x| / (sum (|a x - a x_ref| + |b - a x_ref|) + 1e-20) is below @p tol, x_ref the mean
+  /// of the initial x and a x_ref its row sums times x_ref (lduMatrix::solver::normFactor, v1912):
+  /// the stopping rule of a GAMG pFinal with relTol 0. Returns the iteration count.
+  int solve_normalised(const double* b, double* x, double tol) {
+    CFDDEM_ASSERT(prm_.fast);
+    const Level& L0 = levels_[0];
+    const Index n = L0.a.size();
+    const auto sn = static_cast<std::size_t>(n);
+    std::fill(z_.begin(), z_.begin() + n, 1.0);
+    z_[sn] = 0.0;
+    apply_fast(L0, z_.data(), rowsum_.data());
+    double xref = 0.0;
+    for (Index c = 0; c < n; ++c) xref += x[c];
+    xref /= double(n);
+    std::copy(x, x + n, d_.begin());
+    apply_fast(L0, d_.data(), q_.data());
+    double nf = 0.0;
+    for (std::size_t c = 0; c < sn; ++c) nf += std::abs(q_[c] - rowsum_[c] * xref) + std::abs(b[c] - rowsum_[c] * xref);
+    return solve_fast(b, x, 0.0, 0.0, tol * (nf + 1e-20));
   }
 
   /// z = M^{-1} r: one symmetric V-cycle (forward GS down, backward GS up), zero initial guess.
@@ -397,19 +420,22 @@ class PcgMultigrid {
     for (std::size_t q = 0; q < sn; ++q) C.x[q] = w1 * C.kc1[q] + w2 * C.x[q];
   }
 
-  int solve_fast(const double* b, double* x, double abs_tol, double rel_tol) {
+  /// @p l1_target > 0: stop when sum |r| < l1_target (solve_normalised) instead of the max-norm rule.
+  int solve_fast(const double* b, double* x, double abs_tol, double rel_tol, double l1_target = 0.0) {
     const Level& L0 = levels_[0];
     const Index n = L0.a.size();
     std::copy(x, x + n, d_.begin());  // the padded copy of the guess for the product
     apply_fast(L0, d_.data(), q_.data());
-    double r0 = 0.0;
+    double r0 = 0.0, r1 = 0.0;
     for (Index c = 0; c < n; ++c) {
       const auto s = static_cast<std::size_t>(c);
       r_[s] = b[s] - q_[s];
       r0 = std::max(r0, std::abs(r_[s]));
+      r1 += std::abs(r_[s]);
     }
+    const bool l1 = l1_target > 0.0;
     const double target = std::max(abs_tol, rel_tol * r0);
-    if (r0 <= target) return 0;
+    if (l1 ? r1 < l1_target : r0 <= target) return 0;
     cycle_fast(0, r_.data(), z_.data());
     std::copy(z_.begin(), z_.begin() + n, d_.begin());
     double rz = dot4(r_.data(), z_.data(), n);
@@ -435,7 +461,13 @@ class PcgMultigrid {
         m4[0] = std::max(m4[0], std::abs(r_[s]));
       }
       const double rmax = std::max(std::max(m4[0], m4[1]), std::max(m4[2], m4[3]));
-      if (rmax <= target) return it;
+      if (l1) {
+        double s1 = 0.0;
+        for (Index c2 = 0; c2 < n; ++c2) s1 += std::abs(r_[static_cast<std::size_t>(c2)]);
+        if (s1 < l1_target) return it;
+      } else if (rmax <= target) {
+        return it;
+      }
       cycle_fast(0, r_.data(), z_.data());
       const double rz_new = dot4(r_.data(), z_.data(), n);
       // flexible (Polak-Ribiere) beta for the nonlinear K-cycle: z_new . (r_new - r_old) / rz_old,
@@ -501,7 +533,7 @@ class PcgMultigrid {
 
   Params prm_;
   std::vector<Level> levels_;
-  std::vector<double> r_, z_, d_, q_;
+  std::vector<double> r_, z_, d_, q_, rowsum_;
 };
 
 }  // namespace cfddem::fluid
