@@ -350,6 +350,12 @@ class Engine {
     std::vector<typename Contact::History*> xi;
     std::vector<double> out;
     std::size_t stride = 0;
+    // Touching wall contacts of a run of rows (capacity: the whole wall list).
+    std::vector<Index> wi;
+    std::vector<double> wn, wd, wout;  // normals (x block, y block, z block), overlaps, outputs
+    std::vector<const contact::PairCoefficients*> wc;
+    std::vector<typename Contact::History*> wxi;
+    std::size_t wstride = 0;
   };
   std::vector<LaneScratch> lane_;                 // per thread (lane path only)
   bool lanes_ = false;
@@ -484,6 +490,19 @@ class Engine {
         s.xi.resize(cap);
         s.out.resize(contact::out_components * cap);
         s.stride = cap;
+      }
+      const std::size_t wcap = (static_cast<std::size_t>(wall_list_.num_contacts()) + 3) / 4 * 4;
+      for (int t = 0; t < nt; ++t) {
+        LaneScratch& s = lane_[static_cast<std::size_t>(t)];
+        if (s.wstride >= wcap && s.wstride > 0) continue;
+        const std::size_t w = std::max<std::size_t>(wcap, 4);
+        s.wi.resize(w);
+        s.wn.resize(3 * w);
+        s.wd.resize(w);
+        s.wc.resize(w);
+        s.wxi.resize(w);
+        s.wout.resize(contact::out_components * w);
+        s.wstride = w;
       }
     }
     if (split_threads_ != nt || split_rebuild_ != rebuilds_ || row_split_.empty() || row_split_.back() != n)
@@ -953,7 +972,82 @@ class Engine {
           }
       }
 #endif
-      for (Index r = row0; r < i; ++r) walls_row_(r, Fp, Tp);
+      walls_rows_lanes_(row0, i, Fp, Tp, s);
+    }
+  }
+
+  /// The lane path of walls_row_ for rows [r0, r1): the touching wall contacts are compacted in row
+  /// order, evaluated four at a time by contact::wall_forces_avx2, and each row's contributions are
+  /// summed in order into a zero V3 that is then added to the row, as walls_row_ does (so the sums
+  /// are bitwise the same).
+  void walls_rows_lanes_(Index r0, Index r1, double* Fp, double* Tp, LaneScratch& s) {
+    const Index* woff = wall_list_.offsets().data();
+    if (woff[r0] == woff[r1]) return;
+    const int* wl = wall_list_.walls().data();
+    const History zero = wall_hist_.zero();
+    const double* X = p_.x.data();
+    const double* R = p_.radius.data();
+    const int* type = p_.type.data();
+    const int ntypes = materials_.type_count();
+    const std::size_t S = s.wstride;
+    double* nx = s.wn.data();
+    double* ny = nx + S;
+    double* nz = ny + S;
+    std::size_t c = 0;
+    for (Index r = r0; r < r1; ++r)
+      for (Index k = woff[r]; k < woff[r + 1]; ++k) {
+        const WallContact wc = walls_.contact(wl[k], V3::load(X + 3 * r).eigen());
+        const double delta = R[r] - wc.gap;
+        if (delta <= 0.0) continue;
+        History& h = wall_hist_[k];
+        if (h.touched != eval_ - 1) h = zero;
+        h.touched = eval_;
+        s.wi[c] = r;
+        nx[c] = wc.n[0];
+        ny[c] = wc.n[1];
+        nz[c] = wc.n[2];
+        s.wd[c] = delta;
+        s.wxi[c] = &h.t;
+        s.wc[c] = coeff_.data() + static_cast<std::size_t>(type[r] * ntypes + params_.wall_type);
+        ++c;
+      }
+    const double* o = s.wout.data();
+    if (c > 0) {
+      contact::WallBatch b;
+      b.v = p_.v.data();
+      b.w = p_.omega.data();
+      b.r = R;
+      b.m = p_.mass.data();
+      b.i = s.wi.data();
+      b.nx = nx;
+      b.ny = ny;
+      b.nz = nz;
+      b.delta = s.wd.data();
+      b.c = s.wc.data();
+      b.xi = s.wxi.data();
+      b.n = c;
+      b.dt = params_.dt;
+#if CFDDEM_PAIR_LANES_AVX2
+      contact::wall_forces_avx2<Rolling::enabled>(contact_, b, s.wout.data(), S);
+#else  // (lanes_ is false without the AVX2 kernel; this keeps the function well-formed)
+      contact::wall_forces_scalar<Rolling::enabled>(contact_, b, s.wout.data(), S);
+#endif
+    }
+    auto lane3 = [o, S](int comp, std::size_t q) {
+      return V3{o[static_cast<std::size_t>(comp) * S + q], o[static_cast<std::size_t>(comp + 1) * S + q],
+                o[static_cast<std::size_t>(comp + 2) * S + q]};
+    };
+    std::size_t q = 0;
+    for (Index r = r0; r < r1; ++r) {
+      if (woff[r] == woff[r + 1]) continue;
+      V3 fi{}, tqi{};
+      for (; q < c && s.wi[q] == r; ++q) {
+        fi += lane3(contact::out_force, q);
+        tqi -= lane3(contact::out_torque_i, q);
+        if constexpr (Rolling::enabled) tqi -= lane3(contact::out_rolling, q);
+      }
+      fi.add_to(Fp + 3 * r);
+      tqi.add_to(Tp + 3 * r);
     }
   }
 

@@ -105,6 +105,56 @@ inline void pair_forces_scalar(const HertzMindlin& law, const PairBatch& b, doub
   }
 }
 
+/// Inputs of a batch of n touching particle-wall contacts: particle i[q] against a wall whose unit
+/// normal (nx, ny, nz)[q] points from the wall to the particle centre, with overlap delta[q] > 0.
+/// The outputs use the pair layout: out_force (on the particle), out_torque_i (c_i n x F_t, to
+/// subtract) and out_rolling (CDT torque, to subtract); out_torque_j is not written.
+struct WallBatch {
+  const double* v = nullptr;   ///< velocities, 3 doubles per particle [m/s]
+  const double* w = nullptr;   ///< angular velocities [rad/s]
+  const double* r = nullptr;   ///< radii [m]
+  const double* m = nullptr;   ///< masses [kg]
+  const Index* i = nullptr;    ///< particle of contact q
+  const double* nx = nullptr;  ///< wall normal of contact q, x component (likewise ny, nz)
+  const double* ny = nullptr;
+  const double* nz = nullptr;
+  const double* delta = nullptr;               ///< overlap of contact q [m]
+  const PairCoefficients* const* c = nullptr;  ///< particle-wall constants of contact q
+  V3* const* xi = nullptr;                     ///< tangential spring of contact q (read and updated)
+  std::size_t n = 0;
+  double dt = 0.0;  ///< time step [s]
+};
+
+/// Reference wall kernel: the engine's scalar wall arithmetic (HertzMindlin::evaluate with
+/// R* = r_i, m* = m_i, c_j = 0; Cdt::torque<true>, whose lever is c_i) for each contact in turn.
+template <bool WithCdt>
+inline void wall_forces_scalar(const HertzMindlin& law, const WallBatch& b, double* out, std::size_t stride) noexcept {
+  const rolling::Cdt cdt;
+  for (std::size_t q = 0; q < b.n; ++q) {
+    const Index i = b.i[q];
+    const double ri = b.r[i], mi = b.m[i], delta = b.delta[q];
+    const V3 nrm{b.nx[q], b.ny[q], b.nz[q]};
+    const double ci = ri - 0.5 * delta;
+    const V3 wi = V3::load(b.w + 3 * i);
+    const PairCoefficients& c = *b.c[q];
+    const ContactInput in{nrm, delta, ri, mi, ci, 0.0, V3::load(b.v + 3 * i), ci * wi};
+    const ContactOutput o = law.evaluate(c, in, *b.xi[q], b.dt);
+    const V3 ti = ci * o.n_cross_ft;
+    V3 tr{};
+    if constexpr (WithCdt) {
+      rolling::NoHistory h;
+      const rolling::RollingInput rin{nrm, wi, o.k_n, delta, o.f_n, ri, ri, ci, mi * ri * ri, 0.0, c.mu_r, c.eta_r, b.dt};
+      tr = cdt.torque<true>(rin, h);
+    }
+    const double vals[9] = {o.force_i.x, o.force_i.y, o.force_i.z, ti.x, ti.y, ti.z, tr.x, tr.y, tr.z};
+    for (int k = 0; k < 3; ++k) {
+      out[static_cast<std::size_t>(out_force + k) * stride + q] = vals[k];
+      out[static_cast<std::size_t>(out_torque_i + k) * stride + q] = vals[3 + k];
+      out[static_cast<std::size_t>(out_rolling + k) * stride + q] = vals[6 + k];
+    }
+  }
+}
+
 /// Branch-free compaction of touching listed pairs (the engine's pass 1): appends slot k and row i
 /// of every listed pair (i, nb[k]) of rows i0, i0 + 1, ... with |x_i - x_j|^2 < (r_i + r_j)^2 to
 /// (si, sk) at position c, and stops after the row that brings c to @p limit or more, or at @p i1.
@@ -277,8 +327,9 @@ CFDDEM_AVX2_INLINE void pair_geometry_avx2(const PairBatch& b, std::size_t q0, G
   }
 }
 
-/// The rest of the law for the group at q0 (its history is read and written here).
-template <bool WithCdt>
+/// The rest of the law for the group at q0 (its history is read and written here). With @p Wall,
+/// lane l is particle I[l] against a wall: v_rel = v_i and the CDT lever is c_i (Cdt::torque<true>).
+template <bool WithCdt, bool Wall = false>
 CFDDEM_AVX2_INLINE GroupOut pair_finish_avx2(const HertzMindlin::Params& p, const PairBatch& b, std::size_t q0,
                                              const Geo& g, Index* I, Index* J) noexcept {
   const __m256d dt = _mm256_set1_pd(b.dt), hdt = _mm256_set1_pd(0.5 * b.dt);
@@ -299,7 +350,11 @@ CFDDEM_AVX2_INLINE GroupOut pair_finish_avx2(const HertzMindlin::Params& p, cons
   const __m256d gt_s = field(C, offsetof(PairCoefficients, gt_s), same);
   const __m256d mu = field(C, offsetof(PairCoefficients, mu), same);
   const L3& n = g.n;
-  const L3 vr = sub(gather3(b.v, I), gather3(b.v, J));
+  L3 vr;
+  if constexpr (Wall)
+    vr = gather3(b.v, I);
+  else
+    vr = sub(gather3(b.v, I), gather3(b.v, J));
 
   // Normal force (HertzMindlin::evaluate).
   __m256d k_n = _mm256_mul_pd(kn_s, g.sq);
@@ -356,7 +411,8 @@ CFDDEM_AVX2_INLINE GroupOut pair_finish_avx2(const HertzMindlin::Params& p, cons
   if constexpr (WithCdt) {  // rolling::Cdt::torque<false>
     const __m256d mu_r = field(C, offsetof(PairCoefficients, mu_r), same);
     const __m256d spinning = _mm256_cmp_pd(g.w2, zero, _CMP_GT_OQ);
-    const __m256d s = _mm256_div_pd(_mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(mu_r, k_n), g.delta), g.r_eff), g.sw);
+    const __m256d lever = Wall ? g.ci : g.r_eff;
+    const __m256d s = _mm256_div_pd(_mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(mu_r, k_n), g.delta), lever), g.sw);
     L3 t = scale(s, g.wr);
     t = sub(t, scale(dot3(t, n), n));
     o.rolling = blend(L3{zero, zero, zero}, t, spinning);
@@ -434,7 +490,74 @@ CFDDEM_AVX2_INLINE void pair_driver_avx2(const HertzMindlin& law, const PairBatc
     }
   }
 }
+
+CFDDEM_AVX2_INLINE __m256d lanes_at(const double* a, const std::size_t* Q) noexcept {
+  return _mm256_set_pd(a[Q[3]], a[Q[2]], a[Q[1]], a[Q[0]]);
+}
+
+/// Geo of the wall group at q0 (lanes past b.n repeat contact b.n - 1): what walls_row_ / the scalar
+/// wall kernel compute before HertzMindlin::evaluate (R* = r_i, m* = m_i, c_j = 0, omega_rel = omega_i).
+template <bool WithCdt>
+CFDDEM_AVX2_INLINE void wall_geometry_avx2(const WallBatch& b, std::size_t q0, Geo& g, Index* I) noexcept {
+  const __m256d half = _mm256_set1_pd(0.5), one = _mm256_set1_pd(1.0), zero = _mm256_setzero_pd();
+  const int lanes = b.n - q0 >= 4 ? 4 : static_cast<int>(b.n - q0);
+  std::size_t Q[4];
+  for (int l = 0; l < 4; ++l) {
+    Q[l] = q0 + static_cast<std::size_t>(l < lanes ? l : lanes - 1);
+    I[l] = b.i[Q[l]];
+  }
+  g.n = L3{lanes_at(b.nx, Q), lanes_at(b.ny, Q), lanes_at(b.nz, Q)};
+  g.delta = lanes_at(b.delta, Q);
+  g.r_eff = gather1(b.r, I);
+  g.m_eff = gather1(b.m, I);
+  g.ci = _mm256_sub_pd(g.r_eff, _mm256_mul_pd(half, g.delta));
+  g.cj = zero;
+  const L3 wi = gather3(b.w, I);
+  g.os = scale(g.ci, wi);
+  g.sq = _mm256_sqrt_pd(_mm256_mul_pd(g.r_eff, g.delta));
+  g.sqm = _mm256_sqrt_pd(_mm256_mul_pd(g.sq, g.m_eff));
+  if constexpr (WithCdt) {
+    g.wr = wi;
+    g.w2 = dot3(g.wr, g.wr);
+    g.sw = _mm256_sqrt_pd(_mm256_blendv_pd(one, g.w2, _mm256_cmp_pd(g.w2, zero, _CMP_GT_OQ)));
+  }
+}
+
+template <bool WithCdt>
+CFDDEM_AVX2_INLINE void wall_driver_avx2(const HertzMindlin& law, const WallBatch& w, double* out,
+                                         std::size_t stride) noexcept {
+  PairBatch b;  // what pair_finish_avx2 reads for a wall group (j is never used with Wall)
+  b.v = w.v;
+  b.i = w.i;
+  b.j = w.i;
+  b.c = w.c;
+  b.xi = w.xi;
+  b.n = w.n;
+  b.dt = w.dt;
+  Geo geo[lane_groups];
+  for (std::size_t base = 0; base < w.n; base += 4 * lane_groups) {
+    const std::size_t end = w.n - base > 4 * lane_groups ? base + 4 * lane_groups : w.n;
+    std::size_t g = 0;
+    Index I[4], J[4];
+    for (std::size_t q0 = base; q0 < end; q0 += 4, ++g) wall_geometry_avx2<WithCdt>(w, q0, geo[g], I);
+    g = 0;
+    for (std::size_t q0 = base; q0 < end; q0 += 4, ++g) {
+      const GroupOut o = pair_finish_avx2<WithCdt, true>(law.params(), b, q0, geo[g], I, J);
+      store3(out + out_force * stride, stride, q0, o.force);
+      store3(out + out_torque_i * stride, stride, q0, o.torque_i);
+      store3(out + out_rolling * stride, stride, q0, o.rolling);
+    }
+  }
+}
 }  // namespace detail
+
+/// The AVX2 wall kernel: same contract and (bitwise) same results as wall_forces_scalar; @p out as
+/// for pair_forces_avx2 (stride >= n rounded up to a multiple of 4).
+template <bool WithCdt>
+__attribute__((target("avx2"))) void wall_forces_avx2(const HertzMindlin& law, const WallBatch& b, double* out,
+                                                      std::size_t stride) noexcept {
+  detail::wall_driver_avx2<WithCdt>(law, b, out, stride);
+}
 
 /// The AVX2 kernel: same contract and (bitwise) same results as pair_forces_scalar. Call only when
 /// avx2_available(). @p out must hold out_components * stride doubles with stride >= n rounded up
