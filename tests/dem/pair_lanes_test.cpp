@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The AVX2 pair kernel (contact/pair_lanes.hpp) against the scalar reference on random contacts, and
-// the engine's lane path against its scalar path. The oracle is pair_forces_scalar, which runs the
+// The AVX2 pair and wall kernels (contact/pair_lanes.hpp) against their scalar references on random
+// contacts, and the engine's lane path against its scalar path. The oracle is pair_forces_scalar, which runs the
 // engine's one-contact-at-a-time arithmetic (HertzMindlin::evaluate, Cdt::torque); the lanes perform
 // the same IEEE operations in the same order, so the results must agree to round-off (in practice
 // bitwise; the engine test checks bitwise equality of whole trajectories, which EngineParams::simd
@@ -158,6 +158,92 @@ TEST_CASE("AVX2 pair kernel matches the scalar kernel on random contacts", "[dem
           if (p.tensile) CHECK(tensile > 10);
           if (!p.tensile) CHECK(tensile == 0);
         }
+      }
+    }
+    ++vi;
+  }
+#endif
+}
+
+TEST_CASE("AVX2 wall kernel matches the scalar wall kernel on random contacts", "[dem][contact][simd]") {
+  if (!contact::avx2_available()) {
+    WARN("no AVX2 on this CPU (or built with CFDDEM_NO_SIMD): the lane kernel is not used, nothing to compare");
+    return;
+  }
+#if CFDDEM_PAIR_LANES_AVX2
+  using HM = contact::HertzMindlin;
+  const HM::Params variants[] = {HM::Params{}, HM::Params::liggghts(),
+                                 HM::Params{true, contact::NormalDamping::pair_implicit, false, true}};
+  const double dt = 4.3e-6;
+  int vi = 0;
+  for (const HM::Params& p : variants) {
+    const HM law(p);
+    for (const std::size_t n : {std::size_t{1}, std::size_t{5}, std::size_t{8}, std::size_t{401}}) {
+      CAPTURE(vi, n);
+      // Particle i of each random pair against a wall through the pair's contact point: the
+      // normal and overlap of the pair (so the same spread of sticking, capped and pulling contacts).
+      Contacts k = make(n, law, false, 5000 + 1000 * vi + n);
+      for (std::size_t q = 4; q < n; q += 9) k.w.col(k.i[q]).setZero();  // the CDT zero-spin branch
+      std::vector<double> nx(n), ny(n), nz(n), delta(n);
+      for (std::size_t q = 0; q < n; ++q) {
+        const Vec3 d = k.x.col(k.i[q]) - k.x.col(k.j[q]);
+        const Vec3 nrm = d / d.norm();
+        nx[q] = nrm[0];
+        ny[q] = nrm[1];
+        nz[q] = nrm[2];
+        delta[q] = k.r[k.i[q]] + k.r[k.j[q]] - d.norm();
+      }
+      const std::size_t stride = (n + 3) / 4 * 4;
+      std::vector<double> out_s(contact::out_components * stride), out_v(contact::out_components * stride);
+      std::vector<V3> xi_s = k.xi, xi_v = k.xi;
+      auto wall_batch = [&](std::vector<V3>& xi, std::vector<V3*>& ptr) {
+        ptr.clear();
+        for (auto& t : xi) ptr.push_back(&t);
+        contact::WallBatch b;
+        b.v = k.v.data();
+        b.w = k.w.data();
+        b.r = k.r.data();
+        b.m = k.m.data();
+        b.i = k.i.data();
+        b.nx = nx.data();
+        b.ny = ny.data();
+        b.nz = nz.data();
+        b.delta = delta.data();
+        b.c = k.c.data();
+        b.xi = ptr.data();
+        b.n = n;
+        b.dt = dt;
+        return b;
+      };
+      std::vector<V3*> ps, pv;
+      contact::wall_forces_scalar<true>(law, wall_batch(xi_s, ps), out_s.data(), stride);
+      contact::wall_forces_avx2<true>(law, wall_batch(xi_v, pv), out_v.data(), stride);
+      int capped = 0, spinning = 0, still = 0;
+      for (std::size_t q = 0; q < n; ++q) {
+        for (const int c : {contact::out_force, contact::out_torque_i, contact::out_rolling})
+          for (int a = 0; a < 3; ++a) {
+            const std::size_t o = static_cast<std::size_t>(c + a) * stride + q;
+            CHECK(std::isfinite(out_s[o]));
+            CHECK(out_v[o] == out_s[o]);  // the same IEEE operations in the same order
+          }
+        CHECK(xi_v[q].x == xi_s[q].x);
+        CHECK(xi_v[q].y == xi_s[q].y);
+        CHECK(xi_v[q].z == xi_s[q].z);
+        const Vec3 nrm(nx[q], ny[q], nz[q]);
+        const Vec3 f(out_s[q], out_s[stride + q], out_s[2 * stride + q]);
+        const double f_n = f.dot(nrm), ft = (f - f_n * nrm).norm();
+        if (std::abs(ft - k.c[q]->mu * std::abs(f_n)) <= 1e-9 * (ft + 1e-30)) ++capped;
+        if (out_s[contact::out_rolling * stride + q] != 0.0) ++spinning;
+        if (k.w.col(k.i[q]).isZero(0.0)) {
+          ++still;
+          CHECK(out_s[contact::out_rolling * stride + q] == 0.0);
+        }
+      }
+      if (n == 401) {  // both branches of the Coulomb cap and of the rolling torque are exercised
+        CHECK(capped > 40);
+        CHECK(capped < 360);
+        CHECK(spinning > 200);
+        CHECK(still >= 40);
       }
     }
     ++vi;
