@@ -365,4 +365,13 @@ TEST_CASE("collocated: bad input is refused with a clear message", "[fluid][coll
   REQUIRE_THROWS_WITH(s.step(0.1 * p.cell_size / 0.02), Catch::Contains("void_fraction()[5] = 1.5 out of range (0, 1]"));
   s.void_fraction()[5] = 0.0;
   REQUIRE_THROWS_AS(s.step(0.1 * p.cell_size / 0.02), InvalidArgument);
+  // the OpenFOAM-criterion option needs the multigrid solver
+  fluid::CollocatedPiso::Params q;
+  q.cell_size = 0.02 / 4;
+  q.openfoam_final_tol = 1e-7;
+  q.pressure_solver = fluid::PressureSolver::mic;
+  REQUIRE_THROWS_WITH(fluid::CollocatedPiso(geometry::straight_duct(0.02, 2.0), in, q), Catch::Contains("needs pressure_solver = multigrid"));
+  q.pressure_solver = fluid::PressureSolver::multigrid;
+  q.openfoam_final_tol = -1.0;
+  REQUIRE_THROWS_WITH(fluid::CollocatedPiso(geometry::straight_duct(0.02, 2.0), in, q), Catch::Contains("openfoam_final_tol = -1"));
 }

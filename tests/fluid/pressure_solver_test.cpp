@@ -177,3 +177,40 @@ TEST_CASE("multigrid K-cycle with flexible CG: the same solution in fewer iterat
   }
   CHECK(k_iters[2] <= k_iters[1] + 2);  // grid-independent
 }
+
+TEST_CASE("multigrid solve_normalised stops at OpenFOAM's normalised residual", "[fluid][pressure]") {
+  // lduMatrix::solver::normFactor (v1912): x_ref = mean of the initial x, A x_ref = row sums * x_ref,
+  // normFactor = sum (|A x0 - A x_ref| + |b - A x_ref|) + 1e-20; converged when
+  // sum |b - A x| / normFactor < tol. Recomputed here from the matrix with the default kernels.
+  auto s = make_system(12, 41u, 0.9, 1.1);
+  const auto m = s.b.size();
+  fluid::PcgMultigrid::Params kp;
+  kp.fast = true;
+  kp.kcycle = true;
+  fluid::PcgMultigrid mg(kp);
+  mg.setup(s.ijk, s.a);
+  mg.update(s.a);
+  std::mt19937 rng(3u);
+  std::uniform_real_distribution<double> u(0.0, 2.0);
+  std::vector<double> x0(m);
+  for (auto& v : x0) v = u(rng);  // a guess with a non-zero mean, so that x_ref matters
+  std::vector<double> ones(m, 1.0), rows(m), ax0(m), ax(m);
+  fluid::PcgMic::apply_matrix(s.a, ones.data(), rows.data());
+  fluid::PcgMic::apply_matrix(s.a, x0.data(), ax0.data());
+  double xref = 0.0;
+  for (double v : x0) xref += v;
+  xref /= double(m);
+  double nf = 1e-20;
+  for (std::size_t i = 0; i < m; ++i) nf += std::abs(ax0[i] - rows[i] * xref) + std::abs(s.b[i] - rows[i] * xref);
+  for (double tol : {1e-3, 1e-7}) {
+    std::vector<double> x = x0;
+    const int it = mg.solve_normalised(s.b.data(), x.data(), tol);
+    fluid::PcgMic::apply_matrix(s.a, x.data(), ax.data());
+    double r1 = 0.0;
+    for (std::size_t i = 0; i < m; ++i) r1 += std::abs(s.b[i] - ax[i]);
+    INFO("tol " << tol << ": " << it << " iterations, normalised residual " << r1 / nf);
+    CHECK(it >= 1);
+    CHECK(r1 / nf < tol);
+    CHECK(r1 / nf > 1e-3 * tol);  // it stops at the criterion, not far below it
+  }
+}

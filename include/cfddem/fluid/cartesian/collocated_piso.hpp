@@ -239,6 +239,8 @@ class CollocatedPiso {
     ++steps_;
     scatter_pressure();
     update_cell_fields(dt);
+    rate_ = compute_cell_rate();  // phi is fixed until the next step: courant_number and its check reuse it
+    rate_valid_ = true;
   }
 
   // ---------------------------------------------------------------- state access
@@ -582,6 +584,7 @@ class CollocatedPiso {
 
   /// Inlet boundary values (vector U_b per inlet face) and inlet fluxes at time @p t.
   void apply_inlet(double t) {
+    rate_valid_ = false;
     const double fct = inlet_.ramp_factor(t, ramp_time_);
     const double h2 = grid_.cell_size() * grid_.cell_size();
     for (Index f = nfi_; f < nf_; ++f) {
@@ -599,6 +602,7 @@ class CollocatedPiso {
 
   /// phi = eps_f interpolate(U) . S_f (interior: mean; outlet: U_P); inlet faces keep the inlet flux.
   void flux_from_velocity() {
+    rate_valid_ = false;
     const double h2 = grid_.cell_size() * grid_.cell_size();
     for (Index f = 0; f < nf_; ++f) {
       const auto sf = static_cast<std::size_t>(f);
@@ -855,6 +859,7 @@ class CollocatedPiso {
 
   /// phi = phiHbyA - pEqn.flux().
   void correct_flux() {
+    rate_valid_ = false;
     const double h = grid_.cell_size();
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static) if(nf_ >= parallel_min_work)
@@ -889,7 +894,8 @@ class CollocatedPiso {
     return s > 0.0 ? s : 1.0;
   }
   /// max over cells of sum_faces |phi_f| / (2 V) [1/s].
-  [[nodiscard]] double max_cell_rate() const noexcept {
+  [[nodiscard]] double max_cell_rate() const noexcept { return rate_valid_ ? rate_ : compute_cell_rate(); }
+  [[nodiscard]] double compute_cell_rate() const noexcept {
     double mx = 0.0;
     for (Index q = 0; q < m_; ++q) {
       const double* w = &sw6_[static_cast<std::size_t>(6 * q)];
@@ -1095,6 +1101,8 @@ class CollocatedPiso {
   mutable Vec3Field uc_, gq_, vort_, dudt_, lapu_;
   double query_dt_ = 0.0;
   bool gradp_current_ = false;  ///< gradp_ is the Gauss gradient of the present p_
+  double rate_ = 0.0;           ///< max_cell_rate() of the present phi_ when rate_valid_
+  bool rate_valid_ = false;
   /// Copyable ready flag and lock: a copy of the solver recomputes its query fields on first use.
   struct QueryState {
     mutable std::atomic<bool> ready{false};

@@ -330,6 +330,37 @@ class PcgMultigrid {
     }
   }
 
+  /// y = a x as apply_fast, returning x . y (four partial sums over the rows in order q mod 4).
+  static double apply_dot_fast(const Level& L, const double* x, double* y) {
+    const Index n = L.a.size();
+    if (n >= parallel_min_work) {
+      apply_fast(L, x, y);
+      return dot4(x, y, n);
+    }
+    const std::int32_t* nb = L.nb6.data();
+    const double* g = L.g6.data();
+    const double* d = L.a.diag.data();
+    auto row = [&](std::size_t s) {
+      const std::int32_t* k = nb + 6 * s;
+      const double* gs = g + 6 * s;
+      const double v = d[s] * (x[s] + ((gs[0] * x[k[0]] + gs[1] * x[k[1]]) + (gs[2] * x[k[2]] + gs[3] * x[k[3]]) +
+                                       (gs[4] * x[k[4]] + gs[5] * x[k[5]])));
+      y[s] = v;
+      return x[s] * v;
+    };
+    double s4[4] = {0.0, 0.0, 0.0, 0.0};
+    std::size_t q = 0;
+    const auto sn = static_cast<std::size_t>(n);
+    for (; q + 4 <= sn; q += 4) {
+      s4[0] += row(q);
+      s4[1] += row(q + 1);
+      s4[2] += row(q + 2);
+      s4[3] += row(q + 3);
+    }
+    for (; q < sn; ++q) s4[0] += row(q);
+    return (s4[0] + s4[1]) + (s4[2] + s4[3]);
+  }
+
   static double dot4(const double* x, const double* y, Index n) {
     double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
     Index c = 0;
@@ -389,8 +420,7 @@ class PcgMultigrid {
     cycle_fast(c);  // c1 = B rc
     std::copy(C.x.begin(), C.x.begin() + n, C.kc1.begin());
     C.kc1[sn] = 0.0;
-    apply_fast(C, C.kc1.data(), C.kv1.data());  // v1 = A c1
-    const double rho1 = dot4(C.kc1.data(), C.kv1.data(), n);
+    const double rho1 = apply_dot_fast(C, C.kc1.data(), C.kv1.data());  // v1 = A c1, c1 . v1
     const double alpha1 = dot4(C.kc1.data(), C.kb.data(), n);
     if (!(rho1 > 0.0)) return;  // zero right-hand side: C.x = c1 = 0 already
     const double a1 = alpha1 / rho1;
@@ -407,9 +437,8 @@ class PcgMultigrid {
     }
     cycle_fast(c);  // c2 = B rt
     C.x[sn] = 0.0;
-    apply_fast(C, C.x.data(), C.kv2.data());  // v2 = A c2
+    const double beta = apply_dot_fast(C, C.x.data(), C.kv2.data());  // v2 = A c2, c2 . v2
     const double gamma = dot4(C.x.data(), C.kv1.data(), n);
-    const double beta = dot4(C.x.data(), C.kv2.data(), n);
     const double alpha2 = dot4(C.x.data(), C.b.data(), n);
     const double rho2 = beta - gamma * gamma / rho1;
     if (!(rho2 > 0.0)) {
@@ -440,8 +469,7 @@ class PcgMultigrid {
     std::copy(z_.begin(), z_.begin() + n, d_.begin());
     double rz = dot4(r_.data(), z_.data(), n);
     for (int it = 1; it <= prm_.max_iterations; ++it) {
-      apply_fast(L0, d_.data(), q_.data());
-      const double dq = dot4(d_.data(), q_.data(), n);
+      const double dq = apply_dot_fast(L0, d_.data(), q_.data());
       if (!(dq > 0.0)) throw NumericalError("PcgMultigrid::solve: matrix not positive definite at iteration " + std::to_string(it));
       const double alpha = rz / dq;
       double m4[4] = {0.0, 0.0, 0.0, 0.0};  // four partial maxima: no loop-carried max chain
