@@ -26,70 +26,14 @@
 
 namespace cfddem::dem::integrate {
 
-/// Half kick of v and omega by the accumulated force and torque over [i0, i1).
-/// (All loops read the arrays through local __restrict pointers: through the ParticleSet
-/// reference GCC reloaded every Eigen data pointer per particle and could not vectorise.)
-CFDDEM_DEM_HOT inline void half_kick(ParticleSet& p, double dt, Index i0, Index i1) noexcept {
-  const double h = 0.5 * dt;
-  double* CFDDEM_RESTRICT v = p.v.data();
-  double* CFDDEM_RESTRICT w = p.omega.data();
-  const double* CFDDEM_RESTRICT f = p.force.data();
-  const double* CFDDEM_RESTRICT t = p.torque.data();
-  const double* CFDDEM_RESTRICT m = p.mass.data();
-  const double* CFDDEM_RESTRICT am = p.added_mass.data();
-  const double* CFDDEM_RESTRICT in = p.inertia.data();
-  for (Index i = i0; i < i1; ++i) {
-    const double a = h / (m[i] * (1.0 + am[i])), b = h / in[i];
-    const Index k = 3 * i;
-    v[k] += a * f[k];
-    v[k + 1] += a * f[k + 1];
-    v[k + 2] += a * f[k + 2];
-    w[k] += b * t[k];
-    w[k + 1] += b * t[k + 1];
-    w[k + 2] += b * t[k + 2];
-  }
-}
-
-/// Half kick then drift x += dt v over [i0, i1) (first half of a step). Returns the largest
-/// squared displacement from @p x_ref (positions at the last neighbour build; nullptr: 0).
-CFDDEM_DEM_HOT inline double kick_drift(ParticleSet& p, double dt, Index i0, Index i1, const double* x_ref) noexcept {
-  const double h = 0.5 * dt;
-  double* CFDDEM_RESTRICT x = p.x.data();
-  double* CFDDEM_RESTRICT v = p.v.data();
-  double* CFDDEM_RESTRICT w = p.omega.data();
-  const double* CFDDEM_RESTRICT f = p.force.data();
-  const double* CFDDEM_RESTRICT t = p.torque.data();
-  const double* CFDDEM_RESTRICT m = p.mass.data();
-  const double* CFDDEM_RESTRICT am = p.added_mass.data();
-  const double* CFDDEM_RESTRICT in = p.inertia.data();
-  for (Index i = i0; i < i1; ++i) {
-    const double a = h / (m[i] * (1.0 + am[i])), b = h / in[i];
-    const Index k = 3 * i;
-    v[k] += a * f[k];
-    v[k + 1] += a * f[k + 1];
-    v[k + 2] += a * f[k + 2];
-    w[k] += b * t[k];
-    w[k + 1] += b * t[k + 1];
-    w[k + 2] += b * t[k + 2];
-    x[k] += dt * v[k];
-    x[k + 1] += dt * v[k + 1];
-    x[k + 2] += dt * v[k + 2];
-  }
-  if (!x_ref) return 0.0;
-  const double* CFDDEM_RESTRICT xr = x_ref;
-  double m2 = 0.0;
-  for (Index i = i0; i < i1; ++i) {
-    const double d0 = x[3 * i] - xr[3 * i], d1 = x[3 * i + 1] - xr[3 * i + 1], d2 = x[3 * i + 2] - xr[3 * i + 2];
-    const double d = d0 * d0 + d1 * d1 + d2 * d2;
-    m2 = d > m2 ? d : m2;
-  }
-  return m2;
-}
-
-/// The second half kick of a step followed by the first half kick and the drift of the next, in one
-/// pass over [i0, i1) (the same operations in the same order as half_kick then kick_drift, hence
-/// the same bits, with one sweep of the arrays instead of two). Returns what kick_drift returns.
-CFDDEM_DEM_HOT inline double kick_kick_drift(ParticleSet& p, double dt, Index i0, Index i1, const double* x_ref) noexcept {
+namespace detail {
+/// @p Kicks half kicks in sequence (v += dt F / (2 m (1 + X)), omega += dt T / (2 I) each, summed
+/// one after the other, so two kicks give the bits of half_kick then kick_drift), then with @p Drift
+/// x += dt v, over [i0, i1). (The loops read the arrays through local __restrict pointers: through
+/// the ParticleSet reference GCC reloaded every Eigen data pointer per particle and could not
+/// vectorise.)
+template <int Kicks, bool Drift>
+CFDDEM_DEM_HOT inline void kick_pass(ParticleSet& p, double dt, Index i0, Index i1) noexcept {
   const double h = 0.5 * dt;
   double* CFDDEM_RESTRICT x = p.x.data();
   double* CFDDEM_RESTRICT v = p.v.data();
@@ -104,13 +48,23 @@ CFDDEM_DEM_HOT inline double kick_kick_drift(ParticleSet& p, double dt, Index i0
     const Index k = 3 * i;
     for (int c = 0; c < 3; ++c) {
       const double af = a * f[k + c], bt = b * t[k + c];
-      const double vc = (v[k + c] + af) + af;
+      double vc = v[k + c], wc = w[k + c];
+      for (int kick = 0; kick < Kicks; ++kick) {
+        vc += af;
+        wc += bt;
+      }
       v[k + c] = vc;
-      w[k + c] = (w[k + c] + bt) + bt;
-      x[k + c] += dt * vc;
+      w[k + c] = wc;
+      if constexpr (Drift) x[k + c] += dt * vc;
     }
   }
+}
+
+/// Largest squared displacement over [i0, i1) from @p x_ref (positions at the last neighbour
+/// build; nullptr: 0).
+inline double max_displacement2(const ParticleSet& p, Index i0, Index i1, const double* x_ref) noexcept {
   if (!x_ref) return 0.0;
+  const double* CFDDEM_RESTRICT x = p.x.data();
   const double* CFDDEM_RESTRICT xr = x_ref;
   double m2 = 0.0;
   for (Index i = i0; i < i1; ++i) {
@@ -119,6 +73,27 @@ CFDDEM_DEM_HOT inline double kick_kick_drift(ParticleSet& p, double dt, Index i0
     m2 = d > m2 ? d : m2;
   }
   return m2;
+}
+}  // namespace detail
+
+/// Half kick of v and omega by the accumulated force and torque over [i0, i1).
+CFDDEM_DEM_HOT inline void half_kick(ParticleSet& p, double dt, Index i0, Index i1) noexcept {
+  detail::kick_pass<1, false>(p, dt, i0, i1);
+}
+
+/// Half kick then drift x += dt v over [i0, i1) (first half of a step). Returns the largest
+/// squared displacement from @p x_ref (positions at the last neighbour build; nullptr: 0).
+CFDDEM_DEM_HOT inline double kick_drift(ParticleSet& p, double dt, Index i0, Index i1, const double* x_ref) noexcept {
+  detail::kick_pass<1, true>(p, dt, i0, i1);
+  return detail::max_displacement2(p, i0, i1, x_ref);
+}
+
+/// The second half kick of a step followed by the first half kick and the drift of the next, in one
+/// pass over [i0, i1) (the same operations in the same order as half_kick then kick_drift, hence
+/// the same bits, with one sweep of the arrays instead of two). Returns what kick_drift returns.
+CFDDEM_DEM_HOT inline double kick_kick_drift(ParticleSet& p, double dt, Index i0, Index i1, const double* x_ref) noexcept {
+  detail::kick_pass<2, true>(p, dt, i0, i1);
+  return detail::max_displacement2(p, i0, i1, x_ref);
 }
 
 /// Sets force = m g + beta (u_f - v) + F_coupling and torque = T_coupling over [i0, i1) (the start
