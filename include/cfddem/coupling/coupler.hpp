@@ -333,13 +333,7 @@ class Coupler {
     if constexpr (force::is_noop_v<M>) {
       (void)m;
     } else if constexpr (drag::DragLaw<M>) {
-      drag::DragInput di;
-      di.d = in.d;
-      di.u_r = in.u_r;
-      di.eps_f = in.eps_f;
-      di.rho_f = in.rho_f;
-      di.nu = in.nu;
-      out.beta += m.beta(di);
+      out.beta += m.beta(drag_input(in));
     } else {
       const Vec3 f = m.force(in);
       out.force += f;

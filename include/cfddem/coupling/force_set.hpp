@@ -49,6 +49,17 @@ struct ParticleOutputs {
   ScalarField added_mass;  ///< [kg] (only written when a model has added mass)
 };
 
+/// The drag law's share of a particle's force input (diameter, slip, void fraction, fluid).
+[[nodiscard]] inline drag::DragInput drag_input(const force::ForceInput& in) noexcept {
+  drag::DragInput di;
+  di.d = in.d;
+  di.u_r = in.u_r;
+  di.eps_f = in.eps_f;
+  di.rho_f = in.rho_f;
+  di.nu = in.nu;
+  return di;
+}
+
 namespace detail {
 template <std::size_t I, class M>
 struct Slot {
@@ -181,13 +192,7 @@ class ForceSet : private detail::Slots<std::index_sequence_for<Ms...>, Ms...> {
     if constexpr (force::is_noop_v<M>) {
       (void)m;
     } else if constexpr (drag::DragLaw<M>) {
-      drag::DragInput di;
-      di.d = in.d;
-      di.u_r = in.u_r;
-      di.eps_f = in.eps_f;
-      di.rho_f = in.rho_f;
-      di.nu = in.nu;
-      out.beta += m.beta(di);
+      out.beta += m.beta(drag_input(in));
     } else {
       out.force += m.force(in);
       if constexpr (force::has_added_mass_v<M>) out.added_mass += m.added_mass(in);
