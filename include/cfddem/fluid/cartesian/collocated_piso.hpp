@@ -889,8 +889,16 @@ class CollocatedPiso {
   }
 
   [[nodiscard]] double velocity_scale() const noexcept {
-    double s = inlet_peak_ * inlet_.ramp_factor(t_, ramp_time_);
-    for (Index q = 0; q < m_; ++q) s = std::max(s, u_.col(q).cwiseAbs().maxCoeff());
+    // the largest |component| over all cells: a flat pass with four partial maxima (max is exact,
+    // so the order does not matter)
+    double m4[4] = {inlet_peak_ * inlet_.ramp_factor(t_, ramp_time_), 0.0, 0.0, 0.0};
+    const double* u = u_.data();
+    const auto n = static_cast<std::size_t>(3 * m_);
+    std::size_t i = 0;
+    for (; i + 4 <= n; i += 4)
+      for (std::size_t j = 0; j < 4; ++j) m4[j] = std::max(m4[j], std::abs(u[i + j]));
+    for (; i < n; ++i) m4[0] = std::max(m4[0], std::abs(u[i]));
+    const double s = std::max(std::max(m4[0], m4[1]), std::max(m4[2], m4[3]));
     return s > 0.0 ? s : 1.0;
   }
   /// max over cells of sum_faces |phi_f| / (2 V) [1/s].

@@ -5,7 +5,9 @@
 ///
 /// The alternative to PcgMic measured in bench/fluid (docs/fluid.md gives the numbers). The
 /// hierarchy's structure is built once (setup); update() recomputes the coarse coefficients for a
-/// new fine matrix without allocating; solve() does not allocate.
+/// new fine matrix without allocating; solve() does not allocate. Params::fast selects branch-free
+/// kernels, Params::kcycle (with fast) the K-cycle with flexible CG (CollocatedPiso uses both), and
+/// solve_normalised() OpenFOAM's normalised-residual stopping rule.
 #pragma once
 
 #include <cfddem/core/error.hpp>
