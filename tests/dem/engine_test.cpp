@@ -181,6 +181,29 @@ TEST_CASE("coupling hooks: implicit drag with the current velocity, explicit for
   CHECK_THAT(P.v(1, 1), WithinRel(1e-6 * 1e-3 / (mass * 1.5), 1e-9));
 }
 
+TEST_CASE("an uncoupled run skips the coupling arrays and gives the same bits as zero coupling", "[dem][engine][integrate]") {
+  // Until a coupling hook is handed out the engine starts the force sums with m g alone; with the
+  // hooks handed out but left zero it evaluates m g + 0 (0 - v) + 0 = m g: the same trajectory.
+  EngineParams p = params(1e-6);
+  p.gravity = Vec3(0, -9.81, 0);
+  auto run = [&](bool hooks) {
+    Engine<contact::HertzMindlin, rolling::Cdt> eng(box_scene(), table(Interaction{0.69, 0.4, 0.3, 0.0}), p);
+    fill(eng, 300);
+    if (hooks) {
+      (void)eng.coupling_beta();
+      (void)eng.coupling_force();
+    }
+    eng.step(200);
+    return eng;
+  };
+  const auto a = run(false);
+  const auto b = run(true);
+  CHECK(a.contact_counts().particle_pairs > 0);
+  CHECK((a.particles().x.array() == b.particles().x.array()).all());
+  CHECK((a.particles().v.array() == b.particles().v.array()).all());
+  CHECK((a.particles().omega.array() == b.particles().omega.array()).all());
+}
+
 TEST_CASE("free fall is exact under velocity Verlet", "[dem][integrate]") {
   EngineParams p = params(5e-6);
   p.gravity = Vec3(0, -9.81, 0);

@@ -252,10 +252,24 @@ class Engine {
   [[nodiscard]] bool uses_simd() const noexcept { return lanes_; }
 
   // ---- coupling hooks (per particle index; they move with their particle) ----
-  [[nodiscard]] ScalarField& coupling_beta() noexcept { return p_.beta; }
-  [[nodiscard]] Vec3Field& coupling_fluid_velocity() noexcept { return p_.fluid_velocity; }
-  [[nodiscard]] Vec3Field& coupling_force() noexcept { return p_.coupling_force; }
-  [[nodiscard]] Vec3Field& coupling_torque() noexcept { return p_.coupling_torque; }
+  // Until one of these four is first called the arrays are zero and the step does not read them
+  // (body forces m g only): an uncoupled DEM run pays nothing for the coupling.
+  [[nodiscard]] ScalarField& coupling_beta() noexcept {
+    coupled_ = true;
+    return p_.beta;
+  }
+  [[nodiscard]] Vec3Field& coupling_fluid_velocity() noexcept {
+    coupled_ = true;
+    return p_.fluid_velocity;
+  }
+  [[nodiscard]] Vec3Field& coupling_force() noexcept {
+    coupled_ = true;
+    return p_.coupling_force;
+  }
+  [[nodiscard]] Vec3Field& coupling_torque() noexcept {
+    coupled_ = true;
+    return p_.coupling_torque;
+  }
   [[nodiscard]] ScalarField& added_mass_coefficient() noexcept { return p_.added_mass; }
 
   /// Deletes every particle for which pred(x, index) is true (a deletion region); returns how many,
@@ -363,6 +377,7 @@ class Engine {
   std::int64_t steps_ = 0, deleted_ = 0, rebuilds_ = 0, reorders_ = 0;
   std::int64_t last_reorder_ = -1;  ///< step count at the last cell-order sort (-1: never sorted)
   bool forces_valid_ = false, list_valid_ = false;
+  bool coupled_ = false;  ///< a coupling hook has been handed out (see coupling_beta())
 
   // ---- limits ----
   [[nodiscard]] TimeStepLimits compute_limits_(const std::vector<double>& min_r) const {
@@ -549,12 +564,20 @@ class Engine {
     }
   }
 
+  /// Starts the force sums of [i0, i1): m g, plus the coupling terms once the coupling is in use.
+  void body_forces_(Index i0, Index i1) noexcept {
+    if (coupled_)
+      integrate::body_and_coupling_forces(p_, params_.gravity, i0, i1);
+    else
+      integrate::gravity_forces(p_, params_.gravity, i0, i1);
+  }
+
   /// Thread @p t's block: body and coupling forces. (The buffers need no zeroing here: they are
   /// zero between evaluations, cleared by whoever adds them up; a thread zeroing its own buffer at the
   /// start of a step could overwrite values its neighbour is still adding from the last one.)
   void forces_init_(int t, int nt) {
     const Index n = p_.size();
-    integrate::body_and_coupling_forces(p_, params_.gravity, n * t / nt, n * (t + 1) / nt);
+    body_forces_(n * t / nt, n * (t + 1) / nt);
   }
 
   /// Thread @p t's share of the force evaluation (call from inside a parallel region of @p nt
@@ -756,7 +779,7 @@ class Engine {
     ++eval_;
     prepare_buffers_(nt);
     if (nt == 1) {
-      integrate::body_and_coupling_forces(p_, params_.gravity, 0, n);
+      body_forces_(0, n);
       if constexpr (lanes_supported_) {
         if (lanes_)
           contacts_rows_lanes_(0, n, p_.force, p_.torque, lane_[0]);

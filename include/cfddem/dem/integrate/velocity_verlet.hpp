@@ -96,6 +96,23 @@ CFDDEM_DEM_HOT inline double kick_kick_drift(ParticleSet& p, double dt, Index i0
   return detail::max_displacement2(p, i0, i1, x_ref);
 }
 
+/// Sets force = m g and torque = 0 over [i0, i1): body_and_coupling_forces with zero coupling
+/// arrays (m g + 0 (0 - v) + 0 is m g), without reading them.
+CFDDEM_DEM_HOT inline void gravity_forces(ParticleSet& p, const Vec3& gravity, Index i0, Index i1) noexcept {
+  double* CFDDEM_RESTRICT f = p.force.data();
+  double* CFDDEM_RESTRICT t = p.torque.data();
+  const double* CFDDEM_RESTRICT mass = p.mass.data();
+  const double g0 = gravity[0], g1 = gravity[1], g2 = gravity[2];
+  for (Index i = i0; i < i1; ++i) {
+    const double m = mass[i];
+    const Index k = 3 * i;
+    f[k] = m * g0;
+    f[k + 1] = m * g1;
+    f[k + 2] = m * g2;
+  }
+  for (Index k = 3 * i0; k < 3 * i1; ++k) t[k] = 0.0;
+}
+
 /// Sets force = m g + beta (u_f - v) + F_coupling and torque = T_coupling over [i0, i1) (the start
 /// of the force accumulation each step; contacts are added afterwards).
 CFDDEM_DEM_HOT inline void body_and_coupling_forces(ParticleSet& p, const Vec3& gravity, Index i0, Index i1) noexcept {
