@@ -956,13 +956,15 @@ class Engine {
       std::size_t c = 0;
       i = contact::compact_touching(X, R, off, nb, i, i1, lane_chunk_, si, sk, c);
       // Histories (zeroed when new), coefficients, kernel and sums, then the rows' walls.
+      const std::int64_t ev = eval_;  // (a local: the history writes could alias the member)
       for (std::size_t q = 0; q < c; ++q) {
         const Index k = sk[q];
         const Index j = nb[k];
         sj[q] = j;
+        if (q + 8 < c) __builtin_prefetch(&pair_hist_[sk[q + 8]], 1);  // its stamp is read next
         History& h = pair_hist_[k];
-        if (h.touched != eval_ - 1) h = zero;
-        h.touched = eval_;
+        if (h.touched != ev - 1) h = zero;
+        h.touched = ev;
         s.xi[q] = &h.t;
         s.c[q] = coeff_.data() + static_cast<std::size_t>(type[si[q]] * ntypes + type[j]);
       }
