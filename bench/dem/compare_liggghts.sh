@@ -8,7 +8,8 @@
 #   DEM_THROUGHPUT  the built program (default: the newest build/*/bin/dem_throughput of the checkout)
 # Environment: NRUN (steps per timed run, default 10000), REPS (counted repetitions, default 5),
 #   MPIFLAGS (2-rank mpirun flags, default "--bind-to none --mca mpi_yield_when_idle 1", as the anchor),
-#   OMP_WAIT_POLICY (default passive: the same courtesy on a shared machine), SCRATCH (work folder).
+#   OMP_WAIT_POLICY, GOMP_SPINCOUNT (passed through; unset, dem_throughput waits passively after 3000
+#   spins: include/cfddem/io/omp_wait.hpp), SCRATCH (work folder).
 # It copies SHARED_DIR to a scratch folder, installs LIGGGHTS if missing (Debian packages), settles the
 # bed once with the anchor's in.settle (what run.sh B runs, about 3 min), then runs, REPS + 1 times (the first
 # round is a warm-up, not counted), in this order: LIGGGHTS 1 rank, LIGGGHTS 2 ranks, dem_throughput
@@ -22,7 +23,6 @@ prog="${2:-}"
 NRUN="${NRUN:-10000}"
 REPS="${REPS:-5}"
 MPIFLAGS="${MPIFLAGS:---bind-to none --mca mpi_yield_when_idle 1}"
-export OMP_WAIT_POLICY="${OMP_WAIT_POLICY:-passive}"
 
 [[ -d "$shared/anchors/liggghts" ]] || { echo "no anchors/liggghts under '$shared'" >&2; exit 2; }
 if [[ -z "$prog" ]]; then

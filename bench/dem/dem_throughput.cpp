@@ -6,6 +6,7 @@
 #include "bed_case_b.hpp"
 
 #include <cfddem/dem/engine.hpp>
+#include <cfddem/io/omp_wait.hpp>
 #include <cfddem/io/particles_csv.hpp>
 #include <cfddem/io/progress.hpp>
 
@@ -28,15 +29,6 @@ using namespace cfddem;
 
 namespace {
 
-// On a shared machine, OpenMP threads that spin at barriers while their partner is descheduled make
-// 2 threads up to 10x slower than 1 (measured here). Passive waiting avoids that and costs little on
-// an idle machine (the OpenMP runtime reads OMP_WAIT_POLICY before main, so re-execute once with it
-// set, unless the user chose a policy).
-void prefer_passive_omp_wait(char** argv) {
-  if (std::getenv("OMP_WAIT_POLICY") != nullptr) return;
-  ::setenv("OMP_WAIT_POLICY", "passive", 1);
-  ::execv("/proc/self/exe", argv);  // returns only on failure: then continue as we are
-}
 
 /// CPU time of the process [s] (all threads): on a shared machine it is less sensitive than wall time
 /// to other jobs, though not to their cache traffic.
@@ -76,7 +68,7 @@ static std::uint64_t state_hash(const dem::ParticleSet& p) {
 }
 
 int main(int argc, char** argv) {
-  prefer_passive_omp_wait(argv);
+  io::prefer_polite_omp_wait(argv);
   std::string bed;
   long long steps = 10000;
   int threads = 1;
@@ -177,7 +169,7 @@ int main(int argc, char** argv) {
         static_cast<long long>(c1.wall), static_cast<long long>(listed),
         static_cast<long long>(engine.rebuild_count() - rebuilds0), ke0, engine.kinetic_energy(),
         static_cast<unsigned long long>(state_hash(engine.particles())),
-        std::getenv("OMP_WAIT_POLICY") != nullptr ? std::getenv("OMP_WAIT_POLICY") : "default");
+        io::omp_wait_description().c_str());
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "dem_throughput: error: %s\n", e.what());

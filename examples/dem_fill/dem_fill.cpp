@@ -12,6 +12,7 @@
 #include <cfddem/dem/engine.hpp>
 #include <cfddem/dem/insert/random_insertion.hpp>
 #include <cfddem/geometry/duct_cavity.hpp>
+#include <cfddem/io/omp_wait.hpp>
 #include <cfddem/io/particles_csv.hpp>
 #include <cfddem/io/particles_vtk.hpp>
 #include <cfddem/io/progress.hpp>
@@ -50,15 +51,6 @@ struct Options {
   std::string out = "out/dem_fill";
 };
 
-// On a shared machine, OpenMP threads that spin at barriers while their partner is descheduled make
-// 2 threads up to 10x slower than 1 (measured here). Passive waiting avoids that and costs little on
-// an idle machine (the OpenMP runtime reads OMP_WAIT_POLICY before main, so re-execute once with it
-// set, unless the user chose a policy).
-void prefer_passive_omp_wait(char** argv) {
-  if (std::getenv("OMP_WAIT_POLICY") != nullptr) return;
-  ::setenv("OMP_WAIT_POLICY", "passive", 1);
-  ::execv("/proc/self/exe", argv);  // returns only on failure: then continue as we are
-}
 
 void usage() {
   std::printf(
@@ -125,7 +117,7 @@ Options parse(int argc, char** argv, bool& help) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  prefer_passive_omp_wait(argv);
+  io::prefer_polite_omp_wait(argv);
   try {
     bool help = false;
     const Options o = parse(argc, argv, help);
