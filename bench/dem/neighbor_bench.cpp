@@ -5,7 +5,7 @@
 #include "bed_case_b.hpp"
 
 #include <cfddem/dem/insert/random.hpp>
-#include <cfddem/dem/neighbor/neighbor.hpp>
+#include <cfddem/dem/neighbor.hpp>
 #include <cfddem/io/particles_csv.hpp>
 
 #include <benchmark/benchmark.h>

@@ -4,7 +4,7 @@
 // and the zero-cost claim: ForceSet<drag> versus ForceSet<drag, NoOp> (run them side by side with
 // --benchmark_repetitions and --benchmark_enable_random_interleaving, compare medians).
 #include <cfddem/coupling/force_set.hpp>
-#include <cfddem/models/models.hpp>
+#include <cfddem/models.hpp>
 
 #include <benchmark/benchmark.h>
 

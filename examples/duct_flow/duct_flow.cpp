@@ -5,7 +5,7 @@
 //   duct_flow --case straight|cavity --cells-per-dh N --re R [options]   (--help lists them)
 #include <cfddem/analysis/friction_factor.hpp>
 #include <cfddem/analysis/steady_state.hpp>
-#include <cfddem/fluid/fluid.hpp>
+#include <cfddem/fluid.hpp>
 #include <cfddem/geometry/duct_cavity.hpp>
 #include <cfddem/io/grid_vtk.hpp>
 #include <cfddem/io/slice_csv.hpp>

@@ -10,11 +10,11 @@
 // Usage: settling_sphere [--out DIR] [--config FILE.json] [key=value ...]   (--help lists the keys)
 // Outputs in DIR: summary.json, drag_table.csv, velocity_<name>.csv (time, distance, speed, 100 ms mean
 // speed), velocity.png and velocity_zoom.png (gnuplot), plot.gp.
-#include <cfddem/coupling/coupling.hpp>
+#include <cfddem/coupling.hpp>
 #include <cfddem/dem/engine.hpp>
 #include <cfddem/fluid/cartesian/piso.hpp>
 #include <cfddem/fluid/quiescent.hpp>
-#include <cfddem/models/models.hpp>
+#include <cfddem/models.hpp>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>

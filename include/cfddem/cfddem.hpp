@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: MIT
 /// @file cfddem.hpp  Umbrella of the whole library. Including single layers (cfddem/dem.hpp,
-/// cfddem/fluid/fluid.hpp, ...) compiles faster; this is for quick starts.
+/// cfddem/fluid.hpp, ...) compiles faster; this is for quick starts.
 #pragma once
 
-#include <cfddem/analysis/analysis.hpp>
+#include <cfddem/analysis.hpp>
 #include <cfddem/core.hpp>
-#include <cfddem/coupling/coupling.hpp>
+#include <cfddem/coupling.hpp>
 #include <cfddem/dem.hpp>
-#include <cfddem/fluid/fluid.hpp>
+#include <cfddem/fluid.hpp>
 #include <cfddem/geometry.hpp>
-#include <cfddem/io/io.hpp>
-#include <cfddem/models/models.hpp>
+#include <cfddem/io.hpp>
+#include <cfddem/models.hpp>

@@ -9,7 +9,7 @@
 #include <cfddem/dem/insert/random_insertion.hpp>
 #include <cfddem/dem/integrate/velocity_verlet.hpp>
 #include <cfddem/dem/material_table.hpp>
-#include <cfddem/dem/neighbor/neighbor.hpp>
+#include <cfddem/dem/neighbor.hpp>
 #include <cfddem/dem/particle_set.hpp>
 #include <cfddem/dem/rolling/cdt.hpp>
 #include <cfddem/dem/rolling/epsd.hpp>

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: MIT
-/// @file io.hpp  Umbrella of the io layer: particle CSV and VTK (.vtp/.pvd), grid VTK, slice CSV, progress.
+/// @file io.hpp  Umbrella of the io layer: particle CSV and VTK (.vtp/.pvd), grid VTK, slice CSV,
+/// progress, the programs' OpenMP wait policy.
 #pragma once
 
 #include <cfddem/io/grid_vtk.hpp>
+#include <cfddem/io/omp_wait.hpp>
 #include <cfddem/io/particles_csv.hpp>
 #include <cfddem/io/particles_vtk.hpp>
 #include <cfddem/io/progress.hpp>

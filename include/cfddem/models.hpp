@@ -3,8 +3,8 @@
 /// void fraction and averaging, smoothing).
 #pragma once
 
-#include <cfddem/models/drag/drag.hpp>
-#include <cfddem/models/force/force.hpp>
-#include <cfddem/models/lift/lift.hpp>
-#include <cfddem/models/smoothing/smoothing.hpp>
-#include <cfddem/models/void_fraction/void_fraction.hpp>
+#include <cfddem/models/drag.hpp>
+#include <cfddem/models/force.hpp>
+#include <cfddem/models/lift.hpp>
+#include <cfddem/models/smoothing.hpp>
+#include <cfddem/models/void_fraction.hpp>

@@ -3,11 +3,11 @@
 // (scenes/settling-sphere.md) in a column with an open top, with short fall heights.
 #pragma once
 
-#include <cfddem/coupling/coupling.hpp>
+#include <cfddem/coupling.hpp>
 #include <cfddem/dem/engine.hpp>
 #include <cfddem/fluid/cartesian/piso.hpp>
 #include <cfddem/fluid/quiescent.hpp>
-#include <cfddem/models/models.hpp>
+#include <cfddem/models.hpp>
 
 #include <cmath>
 #include <vector>

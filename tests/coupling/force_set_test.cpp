@@ -2,7 +2,7 @@
 // ForceSet<Models...>: sums, compile-time input flags, only the needed inputs gathered, empty models
 // cost no storage, no-op models skipped, the buoyancy double count rejected (compile_fail/).
 #include <cfddem/coupling/force_set.hpp>
-#include <cfddem/models/models.hpp>
+#include <cfddem/models.hpp>
 
 #include <catch2/catch.hpp>
 

@@ -8,7 +8,7 @@
 // and over one implicit coupling step.
 #include <cfddem/coupling/momentum.hpp>
 #include <cfddem/models/drag/koch_hill_ladd.hpp>
-#include <cfddem/models/void_fraction/void_fraction.hpp>
+#include <cfddem/models/void_fraction.hpp>
 
 #include <catch2/catch.hpp>
 

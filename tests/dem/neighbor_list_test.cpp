@@ -4,7 +4,7 @@
 // particle has moved skin / 2), on uniform polydisperse and clustered configurations, with moving
 // particles and many rebuilds; contact histories carried by ids across rebuilds and reordering.
 #include <cfddem/dem/insert/random.hpp>
-#include <cfddem/dem/neighbor/neighbor.hpp>
+#include <cfddem/dem/neighbor.hpp>
 
 #include <catch2/catch.hpp>
 

@@ -11,7 +11,7 @@
 #include <cfddem/fluid/cartesian/piso.hpp>
 #include <cfddem/fluid/prescribed.hpp>
 #include <cfddem/fluid/quiescent.hpp>
-#include <cfddem/models/models.hpp>
+#include <cfddem/models.hpp>
 
 #include <catch2/catch.hpp>
 

@@ -14,7 +14,7 @@ std::atomic<long> g_eigen{0};
 
 #include <cfddem/coupling/force_set.hpp>
 #include <cfddem/coupling/momentum.hpp>
-#include <cfddem/models/models.hpp>
+#include <cfddem/models.hpp>
 
 #include <catch2/catch.hpp>
 

@@ -6,7 +6,7 @@
 //  - Re -> 0 at eps_f = 1 gives Stokes (Di Felice: Dallavalle's 0.96 x Stokes).
 // (beta alone is not monotone in slip for every law: Di Felice's exponent chi(Re) makes it dip at
 // eps_f = 0.35 for 6e-4 < |u_r| < 8e-3 m/s, d = 1 mm; python3 sweep. So the test is on |F|.)
-#include <cfddem/models/drag/drag.hpp>
+#include <cfddem/models/drag.hpp>
 
 #include <catch2/catch.hpp>
 

@@ -4,7 +4,7 @@
 //   L = 1: f0 = (0,0,1,0,0) -> (1,2,5,2,1)/11; eps0 = (1,1,0.4,1,1) -> (0.945455, 0.890909,
 //   0.727273, 0.890909, 0.945455), sum 4.4; L = 0.5: (0.985366, 0.926829, 0.575610, ...).
 //   MODEL.md 7.2 temporal: f = 0.4, f_ref = 1, gamma = 0.5 -> 0.6.
-#include <cfddem/models/smoothing/smoothing.hpp>
+#include <cfddem/models/smoothing.hpp>
 
 #include <catch2/catch.hpp>
 

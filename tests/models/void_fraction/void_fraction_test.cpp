@@ -8,7 +8,7 @@
 //  MODEL.md 6 averaging: centre model, one cell, v1 = (1,0,0), v2 = (0,1,0): number-weighted
 //    (0.5, 0.5, 0); divided weights w1 = 1, w2 = 10/29: (0.743590, 0.256410, 0). Volume-weighted with
 //    r2 = 2 r1: (1, 8)/9.
-#include <cfddem/models/void_fraction/void_fraction.hpp>
+#include <cfddem/models/void_fraction.hpp>
 
 #include <catch2/catch.hpp>
 
