@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstdlib>
+#include <initializer_list>
 #include <string>
 
 #if defined(__unix__)
@@ -23,13 +24,18 @@ namespace cfddem::io {
 /// Spin count set by prefer_polite_omp_wait() (libgomp: busy-wait iterations before sleeping).
 inline constexpr const char* polite_spin_count = "3000";
 
-/// Call first thing in main(): when neither OMP_WAIT_POLICY nor GOMP_SPINCOUNT is set, sets
+/// Call first thing in main(): when none of OMP_WAIT_POLICY, GOMP_SPINCOUNT and the binding
+/// variables (OMP_PROC_BIND, OMP_PLACES, GOMP_CPU_AFFINITY) is set, sets
 /// OMP_WAIT_POLICY=passive and GOMP_SPINCOUNT=3000 and re-executes the program once (the OpenMP
 /// runtime reads them before main). Returns only when nothing needs changing, or when re-execution
 /// fails (the program then continues with the runtime's defaults).
 inline void prefer_polite_omp_wait(char** argv) {
 #if defined(__unix__)
   if (std::getenv("OMP_WAIT_POLICY") != nullptr || std::getenv("GOMP_SPINCOUNT") != nullptr) return;
+  // With thread binding the runtime has already pinned this thread to the first place, and the
+  // re-executed program would inherit that one-CPU mask: leave a user who binds alone.
+  for (const char* v : {"OMP_PROC_BIND", "OMP_PLACES", "GOMP_CPU_AFFINITY"})
+    if (std::getenv(v) != nullptr) return;
   ::setenv("OMP_WAIT_POLICY", "passive", 1);
   ::setenv("GOMP_SPINCOUNT", polite_spin_count, 1);
   ::execv("/proc/self/exe", argv);
