@@ -78,11 +78,25 @@ run_cfd() {  # $1 = threads
   echo "$(echo "$t1 - $t0" | bc -l) $(echo "$json" | python3 -c 'import json,sys; print(json.load(sys.stdin)["wall_time_s"])')"
   echo "$json" > "$scratch/cfd_last_$1.json"
 }
+# The two vCPUs of a VM need not be equally fast (the host may run other work beside either): a
+# second core that gives 25 % less caps any static 2-way split at 1.6x. Measure each CPU alone,
+# 1 thread pinned with taskset, before and after the rounds.
+cpu_speeds() {
+  local c out=""
+  for c in $(seq 0 $(($(nproc) - 1))); do
+    out="$out cpu$c $(taskset -c "$c" "$prog" --bed "$bed" --steps 2000 --threads 1 2>/dev/null | tail -1 |
+      python3 -c 'import json,sys; print("%.3e" % json.load(sys.stdin)["particle_steps_per_second"])')"
+  done
+  echo "compare_liggghts: dem_throughput 1 thread pinned, particle-steps/s ($1):$out"
+}
+cpu_speeds before
 for rep in $(seq 0 "$REPS"); do
   a=$(run_lig 1); b=$(run_lig 2); c=$(run_cfd 1); d=$(run_cfd 2)
   echo "$rep $a $b $c $d" >> "$times"
   echo "compare_liggghts: round $rep (wall loop): LIGGGHTS np1 $a | np2 $b | cfddem t1 $c | t2 $d$([[ $rep == 0 ]] && echo '  (warm-up)')"
 done
+
+cpu_speeds after
 
 python3 - "$times" "$NRUN" "$scratch/cfd_last_1.json" <<'PY'
 import json, statistics as st, sys
