@@ -961,7 +961,7 @@ class Engine {
         const Index k = sk[q];
         const Index j = nb[k];
         sj[q] = j;
-        if (q + 8 < c) __builtin_prefetch(&pair_hist_[sk[q + 8]], 1);  // its stamp is read next
+        if (q + 8 < c) CFDDEM_PREFETCH_WRITE(&pair_hist_[sk[q + 8]]);  // its stamp is read next
         History& h = pair_hist_[k];
         if (h.touched != ev - 1) h = zero;
         h.touched = ev;

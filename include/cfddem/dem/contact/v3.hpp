@@ -20,6 +20,13 @@
 #define CFDDEM_DEM_INLINE inline
 #endif
 
+/// Prefetch for writing (a hint only; nothing where the compiler has no such builtin).
+#if defined(__GNUC__) || defined(__clang__)
+#define CFDDEM_PREFETCH_WRITE(p) __builtin_prefetch((p), 1)
+#else
+#define CFDDEM_PREFETCH_WRITE(p) ((void)(p))
+#endif
+
 /// Runtime-dispatched AVX clone of the hot particle loops (GCC on x86-64 Linux, through an ifunc:
 /// the AVX version runs where the CPU has AVX, the baseline version elsewhere). The VEX three-operand
 /// form saves the register copies of two-operand SSE2 (the pair loop runs ~17 % fewer instructions,
