@@ -62,6 +62,17 @@ double max_residual(const fluid::SevenPointMatrix& a, const std::vector<double>&
   for (std::size_t i = 0; i < b.size(); ++i) r = std::max(r, std::abs(b[i] - y[i]));
   return r;
 }
+double max_abs(const std::vector<double>& x) {
+  double m = 0.0;
+  for (const double v : x) m = std::max(m, std::abs(v));
+  return m;
+}
+
+double max_difference(const std::vector<double>& x, const std::vector<double>& y) {
+  double m = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) m = std::max(m, std::abs(x[i] - y[i]));
+  return m;
+}
 }  // namespace
 
 TEST_CASE("MIC-PCG and multigrid-PCG solve the same masked variable-coefficient system", "[fluid][pressure]") {
@@ -81,12 +92,7 @@ TEST_CASE("MIC-PCG and multigrid-PCG solve the same masked variable-coefficient 
     mg_iters[static_cast<std::size_t>(idx)] = mg.solve(s.a, s.b.data(), x2.data(), 1e-12, 0.0);
     CHECK(max_residual(s.a, x1, s.b) <= 1e-12);
     CHECK(max_residual(s.a, x2, s.b) <= 1e-12);
-    double dmax = 0.0, xmax = 0.0;
-    for (std::size_t i = 0; i < m; ++i) {
-      dmax = std::max(dmax, std::abs(x1[i] - x2[i]));
-      xmax = std::max(xmax, std::abs(x1[i]));
-    }
-    CHECK(dmax <= 1e-9 * xmax);
+    CHECK(max_difference(x1, x2) <= 1e-9 * max_abs(x1));
     ++idx;
   }
   INFO("MIC iterations " << mic_iters[0] << " -> " << mic_iters[1] << ", multigrid " << mg_iters[0] << " -> " << mg_iters[1]);
@@ -162,12 +168,7 @@ TEST_CASE("multigrid K-cycle with flexible CG: the same solution in fewer iterat
     const int ik = k.solve(s.a, s.b.data(), x2.data(), 1e-12, 0.0);
     INFO("n = " << n << ": V-cycle " << iv << " iterations, K-cycle " << ik);
     CHECK(max_residual(s.a, x2, s.b) <= 1e-12);
-    double dmax = 0.0, xmax = 0.0;
-    for (std::size_t i = 0; i < m; ++i) {
-      dmax = std::max(dmax, std::abs(x1[i] - x2[i]));
-      xmax = std::max(xmax, std::abs(x1[i]));
-    }
-    CHECK(dmax <= 1e-9 * xmax);
+    CHECK(max_difference(x1, x2) <= 1e-9 * max_abs(x1));
     CHECK(ik <= iv);
     if (n > 8) CHECK(ik < iv);  // n = 8 has only one level between the finest and the coarsest
     k_iters[static_cast<std::size_t>(idx++)] = ik;
