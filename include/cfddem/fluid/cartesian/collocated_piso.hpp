@@ -90,6 +90,12 @@ namespace cfddem::fluid {
 class CollocatedPiso {
  public:
   static constexpr std::string_view name = "collocated_piso";
+  /// The cell and face loops of step() outside the pressure solver run with OpenMP from this many
+  /// fluid cells on (each loop is a few microseconds of work per thousand cells, so two threads
+  /// pay from a few thousand cells on). The results do not depend on the thread count: every cell
+  /// and face value is computed by the same operations whichever thread does it, and the only
+  /// reductions are maxima (exact in any order). The pressure solver has its own threshold.
+  static constexpr Index parallel_min_cells = 4000;
 
   struct Params {
     double cell_size = 0.0;         ///< cubic cell edge h [m]; every domain extent must be a multiple of it
@@ -201,45 +207,45 @@ class CollocatedPiso {
                             "; use dt <= " + detail::format_value(dt * prm_.max_courant / co) + " s or raise max_courant");
     check_void_fraction();
     const double t_new = t_ + dt;
-    std::copy(u_.data(), u_.data() + u_.size(), u_old_.data());
-    std::copy(phi_.begin(), phi_.end(), phi_old_.begin());
-    std::copy(epsf_.begin(), epsf_.end(), epsf_old_.begin());
+    // swaps, not copies: the predictor's first sweep reads U^old (solve_momentum), every phi_ face
+    // is rewritten before it is read (apply_inlet: inlet faces; correct_fields: the others), and
+    // update_face_eps rewrites every epsf_
+    u_.swap(u_old_);
+    phi_.swap(phi_old_);
+    epsf_.swap(epsf_old_);
     update_face_eps();
     void_fraction_rate(dt);
     apply_inlet(t_new);  // boundary values at the new time; the matrix still uses phi^old
-    assemble_momentum(dt);
     if (!gradp_current_) gauss_gradient();  // else: the last corrector's, from the same p
+    assemble_momentum(dt);                  // also packs b - V grad p for the predictor
     last_sweeps_ = solve_momentum();
     build_pressure_matrix();
     prepare_pressure_solver();
     ddt_correction(dt);
-    const double us = velocity_scale();
+    const double us = velocity_scale(u_);
     const double h = grid_.cell_size();
     last_piters_ = 0;
     gradp_current_ = false;
     for (int corr = 0; corr < prm_.n_correctors; ++corr) {
       const bool final_corr = corr + 1 == prm_.n_correctors;
-      compute_hbya();
-      flux_hbya();
-      pressure_rhs();
+      pressure_rhs();  // HbyA, phiHbyA and div(phiHbyA)
       if (final_corr && prm_.openfoam_final_tol > 0.0) last_piters_ += mg_.solve_normalised(rhs_.data(), p_.data(), prm_.openfoam_final_tol);
       else last_piters_ += solve_pressure(prm_.pressure_tol * us * h * h, final_corr ? 0.0 : prm_.pressure_rel_tol);
-      correct_flux();
-      gauss_gradient();
-      correct_velocity();
+      correct_fields();  // phi, grad p and U
     }
     gradp_current_ = true;
-    last_div_ = flux_divergence();
+    double rate = 0.0;
+    last_div_ = divergence_and_rate(rate);
     if (!std::isfinite(last_div_))
       throw NumericalError("CollocatedPiso::step: non-finite field at step " + std::to_string(steps_ + 1) +
                            ", t = " + detail::format_value(t_new) + " s");
-    std::copy(eps_old_.begin(), eps_old_.end(), eps_oo_.begin());
+    eps_oo_.swap(eps_old_);  // eps_ itself stays in place: the user holds spans of it
     std::copy(eps_.begin(), eps_.end(), eps_old_.begin());
     t_ = t_new;
     ++steps_;
     scatter_pressure();
     update_cell_fields(dt);
-    rate_ = compute_cell_rate();  // phi is fixed until the next step: courant_number and its check reuse it
+    rate_ = rate;  // phi is fixed until the next step: courant_number and its check reuse it
     rate_valid_ = true;
   }
 
@@ -428,14 +434,12 @@ class CollocatedPiso {
       if (side_[k] == side_interior) gcs6_[k] = gcn6_[k] = 0.5;
       if (side_[k] == side_outlet) gcs6_[k] = 0.0;
     }
-    ap_.assign(sm, 0.0);
     rau_.assign(sm, 0.0);
     wrau_.assign(sm, 0.0);
     erau_.assign(sm, 0.0);
     gp_.assign(sm, 1.0);
     deps_.assign(sm, 0.0);
     dcons_.assign(sm, 0.0);
-    a_.assign(6 * sm, 0.0);
     p_.assign(sm, 0.0);
     rhs_.assign(sm, 0.0);
     red_.clear();
@@ -453,6 +457,19 @@ class CollocatedPiso {
     rb_a_.assign(6 * sm, 0.0);
     rb_rhs_.assign(3 * sm, 0.0);
     rb_ap_.assign(sm, 0.0);
+    rbpos_.assign(sm, 0);
+    for (std::size_t r = 0; r < sm; ++r) rbpos_[static_cast<std::size_t>(rb_[r])] = static_cast<std::int32_t>(r);
+    // faces are numbered by owner: interior faces of owner q in [ifirst_[q], ifirst_[q + 1]),
+    // boundary faces of q in [bfirst_[q], bfirst_[q + 1])
+    ifirst_.assign(sm + 1, 0);
+    bfirst_.assign(sm + 1, 0);
+    for (Index f = 0; f < nf_; ++f) ++(f < nfi_ ? ifirst_ : bfirst_)[static_cast<std::size_t>(fo_[static_cast<std::size_t>(f)]) + 1];
+    bfirst_[0] = static_cast<std::int32_t>(nfi_);
+    for (std::size_t q = 0; q < sm; ++q) {
+      ifirst_[q + 1] += ifirst_[q];
+      bfirst_[q + 1] += bfirst_[q];
+    }
+    par_ = m_ >= parallel_min_cells;
   }
 
   void setup_inlets() {
@@ -554,16 +571,27 @@ class CollocatedPiso {
   }
 
   void check_void_fraction() const {
-    for (Index c = 0; c < grid_.size(); ++c) {
+    // first offending cell (in index order, as a plain loop would find it), then the message
+    const Index nc = grid_.size();
+    Index bad = nc;
+#ifdef _OPENMP
+#pragma omp parallel for reduction(min : bad) schedule(static) if(par_)
+#endif
+    for (Index c = 0; c < nc; ++c) {
       const double e = eps_[static_cast<std::size_t>(c)];
-      if (!(e > 0.0 && e <= 1.0) && grid_.is_fluid(c))
-        throw InvalidArgument("CollocatedPiso::step: void_fraction()[" + std::to_string(c) + "] = " + detail::format_value(e) +
-                              " out of range (0, 1]; the fluid fraction of a fluid cell must be positive and at most 1");
+      if (!(e > 0.0 && e <= 1.0) && grid_.is_fluid(c)) bad = std::min(bad, c);
     }
+    if (bad < nc)
+      throw InvalidArgument("CollocatedPiso::step: void_fraction()[" + std::to_string(bad) + "] = " +
+                            detail::format_value(eps_[static_cast<std::size_t>(bad)]) +
+                            " out of range (0, 1]; the fluid fraction of a fluid cell must be positive and at most 1");
   }
 
   /// Face fluid fractions: the two-cell mean inside, the cell value on boundary faces.
   void update_face_eps() {
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static) if(par_)
+#endif
     for (Index f = 0; f < nf_; ++f) {
       const auto sf = static_cast<std::size_t>(f);
       const double eo = eps_[static_cast<std::size_t>(cells_[static_cast<std::size_t>(fo_[sf])])];
@@ -573,6 +601,9 @@ class CollocatedPiso {
   /// V d eps/dt per cell (continuity) and the momentum consistency term (see assemble_momentum).
   void void_fraction_rate(double dt) {
     const double vdt = std::pow(grid_.cell_size(), 3) / dt;
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static) if(par_)
+#endif
     for (Index q = 0; q < m_; ++q) {
       const auto c = static_cast<std::size_t>(cells_[static_cast<std::size_t>(q)]);
       const double now = eps_[c] - eps_old_[c], before = eps_old_[c] - eps_oo_[c];
@@ -581,7 +612,6 @@ class CollocatedPiso {
       dcons_[static_cast<std::size_t>(q)] = vdt * (now - (prm_.ddt_void_fraction ? before : 0.0));
     }
   }
-
   /// Inlet boundary values (vector U_b per inlet face) and inlet fluxes at time @p t.
   void apply_inlet(double t) {
     rate_valid_ = false;
@@ -621,17 +651,23 @@ class CollocatedPiso {
     const double h = grid_.cell_size(), vol = h * h * h, nu = prm_.nu, rho = prm_.rho;
     const double dnu = nu * h;
     const bool model_a = prm_.model == ModelType::A;
+    const double* gx = gradp_.data();
+    const double vol_p = std::pow(h, 3);  // the predictor's V (pow may differ from h * h * h in the last bit)
+    // a_N, a_P and the predictor's b - V g grad p go straight to the cell's place in the arrays
+    // packed in colour order, which the sweeps read (grad p is the present one: step() computes it
+    // first)
 #ifdef _OPENMP
-#pragma omp parallel for schedule(static) if(m_ >= parallel_min_work)
+#pragma omp parallel for schedule(static) if(par_)
 #endif
     for (Index q = 0; q < m_; ++q) {
+      const auto sr = static_cast<std::size_t>(rbpos_[static_cast<std::size_t>(q)]);
       const auto c = static_cast<Index>(cells_[static_cast<std::size_t>(q)]);
       const double k = ksl_[static_cast<std::size_t>(c)] / rho;
       const double e = eps_[static_cast<std::size_t>(c)], eo = eps_old_[static_cast<std::size_t>(c)];
       const double ew = model_a ? e : 1.0;  // eps of the cell's wall and inlet faces in the viscous term
       double ap = e * vol / dt + k * vol - dcons_[static_cast<std::size_t>(q)];
       Vec3 b = eo * vol / dt * u_old_.col(q) + k * vol * us_.col(c) + vol / rho * force_.col(c);
-      double* aq = &a_[static_cast<std::size_t>(6 * q)];
+      double* aq = &rb_a_[6 * sr];
       for (int s = 0; s < 6; ++s) {
         aq[s] = 0.0;
         switch (side_[static_cast<std::size_t>(6 * q + s)]) {
@@ -655,73 +691,114 @@ class CollocatedPiso {
           default: break;
         }
       }
-      ap_[static_cast<std::size_t>(q)] = ap;
-      rau_[static_cast<std::size_t>(q)] = vol / ap;
-      gp_[static_cast<std::size_t>(q)] = model_a ? e : 1.0;
-      wrau_[static_cast<std::size_t>(q)] = (model_a ? e * e : e) * rau_[static_cast<std::size_t>(q)];
-      erau_[static_cast<std::size_t>(q)] = e * rau_[static_cast<std::size_t>(q)];  // ddt coefficient is eps V/dt
+      const auto sq = static_cast<std::size_t>(q);
+      rb_ap_[sr] = ap;
+      rau_[sq] = vol / ap;
+      const double g = model_a ? e : 1.0;
+      gp_[sq] = g;
+      wrau_[sq] = (model_a ? e * e : e) * rau_[sq];
+      erau_[sq] = e * rau_[sq];  // ddt coefficient is eps V/dt
       b_.col(q) = b;
+      const double w = vol_p * g;
+      for (std::size_t d = 0; d < 3; ++d) rb_rhs_[3 * sr + d] = b[static_cast<Index>(d)] - w * gx[3 * sq + d];
     }
   }
 
   /// Gauss linear gradient of p into gradp_ (p_f: mean inside, p_P on walls and inlet, 0 on outlets).
   void gauss_gradient() {
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static) if(par_)
+#endif
+    for (Index q = 0; q < m_; ++q) gauss_gradient_cell(static_cast<std::size_t>(q));
+  }
+  void gauss_gradient_cell(std::size_t sq) noexcept {
+    // branch-free face values p_f = cs p_P + cn p_N: (1/2, 1/2) inside, (1, 0) on walls and
+    // inlets, (0, 0) on outlets; 0.5 pp + 0.5 pn is 0.5 (pp + pn) exactly
     const double h = grid_.cell_size();
     const double* p = p_.data();
     double* g = gradp_.data();
-#ifdef _OPENMP
-#pragma omp parallel for schedule(static) if(m_ >= parallel_min_work)
-#endif
-    for (Index q = 0; q < m_; ++q) {
-      // branch-free face values p_f = cs p_P + cn p_N: (1/2, 1/2) inside, (1, 0) on walls and
-      // inlets, (0, 0) on outlets; 0.5 pp + 0.5 pn is 0.5 (pp + pn) exactly
-      const auto sq = static_cast<std::size_t>(q);
-      const double pp = p[sq];
-      const double* cs = &gcs6_[6 * sq];
-      const std::int32_t* nq = &nbp_[6 * sq];
-      for (std::size_t ax = 0; ax < 3; ++ax) {
-        const double pf0 = cs[2 * ax] * pp + gcn6_[6 * sq + 2 * ax] * p[nq[2 * ax]];
-        const double pf1 = cs[2 * ax + 1] * pp + gcn6_[6 * sq + 2 * ax + 1] * p[nq[2 * ax + 1]];
-        g[3 * sq + ax] = (pf1 - pf0) / h;
-      }
+    const double pp = p[sq];
+    const double* cs = &gcs6_[6 * sq];
+    const double* cn = &gcn6_[6 * sq];
+    const std::int32_t* nq = &nbp_[6 * sq];
+    for (std::size_t ax = 0; ax < 3; ++ax) {
+      const double pf0 = cs[2 * ax] * pp + cn[2 * ax] * p[nq[2 * ax]];
+      const double pf1 = cs[2 * ax + 1] * pp + cn[2 * ax + 1] * p[nq[2 * ax + 1]];
+      g[3 * sq + ax] = (pf1 - pf0) / h;
     }
   }
 
-  /// Momentum predictor a_P U_P - sum a_N U_N = b_P - V grad p: red-black Gauss-Seidel. The
-  /// coefficients, the sweep-invariant right-hand side b - V grad p and a_P are first packed in
-  /// colour order (red cells, then black), so that each half-sweep reads them contiguously; only U
-  /// is gathered. The same operations in the same order as the cell-by-cell form: the same result.
+  /// Momentum predictor a_P U_P - sum a_N U_N = b_P - V grad p: red-black Gauss-Seidel over the
+  /// coefficients packed in colour order (red cells, then black; assemble_momentum), so that each
+  /// half-sweep reads them contiguously and only U is gathered. Each sweep does the black cells
+  /// first, then the red ones: that is what the previous `std::max(colour_sweep(red),
+  /// colour_sweep(black))` did when compiled with g++ (which evaluated the second argument first;
+  /// the order was unspecified, clang++ did red first), so the g++ results stay bit for bit. The
+  /// start value is U^old, which step() has swapped into u_old_: the first black half-sweep reads
+  /// it there (and the red cells' values are copied over), so U^old is never copied as a whole.
+  /// One parallel region for all sweeps; the largest change is a maximum over the threads'
+  /// partial maxima (exact in any order), so the result does not depend on the thread count.
   int solve_momentum() {
-    const double vol = std::pow(grid_.cell_size(), 3);
-    const double tol = prm_.momentum_tol * velocity_scale();
+    const double tol = prm_.momentum_tol * velocity_scale(u_old_);  // U^old: u_ before the swap
     const Index nrb = static_cast<Index>(rb_.size());
-    {
-      const double* gx = gradp_.data();
-      const double* bx = b_.data();
+    const int max_sweeps = prm_.momentum_max_sweeps;
+    int sweeps = 0;
+    double chg[3] = {0.0, 0.0, 0.0};  // sweep s collects in chg[s % 3], which is reset two sweeps ahead
 #ifdef _OPENMP
-#pragma omp parallel for schedule(static) if(nrb >= parallel_min_work)
+#pragma omp parallel if(par_)
 #endif
-      for (Index r = 0; r < nrb; ++r) {
-        const auto sr = static_cast<std::size_t>(r);
-        const auto q = static_cast<std::size_t>(rb_[sr]);
-        const double* aq = &a_[6 * q];
-        double* ar = &rb_a_[6 * sr];
-        for (int k = 0; k < 6; ++k) ar[k] = aq[k];
-        const double w = vol * gp_[q];
-        for (int d = 0; d < 3; ++d) rb_rhs_[3 * sr + static_cast<std::size_t>(d)] = bx[3 * q + static_cast<std::size_t>(d)] - w * gx[3 * q + static_cast<std::size_t>(d)];
-        rb_ap_[sr] = ap_[q];
+    {
+      for (int s = 1;; ++s) {
+        double loc = 0.0;
+        if (s == 1) {
+          copy_old(0, nred_);  // no barrier needed: the black half reads u_old_ only
+          loc = colour_sweep(nred_, nrb, u_old_.data());
+        } else {
+          loc = colour_sweep(nred_, nrb, u_.data());
+        }
+#ifdef _OPENMP
+#pragma omp barrier
+#endif
+        loc = std::max(loc, colour_sweep(0, nred_, u_.data()));
+        double& cs = chg[s % 3];
+#ifdef _OPENMP
+#pragma omp critical(cfddem_collocated_sweep)
+#endif
+        cs = std::max(cs, loc);
+#ifdef _OPENMP
+#pragma omp barrier
+#endif
+        const double change = cs;
+#ifdef _OPENMP
+#pragma omp master
+#endif
+        {
+          chg[(s + 1) % 3] = 0.0;
+          sweeps = s;
+        }
+        if (change <= tol || s >= max_sweeps) break;
       }
     }
-    int sweep = 0;
-    while (sweep < prm_.momentum_max_sweeps) {
-      ++sweep;
-      const double change = std::max(colour_sweep(0, nred_), colour_sweep(nred_, nrb));
-      if (change <= tol) break;
-    }
-    return sweep;
+    return sweeps;
   }
-  /// One Gauss-Seidel pass over the packed cells [r0, r1) of one colour; returns the largest change.
-  double colour_sweep(Index r0, Index r1) {
+  /// U^old into u_ for the packed cells [r0, r1) (a work-shared loop without a barrier).
+  void copy_old(Index r0, Index r1) noexcept {
+    double* u = u_.data();
+    const double* uo = u_old_.data();
+#ifdef _OPENMP
+#pragma omp for schedule(static) nowait
+#endif
+    for (Index r = r0; r < r1; ++r) {
+      const auto q = 3 * static_cast<std::size_t>(rb_[static_cast<std::size_t>(r)]);
+      u[q] = uo[q];
+      u[q + 1] = uo[q + 1];
+      u[q + 2] = uo[q + 2];
+    }
+  }
+  /// One Gauss-Seidel pass over the packed cells [r0, r1) of one colour, reading the other colour
+  /// (and the cell's own old value) from @p uin and writing u_; returns this thread's largest
+  /// change. A work-shared loop without a barrier (called inside or outside a parallel region).
+  double colour_sweep(Index r0, Index r1, const double* uin) noexcept {
     double change = 0.0;
     double* u = u_.data();
     const std::int32_t* cell = rb_.data();
@@ -730,7 +807,7 @@ class CollocatedPiso {
     const double* rhs = rb_rhs_.data();
     const double* ap = rb_ap_.data();
 #ifdef _OPENMP
-#pragma omp parallel for reduction(max : change) schedule(static) if(r1 - r0 >= parallel_min_work)
+#pragma omp for schedule(static) nowait
 #endif
     for (Index r = r0; r < r1; ++r) {
       const auto sr = static_cast<std::size_t>(r);
@@ -738,15 +815,17 @@ class CollocatedPiso {
       const double* ar = a + 6 * sr;
       double s0 = rhs[3 * sr], s1 = rhs[3 * sr + 1], s2 = rhs[3 * sr + 2];
       for (int k = 0; k < 6; ++k) {
-        const double* un = u + 3 * static_cast<std::size_t>(nr[k]);
+        const double* un = uin + 3 * static_cast<std::size_t>(nr[k]);
         s0 += ar[k] * un[0];
         s1 += ar[k] * un[1];
         s2 += ar[k] * un[2];
       }
       const double d = ap[sr];
-      double* uq = u + 3 * static_cast<std::size_t>(cell[sr]);
+      const auto c3 = 3 * static_cast<std::size_t>(cell[sr]);
+      const double* uo = uin + c3;
+      double* uq = u + c3;
       const double v0 = s0 / d, v1 = s1 / d, v2 = s2 / d;
-      change = std::max(change, std::max(std::max(std::abs(v0 - uq[0]), std::abs(v1 - uq[1])), std::abs(v2 - uq[2])));
+      change = std::max(change, std::max(std::max(std::abs(v0 - uo[0]), std::abs(v1 - uo[1])), std::abs(v2 - uo[2])));
       uq[0] = v0;
       uq[1] = v1;
       uq[2] = v2;
@@ -769,7 +848,7 @@ class CollocatedPiso {
       ddtc_[sf] = c * corr / dt;
     };
 #ifdef _OPENMP
-#pragma omp parallel for schedule(static) if(nf_ >= parallel_min_work)
+#pragma omp parallel for schedule(static) if(par_)
 #endif
     for (Index f = 0; f < nfi_; ++f) {
       const auto sf = static_cast<std::size_t>(f);
@@ -783,123 +862,178 @@ class CollocatedPiso {
     }
   }
 
-  void compute_hbya() {
+  /// Corrector, before the pressure solve: HbyA, phiHbyA (eps_f phiHbyA into phib_; inlet faces:
+  /// the inlet flux) and the pressure right-hand side -(div(phiHbyA) + V d eps/dt), in one
+  /// parallel region.
+  void pressure_rhs() {
+    const double h2 = grid_.cell_size() * grid_.cell_size();
+    const double* hb = hbya_.data();
 #ifdef _OPENMP
-#pragma omp parallel for schedule(static) if(m_ >= parallel_min_work)
+#pragma omp parallel if(par_)
 #endif
-    for (Index q = 0; q < m_; ++q) hbya_.col(q) = neighbour_sum(q, b_.col(q)) / ap_[static_cast<std::size_t>(q)];
+    {
+#ifdef _OPENMP
+#pragma omp for schedule(static)
+#endif
+      for (Index q = 0; q < m_; ++q) compute_hbya(q);
+#ifdef _OPENMP
+#pragma omp for schedule(static) nowait
+#endif
+      for (Index f = 0; f < nfi_; ++f) {
+        const auto sf = static_cast<std::size_t>(f);
+        const std::size_t ax = fa_[sf];
+        const auto o = static_cast<std::size_t>(fo_[sf]), n = static_cast<std::size_t>(fn_[sf]);
+        phib_[sf] = epsf_[sf] * (0.5 * (hb[3 * o + ax] + hb[3 * n + ax]) * h2 + 0.5 * (erau_[o] + erau_[n]) * ddtc_[sf]);
+      }
+#ifdef _OPENMP
+#pragma omp for schedule(static)
+#endif
+      for (Index f = nfi_; f < nf_; ++f) {
+        const auto sf = static_cast<std::size_t>(f);
+        const int ax = fa_[sf];
+        const auto o = static_cast<Index>(fo_[sf]);
+        if (fkind_[static_cast<std::size_t>(f - nfi_)] == side_outlet) {
+          phib_[sf] = epsf_[sf] * (double(fs_[sf]) * hbya_(ax, o) * h2 + erau_[static_cast<std::size_t>(o)] * ddtc_[sf]);
+        } else {
+          phib_[sf] = phi_[sf];
+        }
+      }
+#ifdef _OPENMP
+#pragma omp for schedule(static)
+#endif
+      for (Index q = 0; q < m_; ++q) rhs_[static_cast<std::size_t>(q)] = -(cell_outflow(phib_, q) + deps_[static_cast<std::size_t>(q)]);
+    }
   }
 
-  /// @p s + sum_N a_N U_N of compact cell q, added in side order, without branches: the sides
+  /// HbyA_q = (b_q + sum_N a_N U_N) / a_P, the sum in side order without branches: the sides
   /// without a neighbour have a_N = 0 and point at q itself (adding 0 * U_q leaves the sum as it
-  /// is, so the result is that of skipping them).
-  [[nodiscard]] Vec3 neighbour_sum(Index q, const Vec3& s) const noexcept {
-    const double* aq = &a_[static_cast<std::size_t>(6 * q)];
-    const std::int32_t* nq = &nbp_[static_cast<std::size_t>(6 * q)];
+  /// is, so the result is that of skipping them). Reads the coefficients in colour order.
+  void compute_hbya(Index q) noexcept {
+    const auto sq = static_cast<std::size_t>(q);
+    const auto r = static_cast<std::size_t>(rbpos_[sq]);
+    const double* aq = &rb_a_[6 * r];
+    const std::int32_t* nq = &rb_nb_[6 * r];
     const double* u = u_.data();
-    double s0 = s[0], s1 = s[1], s2 = s[2];
+    const double* b = b_.data() + 3 * sq;
+    double s0 = b[0], s1 = b[1], s2 = b[2];
     for (int k = 0; k < 6; ++k) {
-      const double* un = u + 3 * nq[k];
+      const double* un = u + 3 * static_cast<std::size_t>(nq[k]);
       s0 += aq[k] * un[0];
       s1 += aq[k] * un[1];
       s2 += aq[k] * un[2];
     }
-    return Vec3(s0, s1, s2);
+    const double d = rb_ap_[r];
+    double* hq = hbya_.data() + 3 * sq;
+    hq[0] = s0 / d;
+    hq[1] = s1 / d;
+    hq[2] = s2 / d;
   }
 
-  /// eps_f phiHbyA into phib_ (inlet faces: the inlet flux).
-  void flux_hbya() {
-    const double h2 = grid_.cell_size() * grid_.cell_size();
-    const double* hb = hbya_.data();
-#ifdef _OPENMP
-#pragma omp parallel for schedule(static) if(nf_ >= parallel_min_work)
-#endif
-    for (Index f = 0; f < nfi_; ++f) {
-      const auto sf = static_cast<std::size_t>(f);
-      const std::size_t ax = fa_[sf];
-      const auto o = static_cast<std::size_t>(fo_[sf]), n = static_cast<std::size_t>(fn_[sf]);
-      phib_[sf] = epsf_[sf] * (0.5 * (hb[3 * o + ax] + hb[3 * n + ax]) * h2 + 0.5 * (erau_[o] + erau_[n]) * ddtc_[sf]);
-    }
-    for (Index f = nfi_; f < nf_; ++f) {
-      const auto sf = static_cast<std::size_t>(f);
-      const int ax = fa_[sf];
-      const auto o = static_cast<Index>(fo_[sf]);
-      if (fkind_[static_cast<std::size_t>(f - nfi_)] == side_outlet) {
-        phib_[sf] = epsf_[sf] * (double(fs_[sf]) * hbya_(ax, o) * h2 + erau_[static_cast<std::size_t>(o)] * ddtc_[sf]);
-      } else {
-        phib_[sf] = phi_[sf];
-      }
-    }
-  }
-
+  /// Pressure matrix laplacian(mean(g eps rAU), p), row by row: each diagonal sums its face
+  /// coefficients in face order (lower neighbours in -z, -y, -x order, then the own faces in
+  /// +x, +y, +z order, then the outlet faces), as the face-by-face assembly did.
   void build_pressure_matrix() {
     const double h = grid_.cell_size();
-    std::fill(pmat_.diag.begin(), pmat_.diag.end(), 0.0);
-    for (Index f = 0; f < nfi_; ++f) {
-      const auto sf = static_cast<std::size_t>(f);
-      const auto o = static_cast<std::size_t>(fo_[sf]), n = static_cast<std::size_t>(fn_[sf]);
-      const double k = 0.5 * (wrau_[o] + wrau_[n]) * h;
-      pmat_.diag[o] += k;
-      pmat_.diag[n] += k;
-      pmat_.upper_coef[3 * o + fa_[sf]] = -k;
-    }
-    for (Index f = nfi_; f < nf_; ++f)
-      if (fkind_[static_cast<std::size_t>(f - nfi_)] == side_outlet) {
-        const auto o = static_cast<std::size_t>(fo_[static_cast<std::size_t>(f)]);
-        pmat_.diag[o] += 2.0 * h * wrau_[o];
-      }
-  }
-
-  void pressure_rhs() {
 #ifdef _OPENMP
-#pragma omp parallel for schedule(static) if(m_ >= parallel_min_work)
+#pragma omp parallel for schedule(static) if(par_)
 #endif
-    for (Index q = 0; q < m_; ++q) rhs_[static_cast<std::size_t>(q)] = -(cell_outflow(phib_, q) + deps_[static_cast<std::size_t>(q)]);
+    for (Index q = 0; q < m_; ++q) {
+      const auto sq = static_cast<std::size_t>(q);
+      double d = 0.0;
+      for (int k : {4, 2, 0}) {
+        const auto s = 6 * sq + static_cast<std::size_t>(k);
+        if (side_[s] != side_interior) continue;
+        const auto o = static_cast<std::size_t>(nb_[s]);
+        d += 0.5 * (wrau_[o] + wrau_[sq]) * h;
+      }
+      for (std::size_t ax = 0; ax < 3; ++ax) {
+        const auto s = 6 * sq + 2 * ax + 1;
+        if (side_[s] != side_interior) continue;
+        const auto n = static_cast<std::size_t>(nb_[s]);
+        const double k = 0.5 * (wrau_[sq] + wrau_[n]) * h;
+        d += k;
+        pmat_.upper_coef[3 * sq + ax] = -k;
+      }
+      for (auto f = bfirst_[sq]; f < bfirst_[sq + 1]; ++f)
+        if (fkind_[static_cast<std::size_t>(f - nfi_)] == side_outlet) d += 2.0 * h * wrau_[sq];
+      pmat_.diag[sq] = d;
+    }
   }
 
-  /// phi = phiHbyA - pEqn.flux().
-  void correct_flux() {
+  /// Corrector, after the pressure solve: phi = phiHbyA - pEqn.flux() on the faces the cell owns,
+  /// the Gauss gradient and U = HbyA - rAU g grad p, cell by cell in one pass.
+  void correct_fields() {
     rate_valid_ = false;
     const double h = grid_.cell_size();
+    double* u = u_.data();
+    const double* hb = hbya_.data();
+    const double* g = gradp_.data();
 #ifdef _OPENMP
-#pragma omp parallel for schedule(static) if(nf_ >= parallel_min_work)
+#pragma omp parallel for schedule(static) if(par_)
 #endif
-    for (Index f = 0; f < nfi_; ++f) {
-      const auto sf = static_cast<std::size_t>(f);
-      const auto o = static_cast<std::size_t>(fo_[sf]), n = static_cast<std::size_t>(fn_[sf]);
-      phi_[sf] = phib_[sf] - 0.5 * (wrau_[o] + wrau_[n]) * h * (p_[n] - p_[o]);
+    for (Index q = 0; q < m_; ++q) {
+      const auto sq = static_cast<std::size_t>(q);
+      for (auto f = ifirst_[sq]; f < ifirst_[sq + 1]; ++f) {
+        const auto sf = static_cast<std::size_t>(f);
+        const auto n = static_cast<std::size_t>(fn_[sf]);
+        phi_[sf] = phib_[sf] - 0.5 * (wrau_[sq] + wrau_[n]) * h * (p_[n] - p_[sq]);
+      }
+      for (auto f = bfirst_[sq]; f < bfirst_[sq + 1]; ++f) {
+        const auto sf = static_cast<std::size_t>(f);
+        if (fkind_[static_cast<std::size_t>(f - nfi_)] == side_outlet) phi_[sf] = phib_[sf] + 2.0 * h * wrau_[sq] * p_[sq];
+      }
+      gauss_gradient_cell(sq);
+      const double c = rau_[sq] * gp_[sq];
+      for (std::size_t d = 0; d < 3; ++d) u[3 * sq + d] = hb[3 * sq + d] - c * g[3 * sq + d];
     }
-    for (Index f = nfi_; f < nf_; ++f) {
-      const auto sf = static_cast<std::size_t>(f);
-      const auto o = static_cast<std::size_t>(fo_[sf]);
-      if (fkind_[static_cast<std::size_t>(f - nfi_)] == side_outlet) phi_[sf] = phib_[sf] + 2.0 * h * wrau_[o] * p_[o];
-    }
-  }
-
-  void correct_velocity() {
-#ifdef _OPENMP
-#pragma omp parallel for schedule(static) if(m_ >= parallel_min_work)
-#endif
-    for (Index q = 0; q < m_; ++q)
-      u_.col(q) = hbya_.col(q) - rau_[static_cast<std::size_t>(q)] * gp_[static_cast<std::size_t>(q)] * gradp_.col(q);
   }
 
   void scatter_pressure() {
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static) if(par_)
+#endif
     for (Index q = 0; q < m_; ++q) p_grid_[static_cast<std::size_t>(cells_[static_cast<std::size_t>(q)])] = p_[static_cast<std::size_t>(q)];
   }
 
-  [[nodiscard]] double velocity_scale() const noexcept {
-    // the largest |component| over all cells: a flat pass with four partial maxima (max is exact,
-    // so the order does not matter)
-    double m4[4] = {inlet_peak_ * inlet_.ramp_factor(t_, ramp_time_), 0.0, 0.0, 0.0};
+  /// The largest |component| of @p u over all cells, at least the inlet value (1 if all are 0).
+  [[nodiscard]] double velocity_scale(const Vec3Field& uf) const noexcept {
+    double mx = inlet_peak_ * inlet_.ramp_factor(t_, ramp_time_);
+    const double* u = uf.data();
+#ifdef _OPENMP
+#pragma omp parallel for reduction(max : mx) schedule(static) if(par_)
+#endif
+    for (Index q = 0; q < m_; ++q) {
+      const auto i = 3 * static_cast<std::size_t>(q);
+      mx = std::max(mx, std::max(std::max(std::abs(u[i]), std::abs(u[i + 1])), std::abs(u[i + 2])));
+    }
+    return mx > 0.0 ? mx : 1.0;
+  }
+  [[nodiscard]] double velocity_scale() const noexcept { return velocity_scale(u_); }
+  /// flux_divergence() and compute_cell_rate() of the present phi in one pass: returns the first,
+  /// stores the second in @p rate.
+  [[nodiscard]] double divergence_and_rate(double& rate) const noexcept {
+    double mdiv = 0.0, mrate = 0.0, mu = inlet_peak_ * inlet_.ramp_factor(t_, ramp_time_);
     const double* u = u_.data();
-    const auto n = static_cast<std::size_t>(3 * m_);
-    std::size_t i = 0;
-    for (; i + 4 <= n; i += 4)
-      for (std::size_t j = 0; j < 4; ++j) m4[j] = std::max(m4[j], std::abs(u[i + j]));
-    for (; i < n; ++i) m4[0] = std::max(m4[0], std::abs(u[i]));
-    const double s = std::max(std::max(m4[0], m4[1]), std::max(m4[2], m4[3]));
-    return s > 0.0 ? s : 1.0;
+    const double* v = phi_.data();
+#ifdef _OPENMP
+#pragma omp parallel for reduction(max : mdiv, mrate, mu) schedule(static) if(par_)
+#endif
+    for (Index q = 0; q < m_; ++q) {
+      const auto sq = static_cast<std::size_t>(q);
+      const double* w = &sw6_[6 * sq];
+      const std::int32_t* f = &sf6_[6 * sq];
+      double s = 0.0, a = 0.0;
+      for (int k = 0; k < 6; ++k) {
+        s += w[k] * v[f[k]];
+        a += std::abs(w[k] * v[f[k]]);
+      }
+      mdiv = std::max(mdiv, std::abs(s + deps_[sq]));
+      mrate = std::max(mrate, a);
+      mu = std::max(mu, std::max(std::max(std::abs(u[3 * sq]), std::abs(u[3 * sq + 1])), std::abs(u[3 * sq + 2])));
+    }
+    const double h = grid_.cell_size();
+    rate = 0.5 * mrate / std::pow(h, 3);
+    return mdiv / ((mu > 0.0 ? mu : 1.0) * h * h);
   }
   /// max over cells of sum_faces |phi_f| / (2 V) [1/s].
   [[nodiscard]] double max_cell_rate() const noexcept { return rate_valid_ ? rate_ : compute_cell_rate(); }
@@ -914,7 +1048,6 @@ class CollocatedPiso {
     }
     return 0.5 * mx / std::pow(grid_.cell_size(), 3);
   }
-
   // ---- cell-centred fields with ghosts for the point queries
   /// Marks the query fields stale; they are recomputed from U, U^old and p on the first query
   /// (DU/Dt over @p dt, no time term for dt = 0). The step itself never reads them.
@@ -1090,13 +1223,16 @@ class CollocatedPiso {
   std::vector<double> phi_, phi_old_, phib_, ddtc_;  ///< superficial fluxes eps_f U_f . S_f; ddtCorr
   std::vector<double> epsf_, epsf_old_;              ///< face fluid fraction now and at the last step
   Eigen::Matrix<double, 3, Eigen::Dynamic> u_, u_old_, hbya_, b_, gradp_;
-  std::vector<double> ap_, rau_, a_, p_, rhs_;
+  std::vector<double> rau_, p_, rhs_;
   std::vector<double> wrau_, erau_, gp_;  ///< eps^2 rAU (A) or eps rAU (B); eps rAU (ddtCorr); eps (A) or 1 (B)
   std::vector<double> deps_, dcons_;                 ///< V d eps/dt (continuity); momentum consistency term
   std::vector<std::int32_t> red_, black_;
   std::vector<std::int32_t> rb_, rb_nb_;     ///< cells in colour order (red, then black); their padded links
   std::vector<double> rb_a_, rb_rhs_, rb_ap_;  ///< a_N, b - V grad p and a_P packed in colour order
+  std::vector<std::int32_t> rbpos_;            ///< compact cell -> its position in colour order
+  std::vector<std::int32_t> ifirst_, bfirst_;  ///< per cell: first owned interior / boundary face
   Index nred_ = 0;
+  bool par_ = false;  ///< m_ >= parallel_min_cells: OpenMP in the loops of step()
 
   std::vector<double> eps_, eps_old_, eps_oo_, ksl_, p_grid_;
   Vec3Field us_, force_;
