@@ -2,8 +2,8 @@
 // CollocatedPiso (icoFoam's discretisation): the developed duct against the exact discrete 2-D
 // solution with the half-cell wall gradient, divergence of the face fluxes after every step (also
 // with eps changing in time), rest stays rest, the implicit Ksl slip decay (also the MODEL.md 8.3
-// one-cell example with eps < 1), uniform eps in model A, interpolation of linear fields, and the
-// bad-input errors. The duct-cavity comparison with OpenFOAM itself is bench/fluid/compare_openfoam.sh.
+// one-cell example with eps < 1), uniform eps in model A, interpolation of linear fields, the
+// bad-input errors, and the same fields bit for bit with 1, 2 and 3 OpenMP threads. The duct-cavity comparison with OpenFOAM itself is bench/fluid/compare_openfoam.sh.
 #include <cfddem/analysis/friction_factor.hpp>
 #include <cfddem/fluid/cartesian/collocated_piso.hpp>
 #include <cfddem/geometry/duct_cavity.hpp>
@@ -16,6 +16,10 @@
 #include <cmath>
 #include <random>
 #include <vector>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 using namespace cfddem;
 using Catch::Matchers::WithinAbs;
@@ -181,6 +185,59 @@ TEST_CASE("collocated: face-flux divergence below 1e-10 after every step", "[flu
     CHECK_THAT(out, WithinAbs(0.0, 1e-8 * s.inlet_flow()));
     CHECK(s.inlet_flow() > 0.0);
   }
+}
+
+TEST_CASE("collocated: the fields do not depend on the OpenMP thread count, bit for bit", "[fluid][collocated]") {
+  // 8 cells per Dh: 4864 fluid cells, above parallel_min_cells, so the loops of step() are
+  // parallel. Model A with eps and Ksl changing every step (every term of the step is non-trivial);
+  // the same 8 steps with 1, 2 and 3 threads (3: uneven static partitions) must give identical p,
+  // phi and U (each value is computed by the same operations on any thread; the reductions are
+  // maxima). Without OpenMP there is nothing to compare.
+#ifndef _OPENMP
+  WARN("built without OpenMP: thread-count independence not tested");
+#else
+  auto run = [](int threads) {
+    const int before = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    fluid::CollocatedPiso::Params p;
+    p.cell_size = 0.02 / 8;
+    p.nu = 1.0023e-6;
+    auto in = uniform_inlet(0.0250575);
+    in.shape = fluid::InletShape::fully_developed_duct;
+    in.start = fluid::StartUp::sudden;
+    fluid::CollocatedPiso s(geometry::duct_cavity(), in, p);
+    REQUIRE(s.grid().fluid_count() >= fluid::CollocatedPiso::parallel_min_cells);
+    const double dt = 0.11 * p.cell_size / in.u_mean;
+    for (int k = 0; k < 8; ++k) {
+      auto e = s.void_fraction();
+      auto ksl = s.exchange_coefficient();
+      for (Index c = 0; c < s.grid().size(); ++c) {
+        const Vec3 x = s.grid().centre(c);
+        e[static_cast<std::size_t>(c)] = 0.9 + 0.02 * std::sin(300.0 * x.x() + 200.0 * x.z() + 0.3 * k);
+        ksl[static_cast<std::size_t>(c)] = 50.0 * (1.0 + std::cos(400.0 * x.y()));
+      }
+      s.particle_velocity().setConstant(0.001);
+      if (k == 0) s.initialize_void_fraction();
+      s.step(dt);
+    }
+    std::vector<double> out(s.face_flux().begin(), s.face_flux().end());
+    out.insert(out.end(), s.pressure().begin(), s.pressure().end());
+    for (Index c = 0; c < s.grid().size(); ++c)
+      if (s.grid().is_fluid(c))
+        for (int d = 0; d < 3; ++d) out.push_back(s.cell_velocity(c)[d]);
+    omp_set_num_threads(before);
+    return out;
+  };
+  const auto one = run(1);
+  for (int threads : {2, 3}) {
+    const auto many = run(threads);
+    REQUIRE(many.size() == one.size());
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < one.size(); ++i) differ += many[i] != one[i] ? 1 : 0;
+    INFO(threads << " threads");
+    CHECK(differ == 0);
+  }
+#endif
 }
 
 TEST_CASE("collocated: fluid at rest stays at rest, with Ksl, Us = 0 and a non-uniform eps", "[fluid][collocated]") {

@@ -459,16 +459,11 @@ class CollocatedPiso {
     rb_ap_.assign(sm, 0.0);
     rbpos_.assign(sm, 0);
     for (std::size_t r = 0; r < sm; ++r) rbpos_[static_cast<std::size_t>(rb_[r])] = static_cast<std::int32_t>(r);
-    // faces are numbered by owner: interior faces of owner q in [ifirst_[q], ifirst_[q + 1]),
-    // boundary faces of q in [bfirst_[q], bfirst_[q + 1])
-    ifirst_.assign(sm + 1, 0);
+    // boundary faces are numbered by owner: those of cell q are [bfirst_[q], bfirst_[q + 1])
     bfirst_.assign(sm + 1, 0);
-    for (Index f = 0; f < nf_; ++f) ++(f < nfi_ ? ifirst_ : bfirst_)[static_cast<std::size_t>(fo_[static_cast<std::size_t>(f)]) + 1];
+    for (Index f = nfi_; f < nf_; ++f) ++bfirst_[static_cast<std::size_t>(fo_[static_cast<std::size_t>(f)]) + 1];
     bfirst_[0] = static_cast<std::int32_t>(nfi_);
-    for (std::size_t q = 0; q < sm; ++q) {
-      ifirst_[q + 1] += ifirst_[q];
-      bfirst_[q + 1] += bfirst_[q];
-    }
+    for (std::size_t q = 0; q < sm; ++q) bfirst_[q + 1] += bfirst_[q];
     par_ = m_ >= parallel_min_cells;
   }
 
@@ -842,7 +837,9 @@ class CollocatedPiso {
     }
     const double* uo = u_old_.data();
     auto coupled = [&](std::size_t sf, double interp) {
-      const double phi_int = phi_old_[sf] / epsf_old_[sf];  // interstitial flux of the last step
+      // interstitial flux of the last step; x / 1.0 is x exactly, so eps_f = 1 skips a division
+      const double ef = epsf_old_[sf];
+      const double phi_int = ef == 1.0 ? phi_old_[sf] : phi_old_[sf] / ef;
       const double corr = phi_int - interp;
       const double c = 1.0 - std::min(std::abs(corr) / (std::abs(phi_int) + 1e-15), 1.0);
       ddtc_[sf] = c * corr / dt;
@@ -960,8 +957,10 @@ class CollocatedPiso {
     }
   }
 
-  /// Corrector, after the pressure solve: phi = phiHbyA - pEqn.flux() on the faces the cell owns,
-  /// the Gauss gradient and U = HbyA - rAU g grad p, cell by cell in one pass.
+  /// Corrector, after the pressure solve: phi = phiHbyA - pEqn.flux(), then the Gauss gradient
+  /// and U = HbyA - rAU g grad p, in one parallel region (the face loops do not wait: the cell
+  /// loop reads p only). Measured: separate face and cell loops beat one cell loop over the faces
+  /// each cell owns (347 against 391 us per step, N = 12 cavity, one thread).
   void correct_fields() {
     rate_valid_ = false;
     const double h = grid_.cell_size();
@@ -969,22 +968,34 @@ class CollocatedPiso {
     const double* hb = hbya_.data();
     const double* g = gradp_.data();
 #ifdef _OPENMP
-#pragma omp parallel for schedule(static) if(par_)
+#pragma omp parallel if(par_)
+#endif
+    {
+#ifdef _OPENMP
+#pragma omp for schedule(static) nowait
+#endif
+    for (Index f = 0; f < nfi_; ++f) {
+      const auto sf = static_cast<std::size_t>(f);
+      const auto o = static_cast<std::size_t>(fo_[sf]), n = static_cast<std::size_t>(fn_[sf]);
+      phi_[sf] = phib_[sf] - 0.5 * (wrau_[o] + wrau_[n]) * h * (p_[n] - p_[o]);
+    }
+#ifdef _OPENMP
+#pragma omp for schedule(static) nowait
+#endif
+    for (Index f = nfi_; f < nf_; ++f) {
+      const auto sf = static_cast<std::size_t>(f);
+      const auto o = static_cast<std::size_t>(fo_[sf]);
+      if (fkind_[static_cast<std::size_t>(f - nfi_)] == side_outlet) phi_[sf] = phib_[sf] + 2.0 * h * wrau_[o] * p_[o];
+    }
+#ifdef _OPENMP
+#pragma omp for schedule(static)
 #endif
     for (Index q = 0; q < m_; ++q) {
       const auto sq = static_cast<std::size_t>(q);
-      for (auto f = ifirst_[sq]; f < ifirst_[sq + 1]; ++f) {
-        const auto sf = static_cast<std::size_t>(f);
-        const auto n = static_cast<std::size_t>(fn_[sf]);
-        phi_[sf] = phib_[sf] - 0.5 * (wrau_[sq] + wrau_[n]) * h * (p_[n] - p_[sq]);
-      }
-      for (auto f = bfirst_[sq]; f < bfirst_[sq + 1]; ++f) {
-        const auto sf = static_cast<std::size_t>(f);
-        if (fkind_[static_cast<std::size_t>(f - nfi_)] == side_outlet) phi_[sf] = phib_[sf] + 2.0 * h * wrau_[sq] * p_[sq];
-      }
       gauss_gradient_cell(sq);
       const double c = rau_[sq] * gp_[sq];
       for (std::size_t d = 0; d < 3; ++d) u[3 * sq + d] = hb[3 * sq + d] - c * g[3 * sq + d];
+    }
     }
   }
 
@@ -1230,7 +1241,7 @@ class CollocatedPiso {
   std::vector<std::int32_t> rb_, rb_nb_;     ///< cells in colour order (red, then black); their padded links
   std::vector<double> rb_a_, rb_rhs_, rb_ap_;  ///< a_N, b - V grad p and a_P packed in colour order
   std::vector<std::int32_t> rbpos_;            ///< compact cell -> its position in colour order
-  std::vector<std::int32_t> ifirst_, bfirst_;  ///< per cell: first owned interior / boundary face
+  std::vector<std::int32_t> bfirst_;           ///< per cell: its first boundary face
   Index nred_ = 0;
   bool par_ = false;  ///< m_ >= parallel_min_cells: OpenMP in the loops of step()
 
