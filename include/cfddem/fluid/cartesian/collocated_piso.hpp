@@ -205,16 +205,21 @@ class CollocatedPiso {
       throw InvalidArgument("CollocatedPiso::step: dt = " + detail::format_value(dt) + " s gives Courant number " +
                             detail::format_value(co) + " above max_courant = " + detail::format_value(prm_.max_courant) +
                             "; use dt <= " + detail::format_value(dt * prm_.max_courant / co) + " s or raise max_courant");
-    check_void_fraction();
+    // eps as in the last three steps (eps = eps^old = eps^oldold, eps_f = eps_f^old, d eps/dt and
+    // the consistency term exactly 0.0): the eps work of the step would recompute the same values
+    eps_same_steps_ = check_void_fraction() ? eps_same_steps_ + 1 : 0;
+    const bool eps_steady = eps_same_steps_ >= 3;
     const double t_new = t_ + dt;
     // swaps, not copies: the predictor's first sweep reads U^old (solve_momentum), every phi_ face
     // is rewritten before it is read (apply_inlet: inlet faces; correct_fields: the others), and
     // update_face_eps rewrites every epsf_
     u_.swap(u_old_);
     phi_.swap(phi_old_);
-    epsf_.swap(epsf_old_);
-    update_face_eps();
-    void_fraction_rate(dt);
+    if (!eps_steady) {
+      epsf_.swap(epsf_old_);
+      update_face_eps();
+      void_fraction_rate(dt);
+    }
     apply_inlet(t_new);  // boundary values at the new time; the matrix still uses phi^old
     if (!gradp_current_) gauss_gradient();  // else: the last corrector's, from the same p
     assemble_momentum(dt);                  // also packs b - V grad p for the predictor
@@ -239,8 +244,10 @@ class CollocatedPiso {
     if (!std::isfinite(last_div_))
       throw NumericalError("CollocatedPiso::step: non-finite field at step " + std::to_string(steps_ + 1) +
                            ", t = " + detail::format_value(t_new) + " s");
-    eps_oo_.swap(eps_old_);  // eps_ itself stays in place: the user holds spans of it
-    std::copy(eps_.begin(), eps_.end(), eps_old_.begin());
+    if (!eps_steady) {
+      eps_oo_.swap(eps_old_);  // eps_ itself stays in place: the user holds spans of it
+      std::copy(eps_.begin(), eps_.end(), eps_old_.begin());
+    }
     t_ = t_new;
     ++steps_;
     scatter_pressure();
@@ -253,7 +260,8 @@ class CollocatedPiso {
   /// Takes the current void fraction as the previous levels too (no d eps/dt in the next step) and
   /// the fluxes as eps_f interpolate(U).S_f: call after setting the initial eps field.
   void initialize_void_fraction() {
-    check_void_fraction();
+    (void)check_void_fraction();
+    eps_same_steps_ = 0;  // the consistency term of the last step is not 0 in general
     std::copy(eps_.begin(), eps_.end(), eps_old_.begin());
     std::copy(eps_.begin(), eps_.end(), eps_oo_.begin());
     update_face_eps();
@@ -565,21 +573,25 @@ class CollocatedPiso {
     return pcg_.solve(pmat_, rhs_.data(), p_.data(), abs_tol, rel_tol);
   }
 
-  void check_void_fraction() const {
+  /// Throws for eps outside (0, 1] in a fluid cell; returns whether eps equals eps^old everywhere.
+  [[nodiscard]] bool check_void_fraction() const {
     // first offending cell (in index order, as a plain loop would find it), then the message
     const Index nc = grid_.size();
     Index bad = nc;
+    Index changed = 0;
 #ifdef _OPENMP
-#pragma omp parallel for reduction(min : bad) schedule(static) if(par_)
+#pragma omp parallel for reduction(min : bad) reduction(+ : changed) schedule(static) if(par_)
 #endif
     for (Index c = 0; c < nc; ++c) {
       const double e = eps_[static_cast<std::size_t>(c)];
       if (!(e > 0.0 && e <= 1.0) && grid_.is_fluid(c)) bad = std::min(bad, c);
+      changed += e != eps_old_[static_cast<std::size_t>(c)] ? 1 : 0;
     }
     if (bad < nc)
       throw InvalidArgument("CollocatedPiso::step: void_fraction()[" + std::to_string(bad) + "] = " +
                             detail::format_value(eps_[static_cast<std::size_t>(bad)]) +
                             " out of range (0, 1]; the fluid fraction of a fluid cell must be positive and at most 1");
+    return changed == 0;
   }
 
   /// Face fluid fractions: the two-cell mean inside, the cell value on boundary faces.
@@ -1244,6 +1256,7 @@ class CollocatedPiso {
   std::vector<std::int32_t> bfirst_;           ///< per cell: its first boundary face
   Index nred_ = 0;
   bool par_ = false;  ///< m_ >= parallel_min_cells: OpenMP in the loops of step()
+  int eps_same_steps_ = 0;  ///< consecutive steps (this one included) that found eps = eps^old
 
   std::vector<double> eps_, eps_old_, eps_oo_, ksl_, p_grid_;
   Vec3Field us_, force_;
