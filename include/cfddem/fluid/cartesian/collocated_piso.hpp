@@ -750,7 +750,9 @@ class CollocatedPiso {
     const Index nrb = static_cast<Index>(rb_.size());
     const int max_sweeps = prm_.momentum_max_sweeps;
     int sweeps = 0;
-    double chg[3] = {0.0, 0.0, 0.0};  // sweep s collects in chg[s % 3], which is reset two sweeps ahead
+    // sweep s collects the threads' maxima in chg[s % 3]; after the barrier that completes it the
+    // master clears the next sweep's slot, which no thread touches before the next barrier
+    double chg[3] = {0.0, 0.0, 0.0};
 #ifdef _OPENMP
 #pragma omp parallel if(par_)
 #endif
