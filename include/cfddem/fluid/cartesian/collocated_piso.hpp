@@ -56,7 +56,9 @@
 /// 2 U_b - U across inlets, copies elsewhere), trilinear; grad p for the queries is the mean of the
 /// available face differences (one-sided at walls, p = 0 half a cell out at outlets), which
 /// reproduces linear p up to walls (the solver's own Gauss gradient does not, next to walls).
-/// No allocation inside step(); OpenMP over cells for grids of >= parallel_min_work cells.
+/// No allocation inside step(). OpenMP: the loops of step() outside the pressure solver from
+/// parallel_min_cells (4000) fluid cells, the pressure solver from its own parallel_min_work; the
+/// fields are the same bit for bit for any thread count (tests/fluid/collocated_piso_test.cpp).
 #pragma once
 
 #include <cfddem/core/error.hpp>
