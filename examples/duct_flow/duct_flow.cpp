@@ -8,6 +8,7 @@
 #include <cfddem/fluid.hpp>
 #include <cfddem/geometry/duct_cavity.hpp>
 #include <cfddem/io/grid_vtk.hpp>
+#include <cfddem/io/omp_wait.hpp>
 #include <cfddem/io/slice_csv.hpp>
 
 #include <algorithm>
@@ -53,7 +54,8 @@ void usage() {
       "  --start sudden|exponential  inlet start-up (default sudden)\n"
       "  --inlet developed|uniform   inlet shape (default developed; uniform: plug flow, straight case from rest)\n"
       "  --nu NU                  kinematic viscosity (default 1.0023e-6, the OpenFOAM anchor's)\n"
-      "  --threads T              OpenMP threads (default: OpenMP's)\n"
+      "  --threads T              OpenMP threads (default: OpenMP's); the program sets OMP_WAIT_POLICY=passive\n"
+      "                           and GOMP_SPINCOUNT=3000 unless one of them or a binding variable is set\n"
       "  --vtk FILE               write the final fields as VTK rectilinear grid\n"
       "  --csv FILE               write the centre-plane (x = 0) slice as CSV\n"
       "  --compare-csv FILE       compare |U| at the points of an OpenFOAM anchor centre-plane CSV\n"
@@ -71,6 +73,8 @@ void usage() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // the pressure solve is serial: a second thread that spins through it only burns a core
+  io::prefer_polite_omp_wait(argv);
   std::map<std::string, std::string> opt;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
@@ -98,8 +102,10 @@ int main(int argc, char** argv) {
   const bool straight = kase == "straight";
   const double t_end = std::atof(get("t-end", straight ? "15" : "40").c_str());
   const double steady_tol = std::atof(get("steady-tol", "1e-6").c_str());
+  int threads = 1;
 #ifdef _OPENMP
   if (opt.count("threads")) omp_set_num_threads(std::atoi(opt["threads"].c_str()));
+  threads = omp_get_max_threads();
 #endif
 
   const double dh = 0.02;
@@ -241,7 +247,8 @@ int main(int argc, char** argv) {
        << ", \"wall_time_to_steady_s\": " << wall_ss << ", \"cpu_time_to_steady_s\": " << cpu_ss
        << ", \"cpu_time_s\": " << cpu_at.back() << ", \"max_divergence\": " << max_div
        << ", \"max_courant\": " << max_co << ", \"pressure_iterations\": " << piters
-       << ", \"setup_s\": " << setup_s << ", \"x_asymmetry_over_uavg\": " << asym << extra.str() << "}";
+       << ", \"setup_s\": " << setup_s << ", \"x_asymmetry_over_uavg\": " << asym
+       << ", \"threads\": " << threads << ", \"omp_wait\": \"" << io::omp_wait_description() << "\"" << extra.str() << "}";
     std::cout << js.str() << std::endl;
     };
     const auto t_setup0 = std::chrono::steady_clock::now();
