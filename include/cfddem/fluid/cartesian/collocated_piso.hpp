@@ -823,14 +823,8 @@ class CollocatedPiso {
     for (Index r = r0; r < r1; ++r) {
       const auto sr = static_cast<std::size_t>(r);
       const std::int32_t* nr = nb + 6 * sr;
-      const double* ar = a + 6 * sr;
-      double s0 = rhs[3 * sr], s1 = rhs[3 * sr + 1], s2 = rhs[3 * sr + 2];
-      for (int k = 0; k < 6; ++k) {
-        const double* un = uin + 3 * static_cast<std::size_t>(nr[k]);
-        s0 += ar[k] * un[0];
-        s1 += ar[k] * un[1];
-        s2 += ar[k] * un[2];
-      }
+      double s0, s1, s2;
+      link_sum(a + 6 * sr, nr, uin, rhs + 3 * sr, s0, s1, s2);
       const double d = ap[sr];
       const auto c3 = 3 * static_cast<std::size_t>(cell[sr]);
       const double* uo = uin + c3;
@@ -918,6 +912,21 @@ class CollocatedPiso {
     }
   }
 
+  /// s = b + sum_k a6[k] U[nb6[k]] for the three components, over the six packed links in link
+  /// order: the numerator of the predictor's Gauss-Seidel update and of HbyA alike.
+  static void link_sum(const double* a6, const std::int32_t* nb6, const double* u, const double* b, double& s0, double& s1,
+                       double& s2) noexcept {
+    s0 = b[0];
+    s1 = b[1];
+    s2 = b[2];
+    for (int k = 0; k < 6; ++k) {
+      const double* un = u + 3 * static_cast<std::size_t>(nb6[k]);
+      s0 += a6[k] * un[0];
+      s1 += a6[k] * un[1];
+      s2 += a6[k] * un[2];
+    }
+  }
+
   /// HbyA_q = (b_q + sum_N a_N U_N) / a_P, the sum in side order without branches: the sides
   /// without a neighbour have a_N = 0 and point at q itself (adding 0 * U_q leaves the sum as it
   /// is, so the result is that of skipping them). Reads the coefficients in colour order.
@@ -926,15 +935,8 @@ class CollocatedPiso {
     const auto r = static_cast<std::size_t>(rbpos_[sq]);
     const double* aq = &rb_a_[6 * r];
     const std::int32_t* nq = &rb_nb_[6 * r];
-    const double* u = u_.data();
-    const double* b = b_.data() + 3 * sq;
-    double s0 = b[0], s1 = b[1], s2 = b[2];
-    for (int k = 0; k < 6; ++k) {
-      const double* un = u + 3 * static_cast<std::size_t>(nq[k]);
-      s0 += aq[k] * un[0];
-      s1 += aq[k] * un[1];
-      s2 += aq[k] * un[2];
-    }
+    double s0, s1, s2;
+    link_sum(aq, nq, u_.data(), b_.data() + 3 * sq, s0, s1, s2);
     const double d = rb_ap_[r];
     double* hq = hbya_.data() + 3 * sq;
     hq[0] = s0 / d;
