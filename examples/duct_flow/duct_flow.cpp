@@ -3,6 +3,7 @@
 // (no particles), run to steady state. Prints progress, then one JSON object on its last line.
 //
 //   duct_flow --case straight|cavity --cells-per-dh N --re R [options]   (--help lists them)
+#include <cfddem/analysis/continuation_start.hpp>
 #include <cfddem/analysis/friction_factor.hpp>
 #include <cfddem/analysis/steady_state.hpp>
 #include <cfddem/fluid.hpp>
@@ -46,6 +47,12 @@ void usage() {
       "                           as icoFoam's does)\n"
       "  --t-end T                stop at T seconds at the latest (default 15 straight, 40 cavity)\n"
       "  --steady-tol E           steady (and stop) once dP stayed within E (relative) over 5 Dh/U (default 1e-6)\n"
+      "  --courant-start C0       continuation start for steady-state runs (default 0: off): steps of C0 dx / U_avg\n"
+      "                           until dP holds within --start-tol over --start-window, then --courant's dt. The\n"
+      "                           steady state is still the fixed point of --courant's step; the record is not a\n"
+      "                           time-accurate transient. Meant for the collocated arrangement (e.g. C0 = 1)\n"
+      "  --start-tol E0           relative dP band that ends the start (default 1e-4)\n"
+      "  --start-window W         time span of that band in Dh / U_avg (default 1)\n"
       "  --correctors K           PISO correctors (default 2)\n"
       "  --convection upwind|tvd|collocated-upwind  convection scheme (default upwind; collocated-upwind:\n"
       "                           OpenFOAM's Gauss upwind of cell-centred U, for comparisons with icoFoam)\n"
@@ -102,6 +109,9 @@ int main(int argc, char** argv) {
   const bool straight = kase == "straight";
   const double t_end = std::atof(get("t-end", straight ? "15" : "40").c_str());
   const double steady_tol = std::atof(get("steady-tol", "1e-6").c_str());
+  const double start_courant = std::atof(get("courant-start", "0").c_str());
+  const double start_tol = std::atof(get("start-tol", "1e-4").c_str());
+  const double start_window = std::atof(get("start-window", "1").c_str());  // in Dh / U_avg
   int threads = 1;
 #ifdef _OPENMP
   if (opt.count("threads")) omp_set_num_threads(std::atoi(opt["threads"].c_str()));
@@ -132,7 +142,7 @@ int main(int argc, char** argv) {
                    : conv == "collocated-upwind" ? fluid::Convection::collocated_upwind : fluid::Convection::upwind;
     p.wall = get("wall", "quadratic") == "half" ? fluid::WallClosure::half_cell : fluid::WallClosure::quadratic;
     p.pressure_solver = get("pressure-solver", "mg") == "mic" ? fluid::PressureSolver::mic : fluid::PressureSolver::multigrid;
-    p.max_courant = std::max(10.0, 10.0 * courant);  // cell Courant peaks near 4 U_avg-based Courant (slot under the block)
+    p.max_courant = std::max(10.0, 10.0 * std::max(courant, start_courant));  // cell Courant peaks near 4 U_avg-based Courant (slot under the block)
     if (collocated && (opt.count("convection") || opt.count("wall")))
       fail("--convection and --wall apply to the staggered arrangement only (collocated: Gauss upwind and the half-cell wall gradient, as icoFoam)");
     auto run = [&](auto& solver, std::chrono::steady_clock::time_point t_setup0) {
@@ -161,12 +171,15 @@ int main(int argc, char** argv) {
     }
     const double setup_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_setup0).count();
     const double dt = courant * p.cell_size / u_avg;
+    // optional continuation start: larger steps until dP settles, then dt (the fixed point wanted)
+    analysis::ContinuationStart sched(analysis::ContinuationStart::Params{
+        dt, start_courant * p.cell_size / u_avg, start_tol, start_window * dh / u_avg});
     std::cout << "duct_flow: case " << kase << ", " << n << " cells/Dh, Re " << re << ", U_avg " << u_avg
               << " m/s, fluid cells " << solver.grid().fluid_count() << ", dt " << dt << " s (setup " << setup_s
               << " s)\n";
 
     analysis::SteadyStateDetector det(analysis::SteadyStateDetector::Params{5.0 * dh / u_avg, steady_tol});
-    std::vector<double> wall_at, cpu_at;
+    std::vector<double> wall_at, cpu_at, rec_t, rec_dp;  // every step, both phases
     double max_div = 0.0, max_co = 0.0;
     bool steady = false;
     long piters = 0;
@@ -174,30 +187,39 @@ int main(int argc, char** argv) {
     if (opt.count("history")) hist.open(opt["history"]);
     const auto t0 = std::chrono::steady_clock::now();
     const std::clock_t c0 = std::clock();
-    while (solver.time() < t_end - 0.5 * dt) {
-      max_co = std::max(max_co, solver.courant_number(dt));
-      solver.step(dt);
+    while (solver.time() < t_end - 0.5 * sched.dt()) {
+      const bool start_step = sched.in_start();
+      max_co = std::max(max_co, solver.courant_number(sched.dt()));
+      solver.step(sched.dt());
       piters += solver.last_pressure_iterations();
       max_div = std::max(max_div, solver.last_divergence());
       const double dp = analysis::pressure_drop(solver, 2, z_in, z_out);
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       wall_at.push_back(wall);
+      rec_t.push_back(solver.time());
+      rec_dp.push_back(dp);
       cpu_at.push_back(double(std::clock() - c0) / CLOCKS_PER_SEC);
       if (hist) hist << solver.time() << ' ' << dp << ' ' << wall << '\n';
       if (solver.steps() % 50 == 0)
         std::cout << "  step " << solver.steps() << " t " << solver.time() << " dP " << dp << " p-iters "
                   << solver.last_pressure_iterations() << " sweeps " << solver.last_momentum_sweeps() << "\n";
+      if (start_step) {
+        if (sched.add(solver.time(), dp))
+          std::cout << "  step " << solver.steps() << " t " << solver.time() << " dP " << dp
+                    << ": continuation start settled, dt " << dt << " s from here on\n";
+        continue;  // the steady test starts with the target dt
+      }
       if (det.add(solver.time(), dp)) {
         steady = true;
         break;
       }
     }
     const double wall_total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const auto& dps = det.values();
+    const auto& dps = rec_dp;
     const double dp_end = dps.back();
     const std::size_t iss = analysis::steady_index(dps, 1e-4);
     const std::size_t iss3 = analysis::steady_index(dps, 1e-3);
-    const double t_ss = iss < dps.size() ? det.times()[iss] : -1.0;
+    const double t_ss = iss < dps.size() ? rec_t[iss] : -1.0;
     const double wall_ss = iss < dps.size() ? wall_at[iss] : -1.0;
     const double cpu_ss = iss < dps.size() ? cpu_at[iss] : -1.0;
     const double f = analysis::friction_factor(dp_end, dh, length, u_avg);
@@ -240,9 +262,10 @@ int main(int argc, char** argv) {
     else js << "\"f_over_f0\": " << f * re / analysis::square_duct_f_re << ", \"f_over_f0_first_cell\": "
             << f_cell * re / analysis::square_duct_f_re << ", ";
     js << "\"dp\": " << dp_end << ", \"dp_first_cell\": " << dp_first_cell << ", \"steps\": " << solver.steps() << ", \"dt\": " << dt
+       << ", \"courant_start\": " << start_courant << ", \"start_steps\": " << sched.start_steps()
        << ", \"physical_time_s\": " << solver.time() << ", \"wall_time_s\": " << wall_total
        << ", \"steady\": " << (steady ? "true" : "false") << ", \"t_ss_1e-4_s\": " << t_ss
-       << ", \"t_ss_1e-3_s\": " << (iss3 < dps.size() ? det.times()[iss3] : -1.0)
+       << ", \"t_ss_1e-3_s\": " << (iss3 < dps.size() ? rec_t[iss3] : -1.0)
        << ", \"steps_to_steady\": " << (iss < dps.size() ? long(iss) + 1 : -1)
        << ", \"wall_time_to_steady_s\": " << wall_ss << ", \"cpu_time_to_steady_s\": " << cpu_ss
        << ", \"cpu_time_s\": " << cpu_at.back() << ", \"max_divergence\": " << max_div

@@ -3,8 +3,11 @@
 // solution with the half-cell wall gradient, divergence of the face fluxes after every step (also
 // with eps changing in time), rest stays rest, the implicit Ksl slip decay (also the MODEL.md 8.3
 // one-cell example with eps < 1), uniform eps in model A, interpolation of linear fields, the
-// bad-input errors, and the same fields bit for bit with 1, 2 and 3 OpenMP threads. The duct-cavity comparison with OpenFOAM itself is bench/fluid/compare_openfoam.sh.
+// bad-input errors, the same fields bit for bit with 1, 2 and 3 OpenMP threads, and a continuation
+// start that ends at the fixed point of the target dt. The duct-cavity comparison with OpenFOAM itself is bench/fluid/compare_openfoam.sh.
+#include <cfddem/analysis/continuation_start.hpp>
 #include <cfddem/analysis/friction_factor.hpp>
+#include <cfddem/analysis/steady_state.hpp>
 #include <cfddem/fluid/cartesian/collocated_piso.hpp>
 #include <cfddem/geometry/duct_cavity.hpp>
 
@@ -238,6 +241,54 @@ TEST_CASE("collocated: the fields do not depend on the OpenMP thread count, bit 
     CHECK(differ == 0);
   }
 #endif
+}
+
+TEST_CASE("collocated: a continuation start reaches the fixed point of the target dt", "[fluid][collocated]") {
+  // The collocated steady state depends on dt (rAU and ddtCorr): on the duct-cavity scene at 4
+  // cells per Dh (608 fluid cells), Re 500, the steady dP at dt = 1 dx/U differs from the one at
+  // the anchor's dt = 0.11 dx/U by several per cent. A run that starts with 1 dx/U steps and
+  // switches to 0.11 dx/U once dP holds 1e-4 over 1 Dh/U must end at the 0.11 dx/U fixed point (to
+  // the 1e-9 steady band), not at the start's, and in fewer steps than the plain run.
+  const double u = 0.0250575, dh = 0.02;
+  fluid::CollocatedPiso::Params p;
+  p.cell_size = dh / 4;
+  p.nu = 1.0023e-6;
+  p.max_courant = 10.0;
+  auto in = uniform_inlet(u);
+  in.shape = fluid::InletShape::fully_developed_duct;
+  in.start = fluid::StartUp::sudden;
+  const geometry::Scene scene = geometry::duct_cavity();
+  const double z_in = scene.domain.lo.z(), z_out = scene.domain.hi.z();
+  struct Result {
+    double dp;
+    long steps;
+  };
+  auto run = [&](double dt, double dt_start) {
+    fluid::CollocatedPiso s(scene, in, p);
+    analysis::ContinuationStart sched(analysis::ContinuationStart::Params{dt, dt_start, 1e-4, dh / u});
+    analysis::SteadyStateDetector det(analysis::SteadyStateDetector::Params{5.0 * dh / u, 1e-9});
+    for (int k = 0; k < 20000; ++k) {
+      const bool start = sched.in_start();
+      s.step(sched.dt());
+      const double dp = analysis::pressure_drop(s, 2, z_in, z_out);
+      if (start) {
+        sched.add(s.time(), dp);
+        continue;
+      }
+      if (det.add(s.time(), dp)) return Result{dp, s.steps()};
+    }
+    FAIL("no steady state within 20000 steps");
+    return Result{0.0, 0};
+  };
+  const double h_over_u = p.cell_size / u;
+  const Result plain = run(0.11 * h_over_u, 0.0);
+  const Result big = run(1.0 * h_over_u, 0.0);
+  const Result cont = run(0.11 * h_over_u, 1.0 * h_over_u);
+  INFO("dP plain " << plain.dp << " (" << plain.steps << " steps), large dt " << big.dp << ", continuation "
+                   << cont.dp << " (" << cont.steps << " steps)");
+  CHECK(std::abs(big.dp / plain.dp - 1.0) > 1e-2);    // the two dt have different fixed points
+  CHECK(std::abs(cont.dp / plain.dp - 1.0) < 1e-7);   // the continuation ends at the target dt's
+  CHECK(cont.steps < plain.steps);
 }
 
 TEST_CASE("collocated: fluid at rest stays at rest, with Ksl, Us = 0 and a non-uniform eps", "[fluid][collocated]") {
