@@ -215,6 +215,10 @@ int main(int argc, char** argv) {
       }
     }
     const double wall_total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (sched.in_start())
+      std::cerr << "duct_flow: warning: the continuation start did not settle before --t-end; the result is the\n"
+                   "  state after " << sched.start_steps() << " start steps of " << sched.dt()
+                << " s, not the fixed point of dt = " << dt << " s (raise --t-end or --start-tol)\n";
     const auto& dps = rec_dp;
     const double dp_end = dps.back();
     const std::size_t iss = analysis::steady_index(dps, 1e-4);
@@ -263,6 +267,7 @@ int main(int argc, char** argv) {
             << f_cell * re / analysis::square_duct_f_re << ", ";
     js << "\"dp\": " << dp_end << ", \"dp_first_cell\": " << dp_first_cell << ", \"steps\": " << solver.steps() << ", \"dt\": " << dt
        << ", \"courant_start\": " << start_courant << ", \"start_steps\": " << sched.start_steps()
+       << ", \"start_settled\": " << (start_courant > 0.0 && sched.in_start() ? "false" : "true")
        << ", \"physical_time_s\": " << solver.time() << ", \"wall_time_s\": " << wall_total
        << ", \"steady\": " << (steady ? "true" : "false") << ", \"t_ss_1e-4_s\": " << t_ss
        << ", \"t_ss_1e-3_s\": " << (iss3 < dps.size() ? rec_t[iss3] : -1.0)
