@@ -116,6 +116,21 @@ def main():
                     "%.2f" % o["t_ss_0.0001"] if o.get("t_ss_0.0001") else "-",
                     "%.1f" % o["wall_ss_0.0001"] if o.get("wall_ss_0.0001") else "-"))
         print("(collocated f/f0 with cfddem's inlet-plane dP: %s)" % ", ".join("N %d: %.4f" % (n, cc[n]["f_over_f0"]) for n in ns))
+        cont = {n: os.path.join(d, "collocated_cavity_cont_%d.log" % n) for n in ns}
+        if all(os.path.exists(f) for f in cont.values()):
+            print("\n### Collocated cavity to steady state with a continuation start (duct_flow --courant-start 1:"
+                  " steps of 1 dx/U until dP holds 1e-4 over 1 Dh/U, then the anchor's dt; the same fixed point)")
+            print("| N | f/f0 (first cell) | plain run's | start steps | steps to ss | wall to ss [s] | plain run's wall to ss [s] |"
+                  " OpenFOAM wall to ss [s] | OpenFOAM / cfddem |")
+            print("|---|---|---|---|---|---|---|---|---|")
+            for n in ns:
+                r, pr, o = last_json(cont[n]), cc[n], of.get("cav_N%02d" % n, {})
+                w_of = o.get("wall_ss_0.0001") or float("nan")
+                print("| %d | %.7f | %.7f | %d | %d | %.2f | %.2f | %.1f | %.1fx |" % (
+                    n, r["f_over_f0_first_cell"], pr["f_over_f0_first_cell"], r["start_steps"], r["steps_to_steady"],
+                    r["wall_time_to_steady_s"], pr["wall_time_to_steady_s"], w_of, w_of / r["wall_time_to_steady_s"]))
+            print("(OpenFOAM runs its transient at its dt; given the same schedule it is faster too:"
+                  " bench/fluid/speed_vs_openfoam.sh measures that like for like)")
 
     p = os.path.join(d, "cavity_re1241.log")
     if os.path.exists(p):

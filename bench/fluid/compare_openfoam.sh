@@ -10,7 +10,8 @@
 #        COURANT (duct_flow dt = COURANT dx / U_avg, default 4), THREADS (duct_flow OpenMP threads, default 1),
 #        COLLOCATED=0 skips the collocated (icoFoam-equivalent) runs, which use the anchor's dt
 #        (COLLOCATED_COURANT, default 0.11 dx/U_avg at Re 500; 0.5 at Re 50) and run to the anchor's
-#        endTime (straight 15 s, cavity 30 s, Re 50 200 s), so that the final values compare directly.
+#        endTime (straight 15 s, cavity 30 s, Re 50 200 s), so that the final values compare directly;
+#        the cavity also with a continuation start (--courant-start 1: the same fixed point, sooner).
 set -e
 HERE=$(dirname "$(readlink -f "$0")")
 DUCT_FLOW=${1:-$HERE/../../build/fluid/bin/duct_flow}
@@ -68,6 +69,9 @@ if [ "${COLLOCATED:-1}" = 1 ]; then
     echo "[$(date +%T)] duct_flow --arrangement collocated cavity N=$n (dt = $CC dx/U)"
     "$DUCT_FLOW" --arrangement collocated --case cavity --cells-per-dh $n --re 500 --courant "$CC" --threads "$THREADS" \
         --t-end 30 --steady-tol 1e-15 > "$OURS/collocated_cavity_$n.log"
+    echo "[$(date +%T)] duct_flow --arrangement collocated cavity N=$n, continuation start (--courant-start 1, then dt = $CC dx/U)"
+    "$DUCT_FLOW" --arrangement collocated --case cavity --cells-per-dh $n --re 500 --courant "$CC" --courant-start 1 \
+        --threads "$THREADS" --t-end 30 --steady-tol 1e-15 > "$OURS/collocated_cavity_cont_$n.log"
   done
 fi
 echo "[$(date +%T)] duct_flow cavity Re 1241 N=12 (centre plane vs the anchor's symmetric t = 15 s sample)"
