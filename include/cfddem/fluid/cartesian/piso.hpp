@@ -833,6 +833,19 @@ class Piso {
     }
   }
 
+  /// sum over the faces of grid cell c of eps_f v_f, upper minus lower face along each axis: the
+  /// cell's net superficial outflow per face area [m/s] for face velocities v.
+  [[nodiscard]] double net_outflow(const std::array<std::vector<double>, 3>& v, Index c) const noexcept {
+    const auto a = grid_.ijk(c);
+    double s = 0.0;
+    for (int d = 0; d < 3; ++d) {
+      const auto fl = static_cast<std::size_t>(cell_face(d, a[0], a[1], a[2], 0));
+      const auto fu = static_cast<std::size_t>(cell_face(d, a[0], a[1], a[2], 1));
+      s += epsf_[d][fu] * v[d][fu] - epsf_[d][fl] * v[d][fl];
+    }
+    return s;
+  }
+
   void pressure_rhs(double dt) {
     const double h = grid_.cell_size();
     const Index m = static_cast<Index>(cells_.size());
@@ -843,13 +856,7 @@ class Piso {
 #endif
     for (Index q = 0; q < m; ++q) {
       const auto c = static_cast<std::size_t>(cells_[static_cast<std::size_t>(q)]);
-      const auto a = grid_.ijk(Index(c));
-      double s = 0.0;
-      for (int d = 0; d < 3; ++d) {
-        const auto fl = static_cast<std::size_t>(cell_face(d, a[0], a[1], a[2], 0));
-        const auto fu = static_cast<std::size_t>(cell_face(d, a[0], a[1], a[2], 1));
-        s += epsf_[d][fu] * hf_[d][fu] - epsf_[d][fl] * hf_[d][fl];
-      }
+      double s = net_outflow(hf_, Index(c));
       if (ddt) s += (eps_[c] - eps_old_[c]) * vdt;
       rhs_[static_cast<std::size_t>(q)] = -s * h * h;
     }
@@ -888,13 +895,7 @@ class Piso {
 #endif
     for (Index q = 0; q < m; ++q) {
       const auto c = static_cast<std::size_t>(cells_[static_cast<std::size_t>(q)]);
-      const auto a = grid_.ijk(Index(c));
-      double s = 0.0;
-      for (int d = 0; d < 3; ++d) {
-        const auto fl = static_cast<std::size_t>(cell_face(d, a[0], a[1], a[2], 0));
-        const auto fu = static_cast<std::size_t>(cell_face(d, a[0], a[1], a[2], 1));
-        s += epsf_[d][fu] * u_[d][fu] - epsf_[d][fl] * u_[d][fl];
-      }
+      double s = net_outflow(u_, Index(c));
       s *= h * h;
       if (prm_.ddt_void_fraction) s += (eps_[c] - eps_old_[c]) * h * h * h / dt;
       mx = std::max(mx, std::abs(s));
