@@ -31,6 +31,7 @@
 #include <cfddem/fluid/boundary.hpp>
 #include <cfddem/fluid/cartesian/multigrid.hpp>
 #include <cfddem/fluid/cartesian/padded_field.hpp>
+#include <cfddem/fluid/cartesian/van_leer.hpp>
 #include <cfddem/fluid/cartesian/pressure_solver.hpp>
 #include <cfddem/fluid/concepts.hpp>
 #include <cfddem/fluid/grid.hpp>
@@ -738,11 +739,7 @@ class Piso {
       if (fa < 0) return uc;
       uu = ud[static_cast<std::size_t>(fa)];
     }
-    const double den = udn - uc;
-    if (std::abs(den) < 1e-300) return uc;
-    const double r = (uc - uu) / den;
-    const double psi = (r + std::abs(r)) / (1.0 + std::abs(r));
-    return uc + 0.5 * psi * den;
+    return van_leer_face(uu, uc, udn);
   }
 
   [[nodiscard]] double pressure_drop(int d, std::size_t q) const noexcept {
