@@ -20,6 +20,7 @@
 
 namespace cfddem::analysis {
 
+/// The schedule: dt() is dt_start until add() has seen the monitored value hold its band, then dt.
 class ContinuationStart {
  public:
   struct Params {
@@ -39,6 +40,7 @@ class ContinuationStart {
 
   explicit ContinuationStart(const Params& p)
       : prm_((p.validate(), p)),
+        // without a start phase the detector is never asked: any valid band will do
         settle_(SteadyStateDetector::Params{p.dt_start > 0.0 ? p.start_window : 1.0, p.dt_start > 0.0 ? p.start_tol : 1.0}),
         in_start_(p.dt_start > 0.0) {}
 
