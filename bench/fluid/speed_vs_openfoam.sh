@@ -73,12 +73,13 @@ def stamps(f):
         if a[0] == "END": end = float(a[1])
         else: ts.append(float(a[0])); w.append(float(a[1]))
     return ts, w, end
-_, _, end1 = stamps("stamps.start")
+ts1, w1, end1 = stamps("stamps.start")
 ts2, w2, _ = stamps("stamps.txt")
 dp = statistics.mean([pi for ti, pi in zip(t, p) if ti >= 0.9 * t[-1]])  # the anchor's steady value
 last_bad = max(i for i in range(len(t)) if abs(p[i] - dp) / dp > 1e-4)
 tk = t[last_bad + 1]
-wall = end1 + (w2[min(range(len(ts2)), key=lambda i: abs(ts2[i] - tk))] if tk > ts2[0] else 0.0)
+nearest = lambda ts, w: w[min(range(len(ts)), key=lambda i: abs(ts[i] - tk))]
+wall = end1 + nearest(ts2, w2) if tk > ts1[-1] else nearest(ts1, w1)  # t_ss in the restart, or already in the start
 print("%.3f %.4f %.7f" % (wall, tk, 2.0 * dp / (8.5 * U * U) * 500.0 / 56.9083))
 PY
 }
