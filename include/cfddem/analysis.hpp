@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 /// @file analysis.hpp  Umbrella of the analysis layer: friction factor, Richardson extrapolation and
-/// GCI, steady-state detection, the continuation start of steady-state runs.
+/// GCI, steady-state detection, the continuation start of steady-state runs, bed shape measures.
 #pragma once
 
+#include <cfddem/analysis/bed_profile.hpp>
 #include <cfddem/analysis/continuation_start.hpp>
 #include <cfddem/analysis/friction_factor.hpp>
 #include <cfddem/analysis/richardson.hpp>

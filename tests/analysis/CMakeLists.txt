@@ -2,3 +2,4 @@
 cfddem_add_test(analysis_richardson_test richardson_test.cpp)
 cfddem_add_test(analysis_flow_measures_test flow_measures_test.cpp)
 cfddem_add_test(analysis_continuation_start_test continuation_start_test.cpp)
+cfddem_add_test(analysis_bed_profile_test bed_profile_test.cpp)
