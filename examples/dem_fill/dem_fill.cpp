@@ -10,7 +10,7 @@
 // mu_r 0.3. Per-material moduli come from youngs_modulus_for_effective (glass nu 0.23, acrylic 0.37).
 #include <cfddem/core/material.hpp>
 #include <cfddem/dem/engine.hpp>
-#include <cfddem/dem/insert/random_insertion.hpp>
+#include <cfddem/dem/insert/bed_fill.hpp>
 #include <cfddem/geometry/duct_cavity.hpp>
 #include <cfddem/io/omp_wait.hpp>
 #include <cfddem/io/particles_csv.hpp>
@@ -23,6 +23,7 @@
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include <unistd.h>
@@ -166,7 +167,8 @@ int main(int argc, char** argv) {
 
     // ---- insertion region: the channel over the cavity (the block, if present, is a solid and
     // skipped); with --region cavity also the cavity itself ----
-    dem::InsertParams ip;
+    dem::FillParams fp;
+    dem::InsertParams& ip = fp.insert;
     const double y_lo = o.region == "cavity" ? -geo.cavity_depth * dh : 0.0;
     ip.region = geometry::Box{Vec3(-0.5 * dh, y_lo, 0.0), Vec3(0.5 * dh, dh, geo.cavity_length * dh)};
     ip.count = static_cast<Index>(o.particles);
@@ -176,86 +178,55 @@ int main(int argc, char** argv) {
     ip.clearance = 0.02 * r;                              // no touching pairs at insertion
     ip.max_attempts = 400 * ip.count + 100000;            // per round
     ip.require_all = false;
-    dem::Inserter inserter(fill_scene);
+    fp.rounds = o.rounds;
+    fp.settle = dem::SettleParams{o.min_settle_time, o.settle_time, o.ke_per_particle, 500};
+    fp.final_settle = dem::SettleParams{std::min(o.final_settle_time, o.min_settle_time), o.final_settle_time,
+                                        o.ke_per_particle, 500};
 
     std::filesystem::create_directories(o.out);
     io::PvdSeries series(o.out + "/rounds.pvd");
-    const auto max_steps_round = static_cast<long long>(std::ceil(o.settle_time / ep.dt));
-    const auto min_steps_round = static_cast<long long>(std::ceil(o.min_settle_time / ep.dt));
-    const auto final_steps = o.block_last ? static_cast<long long>(std::ceil(o.final_settle_time / ep.dt)) : 0LL;
-    io::Progress progress("dem_fill", static_cast<double>(max_steps_round * o.rounds + final_steps), stderr, 5.0);
-    const int chunk = 500;
-    long long steps_done_planned = 0;  // progress counts a phase's full budget once it ends
+    const double budget = o.settle_time * o.rounds + (o.block_last ? o.final_settle_time : 0.0);  // [s]
+    io::Progress progress("dem_fill", budget, stderr, 5.0);
+    double phases_done = 0.0;  // simulated-time budget of the finished phases [s]
     std::fprintf(stderr,
                  "dem_fill: %s configuration, %lld beads of %.2f mm, seed %llu, up to %d rounds, region %s, %s, "
                  "%d threads, out %s\n",
                  o.config.c_str(), o.particles, 2e3 * r, static_cast<unsigned long long>(o.seed), o.rounds,
                  o.region.c_str(), o.block_last ? "block added after the fill" : "block present while filling",
                  threads, o.out.c_str());
-
-    // Settles until KE per bead < threshold (after a minimum time) or the budget is spent.
-    auto settle_for = [&](Engine& e, long long min_steps, long long max_steps, const std::string& label) {
-      long long s = 0;
-      while (s < max_steps) {
-        const int k = static_cast<int>(std::min<long long>(chunk, max_steps - s));
-        e.step(k);
-        s += k;
-        const double ke = e.kinetic_energy();
-        const double ke_pp = ke / std::max<double>(1.0, static_cast<double>(e.particle_count()));
-        char note[160];
-        std::snprintf(note, sizeof note, "%s  %lld beads  KE %.3g J", label.c_str(),
-                      static_cast<long long>(e.particle_count()), ke);
-        progress.update(static_cast<double>(steps_done_planned + s), note);
-        if (s >= min_steps && ke_pp < o.ke_per_particle) break;
-      }
-      steps_done_planned += max_steps;
-      std::fprintf(stderr, "dem_fill: %s settled after %.3f s (%lld steps), KE %.3g J\n", label.c_str(),
-                   static_cast<double>(s) * ep.dt, s, e.kinetic_energy());
+    auto on_progress = [&](const dem::FillProgress& f) {
+      const double phase_budget = f.phase == "with solid" ? o.final_settle_time : o.settle_time;
+      char note[160];
+      std::snprintf(note, sizeof note, "%s  %lld beads  KE %.3g J", f.phase.c_str(), static_cast<long long>(f.particles),
+                    f.kinetic_energy);
+      progress.update(phases_done + f.phase_fraction * phase_budget, note);
     };
-    auto snapshot = [&](const Engine& e, const std::string& name) {
+    int snapshot_no = 0;
+    auto on_settled = [&](const Engine& e, const dem::SettleReport& s) {
+      std::fprintf(stderr, "dem_fill: %s settled after %.3f s (%lld steps), KE %.3g J\n", s.label.c_str(), s.time,
+                   s.steps, s.kinetic_energy);
+      phases_done += s.label == "with solid" ? o.final_settle_time : o.settle_time;
+      const std::string name = s.label == "with solid" ? "final" : "round_" + std::to_string(++snapshot_no);
       io::write_particles_vtp(o.out + "/" + name + ".vtp", e.particles());
       series.add(e.time(), name + ".vtp");
     };
-    auto settle = [&](Engine& e, int round) {
-      settle_for(e, min_steps_round, max_steps_round, "round " + std::to_string(round + 1) + "/" + std::to_string(o.rounds));
-      snapshot(e, "round_" + std::to_string(round + 1));
-    };
-    const auto rounds = inserter.insert_in_rounds(engine, ip, o.rounds, settle);
-    for (std::size_t k = 0; k < rounds.size(); ++k)
-      std::fprintf(stderr, "dem_fill: round %zu placed %lld of %lld still wanted (%lld attempts)\n", k + 1,
-                   static_cast<long long>(rounds[k].placed), static_cast<long long>(rounds[k].requested),
-                   static_cast<long long>(rounds[k].attempts));
-    steps_done_planned = max_steps_round * o.rounds;
-
-    // ---- --block-last: remove what the block overlaps, settle again in the real scene ----
-    Index deleted_for_block = 0;
-    std::int64_t steps_total = engine.step_count();
-    double sim_time = engine.time();
-    std::int64_t rebuilds = engine.rebuild_count(), deleted_outlet = engine.deleted_count();
     Engine final_engine(scene, mats, ep);
-    Engine* out_engine = &engine;
-    if (o.block_last) {
-      const geometry::Box grown{block.lo.array() - r, block.hi.array() + r};
-      const auto& ps = engine.particles();
-      for (Index i = 0; i < ps.size(); ++i) {
-        const Vec3 x = ps.x.col(i);
-        if (grown.contains(x) && (block.closest_point(x) - x).squaredNorm() < ps.radius[i] * ps.radius[i]) {
-          ++deleted_for_block;
-          continue;
-        }
-        final_engine.add_particle(ps.type[static_cast<std::size_t>(i)], ps.radius[i], x, ps.v.col(i), ps.omega.col(i));
-      }
-      std::fprintf(stderr, "dem_fill: block added: %lld beads it overlaps removed, settling again\n",
-                   static_cast<long long>(deleted_for_block));
-      settle_for(final_engine, std::min(final_steps, min_steps_round), final_steps, "with block");
-      snapshot(final_engine, "final");
-      steps_total += final_engine.step_count();
-      sim_time += final_engine.time();
-      rebuilds += final_engine.rebuild_count();
-      deleted_outlet += final_engine.deleted_count();
-      out_engine = &final_engine;
-    }
-    progress.update(static_cast<double>(max_steps_round * o.rounds + final_steps));
+    const std::optional<geometry::Box> late = o.block_last ? std::optional<geometry::Box>(block) : std::nullopt;
+    const dem::FillReport rep = dem::fill_bed(engine, &final_engine, late, fp, on_progress, on_settled);
+    for (std::size_t k = 0; k < rep.rounds.size(); ++k)
+      std::fprintf(stderr, "dem_fill: round %zu placed %lld of %lld still wanted (%lld attempts)\n", k + 1,
+                   static_cast<long long>(rep.rounds[k].placed), static_cast<long long>(rep.rounds[k].requested),
+                   static_cast<long long>(rep.rounds[k].attempts));
+    if (o.block_last)
+      std::fprintf(stderr, "dem_fill: block added: %lld beads it overlapped were removed before the last settling\n",
+                   static_cast<long long>(rep.removed_for_solid));
+    const Index deleted_for_block = rep.removed_for_solid;
+    const std::int64_t steps_total = rep.steps;
+    const double sim_time = rep.simulated_time;
+    const std::int64_t rebuilds = engine.rebuild_count() + final_engine.rebuild_count();
+    const std::int64_t deleted_outlet = engine.deleted_count() + final_engine.deleted_count();
+    Engine* out_engine = o.block_last ? &final_engine : &engine;
+    progress.update(budget);
 
     // ---- the settled bed ----
     const Engine& fin = *out_engine;
@@ -275,8 +246,8 @@ int main(int argc, char** argv) {
       if (!scene.domain.contains(x)) ++outside;
     }
     const double cavity_volume = dh * geo.cavity_depth * dh * geo.cavity_length * dh;
-    const Index inserted = inserter.counts().inserted;
-    const std::int64_t deleted = deleted_outlet + inserter.counts().deleted + deleted_for_block;
+    const Index inserted = rep.inserted;
+    const std::int64_t deleted = deleted_outlet + deleted_for_block;
     const Index missing = static_cast<Index>(o.particles) - inserted;
     if (missing > 0)
       std::fprintf(stderr, "dem_fill: warning: %lld beads did not fit in %d rounds\n", static_cast<long long>(missing),
@@ -290,7 +261,7 @@ int main(int argc, char** argv) {
         "\"outside_domain\": %lld, \"neighbor_rebuilds\": %lld, \"out\": \"%s\"}\n",
         o.config.c_str(), o.region.c_str(), o.block_last ? "true" : "false", static_cast<unsigned long long>(o.seed),
         threads, static_cast<long long>(ps.size()), o.particles, static_cast<long long>(inserted),
-        static_cast<long long>(deleted), static_cast<long long>(deleted_for_block), rounds.size(),
+        static_cast<long long>(deleted), static_cast<long long>(deleted_for_block), rep.rounds.size(),
         static_cast<long long>(steps_total), sim_time, elapsed(), fin.kinetic_energy(), top, top / dh,
         static_cast<long long>(above_floor), static_cast<long long>(in_cavity), vol_cavity / cavity_volume,
         static_cast<long long>(outside), static_cast<long long>(rebuilds), o.out.c_str());
