@@ -1,0 +1,35 @@
+# SPDX-License-Identifier: MIT
+# duct_cavity: the four-way coupled duct-cavity run (the main job). Needs nlohmann-json (Debian
+# nlohmann-json3-dev, installed by scripts/install-deps.sh); without it the example is skipped.
+find_package(nlohmann_json CONFIG QUIET)
+if(nlohmann_json_FOUND)
+  add_executable(duct_cavity duct_cavity.cpp)
+  cfddem_target(duct_cavity)
+  target_link_libraries(duct_cavity PRIVATE nlohmann_json::nlohmann_json)
+else()
+  message(STATUS "duct_cavity: nlohmann_json not found, example skipped (bash scripts/install-deps.sh)")
+endif()
+if(nlohmann_json_FOUND AND CFDDEM_BUILD_TESTS)
+  find_package(Python3 COMPONENTS Interpreter QUIET)
+  if(Python3_FOUND)
+    set(dc ${CMAKE_CURRENT_SOURCE_DIR})
+    set(reduced "cells_per_dh=6 start=sudden smoothing=false threads=2 output_interval=0.1")
+    # The whole program on a small bed with a rising flank behind the block (1,554 beads, 6 cells per
+    # Dh, 0.2 s of sudden start): outputs complete and finite, no bead lost or outside, momentum
+    # bookkeeping closed to round-off (stencil interpolation, no smoothing).
+    add_test(NAME example_duct_cavity_bed
+             COMMAND sh -c "${Python3_EXECUTABLE} ${dc}/make_test_bed.py bed_test.csv && \
+$<TARGET_FILE:duct_cavity> --out run_bed --bed bed_test.csv max_time=0.2 ${reduced} 2>/dev/null && \
+${Python3_EXECUTABLE} ${dc}/check_run.py run_bed"
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    # The fill path twice with the same seed: the same bed and the same summary (two threads).
+    add_test(NAME example_duct_cavity_fill_repro
+             COMMAND sh -c "for k in 1 2; do $<TARGET_FILE:duct_cavity> --out run_fill_$k particles=600 \
+fill_rounds=1 fill_settle_time=0.1 max_time=0.1 ${reduced} 2>/dev/null || exit 1; done && \
+${Python3_EXECUTABLE} ${dc}/check_run.py run_fill_1 --same-as run_fill_2 --allow-null-incline"
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    add_test(NAME example_duct_cavity_bad_input
+             COMMAND ${Python3_EXECUTABLE} ${dc}/check_bad_input.py $<TARGET_FILE:duct_cavity> bad_input
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  endif()
+endif()

@@ -1,0 +1,55 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+"""Bad input to duct_cavity (ctest example_duct_cavity_bad_input): every case must exit non-zero with
+a message naming the entry, file line or bead, and write nothing (the output folder is not created).
+Usage: check_bad_input.py PATH/TO/duct_cavity SCRATCH_DIR
+"""
+import os
+import shutil
+import subprocess
+import sys
+
+exe, scratch = sys.argv[1], sys.argv[2]
+shutil.rmtree(scratch, ignore_errors=True)
+os.makedirs(scratch)
+r = 0.7e-3
+
+
+def bed(name, rows, header="id,x,y,z,radius"):
+    p = os.path.join(scratch, name)
+    with open(p, "w") as f:
+        f.write(header + "\n" + "\n".join(rows) + "\n")
+    return p
+
+
+good = [f"{i + 1},{-0.008 + 0.0015 * i},-0.0092,0.01,{r}" for i in range(5)]
+cfg_bad = os.path.join(scratch, "bad.json")
+with open(cfg_bad, "w") as f:
+    f.write('{"re": 1000, "reynolds": 5}\n')
+cases = [
+    (["bogus=1"], "unknown configuration entry 'bogus'"),
+    (["re=-5"], "re (from the command line)"),
+    (["cells_per_dh=7.5"], "must be a whole number"),
+    (["smoothing=7"], "must be true or false"),
+    (["fluid=spectral"], "is not one of: collocated, staggered"),
+    (["restitution_pp=1.5"], "restitution_pp"),
+    (["dt_dem=nan"], "dt_dem"),
+    (["--config", cfg_bad], "unknown configuration entry 'reynolds'"),
+    (["--run", "re=1000"], "is not validation, parametric or re=R,chi=X"),
+    (["--bed", bed("malformed.csv", good[:2] + ["3,0.0,abc,0.01,0.0007"])], "line 4"),
+    (["--bed", bed("outside.csv", good[:2] + [f"3,0.0,-0.0092,0.2,{r}"])], "line 4 (bead id 3): centre outside the fluid domain"),
+    (["--bed", bed("solid.csv", good[:2] + [f"3,0.0,0.005,0.04,{r}"])], "line 4 (bead id 3): centre inside a solid"),
+    (["--bed", bed("wall.csv", good[:2] + [f"3,0.0,-0.0098,0.01,{r}"])], "line 4 (bead id 3): penetrates the wall"),
+    (["--bed", bed("overlap.csv", good[:2] + [f"3,{-0.008 + 0.0015 + 0.0004},-0.0092,0.01,{r}"])], "overlap by"),
+    (["--bed", bed("empty.csv", [])], "holds no bead"),
+]
+failed = 0
+for k, (args, expect) in enumerate(cases):
+    out = os.path.join(scratch, f"out_{k}")
+    p = subprocess.run([exe, "--out", out] + args, capture_output=True, text=True)
+    msg = (p.stdout + p.stderr).strip()
+    ok = p.returncode != 0 and expect in msg and not os.path.exists(out)
+    print(("ok      " if ok else "FAILED  ") + " ".join(args)[-60:] + f"  -> exit {p.returncode}: {msg[:160]}")
+    failed += not ok
+print(f"{len(cases) - failed} passed, {failed} failed")
+sys.exit(1 if failed else 0)

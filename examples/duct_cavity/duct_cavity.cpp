@@ -1,0 +1,649 @@
+// SPDX-License-Identifier: MIT
+// duct_cavity: the four-way coupled duct-cavity run (docs/validation.md). Glass beads fill a cavity
+// in the floor of a square duct; a block hangs from the ceiling over the cavity's middle; a laminar
+// water flow erodes the bed until it is steady. The program fills the cavity (dem::fill_bed, as
+// dem_fill) or reads a settled bed, runs the coupled simulation until the bed is steady, and writes
+// the analyses, plots and a summary.
+//
+// Usage: duct_cavity --out DIR [--run validation|parametric|re=R,chi=X] [--config FILE.json]
+//                    [--bed FILE.csv] [--threads T] [key=value ...]       (--help lists every key)
+//
+// Model choices are types chosen once here (fluid arrangement x rolling law: four instantiations of
+// run_case); every other switch of the scene (start, smoothing, friction, restitution, ...) is a
+// value of the configuration.
+#include "bed_input.hpp"
+#include "settings.hpp"
+
+#include <cfddem/analysis/bed_profile.hpp>
+#include <cfddem/analysis/friction_factor.hpp>
+#include <cfddem/core/material.hpp>
+#include <cfddem/coupling.hpp>
+#include <cfddem/dem/engine.hpp>
+#include <cfddem/dem/insert/bed_fill.hpp>
+#include <cfddem/dem/rolling/epsd.hpp>
+#include <cfddem/fluid/cartesian/collocated_piso.hpp>
+#include <cfddem/fluid/cartesian/piso.hpp>
+#include <cfddem/geometry/duct_cavity.hpp>
+#include <cfddem/io/grid_vtk.hpp>
+#include <cfddem/io/omp_wait.hpp>
+#include <cfddem/io/particles_csv.hpp>
+#include <cfddem/io/particles_vtk.hpp>
+#include <cfddem/io/progress.hpp>
+#include <cfddem/io/slice_csv.hpp>
+#include <cfddem/models.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <deque>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace duct_cavity {
+
+using namespace cfddem;
+using cfddem::examples::json;
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+/// One run of the study: a preset name and the effective configuration.
+struct Case {
+  std::string name;    ///< folder name below --out ("" = --out itself)
+  std::string preset;  ///< validation | parametric
+  Configuration cfg;
+};
+
+/// The study's force models (CFDEMcoupling names): KochHillDrag (implicit), gradPForce, viscForce,
+/// MeiLift with second-order terms, virtualMassForce. The fluid carries no gravity, so its pressure
+/// is the dynamic one: PressureGradient<false> plus Buoyancy for the hydrostatic part.
+using Forces = coupling::ForceSet<drag::KochHillLadd, force::PressureGradient<false>, force::Buoyancy, force::Viscous,
+                                  lift::LothDorganSecondOrder, force::VirtualMass>;
+using Smoothing = smoothing::ConstantDiffusion;
+
+/// Everything the analyses need about the scene, in SI.
+struct SceneFacts {
+  geometry::DuctCavityParams geo;
+  double dh = 0.0, h = 0.0, z_in = 0.0, z_out = 0.0, u_avg = 0.0;  ///< h: fluid cell size
+  geometry::Box cavity_region;  ///< z 0..L, whole width and height (cavity and the channel above)
+  [[nodiscard]] double z_block_end() const { return (geo.block_start + geo.block_length) * dh; }
+};
+
+/// Time series kept for the steady-state test and the plots.
+struct Sample {
+  double t, ke, dp, f_over_f0;
+  Index in_cavity, left;
+  std::vector<double> line;  ///< top position line [m]
+};
+
+void write_plots(const std::string& dir, const SceneFacts& s, bool run_gnuplot) {
+  std::ofstream gp(dir + "/plot.gp");
+  gp << "# gnuplot script of duct_cavity (run: gnuplot plot.gp in this folder)\n"
+        "set terminal pngcairo size 1200,520 noenhanced font ',11'\n"
+        "set datafile separator ','\n"
+        "set output 'top_position_line.png'\n"
+        "set title 'Top position line in the central band'\n"
+        "set xlabel 'z / Dh'; set ylabel 'y_max / Dh'; set grid\n"
+        "set xrange [-0.2:4.2]; set yrange [-0.55:1.05]\n"
+        "set object 1 rect from "
+     << s.geo.block_start << ",0 to " << s.geo.block_start + s.geo.block_length
+     << ",1 fc rgb '#bbbbbb' fs solid 0.5 behind\n"
+        "set arrow 1 from -0.2,0 to 0,0 nohead lc rgb 'black'\n"
+        "set arrow 2 from 0,0 to 0,-0.5 nohead lc rgb 'black'\n"
+        "set arrow 3 from 0,-0.5 to 4,-0.5 nohead lc rgb 'black'\n"
+        "set arrow 4 from 4,-0.5 to 4,0 nohead lc rgb 'black'\n"
+        "set arrow 5 from 4,0 to 4.2,0 nohead lc rgb 'black'\n"
+        "plot 'top_position_line.csv' using 1:2 every ::1 with linespoints lw 2 pt 7 ps 0.6 title 'y_max / Dh'\n"
+        "unset object 1; unset arrow\n"
+        "set output 'centre_plane_velocity.png'\n"
+        "set title 'Centre plane x = 0: |U| / U_avg, beads of the central band'\n"
+        "set xlabel 'z / Dh'; set ylabel 'y / Dh'; set size ratio -1\n"
+        "set xrange ["
+     << s.z_in / s.dh << ":" << s.z_out / s.dh
+     << "]; set yrange [-0.5:1]\n"
+        "set cblabel '|U| / U_avg'; set palette rgbformulae 33,13,10\n"
+        "plot 'centre_plane.csv' using ($2/"
+     << s.dh << "):($1/" << s.dh
+     << "):(" << 0.5 * s.h / s.dh << "):(" << 0.5 * s.h / s.dh
+     << "):6 every ::1 with boxxyerror fs solid 1.0 noborder lc palette notitle, \\\n"
+        "     'band_beads.csv' using ($3/"
+     << s.dh << "):($2/" << s.dh << "):($4/" << s.dh
+     << ") every ::1 with circles lc rgb 'black' lw 0.5 fs transparent solid 0.2 notitle\n"
+        "set size noratio; unset cblabel\n"
+        "set terminal pngcairo size 1000,900 noenhanced font ',11'\n"
+        "set output 'time_series.png'\n"
+        "set multiplot layout 3,1 title 'Time series'\n"
+        "set xrange [*:*]; set yrange [*:*]; set xlabel 't [s]'\n"
+        "set ylabel 'bed KE [J]'; set logscale y\n"
+        "plot 'time_series.csv' using 1:2 every ::1 with lines notitle\n"
+        "unset logscale y; set ylabel 'beads'\n"
+        "plot 'time_series.csv' using 1:3 every ::1 with lines title 'in the cavity region', "
+        "'' using 1:4 every ::1 with lines title 'left through the outlet'\n"
+        "set ylabel 'f / f0'\n"
+        "plot 'time_series.csv' using 1:6 every ::1 with lines notitle\n"
+        "unset multiplot\n";
+  gp.close();
+  if (!run_gnuplot) return;
+  const std::string cmd = "cd '" + dir + "' && gnuplot plot.gp 2>gnuplot.log";
+  if (std::system(cmd.c_str()) != 0)
+    std::fprintf(stderr, "duct_cavity: gnuplot failed or is missing (see %s/gnuplot.log); plot.gp kept\n", dir.c_str());
+}
+
+template <class Fluid>
+typename Fluid::Params fluid_params(const Configuration& c, double dh) {
+  typename Fluid::Params p;
+  p.cell_size = dh / c.int_value("cells_per_dh");
+  p.nu = c.num("nu");
+  p.rho = c.num("rho_f");
+  p.max_courant = c.num("max_courant");
+  return p;
+}
+
+/// One coupled run into @p dir. Returns the summary (also written as summary.json).
+template <class Fluid, class Rolling>
+json run_case(const Case& cs, const std::optional<io::ParticleTable>& bed_in, const std::string& dir) {
+  const Configuration& c = cs.cfg;
+  const auto wall0 = Clock::now();
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/configuration.json") << c.to_json().dump(2) << '\n';
+
+  // ---- scene ----
+  SceneFacts s;
+  s.geo.dh = c.num("dh");
+  s.dh = s.geo.dh;
+  s.h = s.dh / c.int_value("cells_per_dh");
+  const geometry::Scene scene = geometry::duct_cavity(s.geo);
+  s.z_in = scene.domain.lo.z();
+  s.z_out = scene.domain.hi.z();
+  s.u_avg = c.num("re") * c.num("nu") / s.dh;
+  s.cavity_region = geometry::Box{Vec3(scene.domain.lo.x(), scene.domain.lo.y(), 0.0),
+                                  Vec3(scene.domain.hi.x(), scene.domain.hi.y(), s.geo.cavity_length * s.dh)};
+  const double r = 0.5 * c.num("particle_diameter");
+  const double rho_p = c.num("chi") * c.num("rho_f");
+
+  // ---- DEM ----
+  const double nu_p = c.num("poisson_particle"), nu_w = c.num("poisson_wall");
+  const Material glass{rho_p, youngs_modulus_for_self_effective(c.num("youngs_pp"), nu_p), nu_p};
+  const Material acrylic{1190.0, youngs_modulus_for_effective(c.num("youngs_pw"), nu_w, glass), nu_w};
+  const dem::Interaction pp{c.num("restitution_pp"), c.num("friction_pp"), c.num("rolling_friction_pp"), 0.0};
+  const dem::Interaction pw{c.num("restitution_pw"), c.num("friction_pw"), c.num("rolling_friction_pw"), 0.0};
+  dem::MaterialTable mats({glass, acrylic}, pp);
+  mats.set_interaction(0, 1, pw);
+  mats.set_interaction(1, 1, pw);
+  dem::EngineParams ep;
+  ep.dt = c.num("dt_dem");
+  ep.skin = r;
+  ep.gravity = Vec3(0.0, -c.num("gravity"), 0.0);
+  ep.expected_impact_speed = 1.0;  // a fall from the channel ceiling into the cavity: 0.77 m/s
+  ep.max_dt_fraction = 0.6;        // the study's 4.3e-6 s is 0.57 of the Rayleigh time
+  ep.wall_type = 1;
+  using Engine = dem::Engine<dem::contact::HertzMindlin, Rolling>;
+  Engine engine(scene, mats, ep);
+  const auto lim_check = [&] {
+    const auto L = engine.limits();
+    std::fprintf(stderr, "duct_cavity: DEM dt %.3g s = %.2f of the %s limit %.3g s (Rayleigh %.3g, Hertz %.3g, collision %.3g s)\n",
+                 ep.dt, ep.dt / L.smallest, L.smallest_name.c_str(), L.smallest, L.rayleigh, L.hertz, L.collision);
+  };
+
+  double fill_wall = 0.0;
+  if (bed_in) {
+    const io::ParticleTable& t = *bed_in;
+    engine.add_particles(0, t.radius, t.x);  // at rest
+    std::fprintf(stderr, "duct_cavity: bed of %lld beads read\n", static_cast<long long>(engine.particle_count()));
+  } else {
+    geometry::DuctCavityParams open = s.geo;
+    open.block_length = 0.0;
+    Engine fill(geometry::duct_cavity(open), mats, ep);
+    dem::FillParams fp;
+    fp.insert.region = geometry::Box{Vec3(-0.5 * s.dh, 0.0, 0.0), Vec3(0.5 * s.dh, s.dh, s.geo.cavity_length * s.dh)};
+    fp.insert.count = static_cast<Index>(c.integer_value("particles"));
+    fp.insert.radius = r;
+    fp.insert.seed = static_cast<std::uint64_t>(c.integer_value("seed"));
+    fp.insert.clearance = 0.02 * r;
+    fp.insert.max_attempts = 400 * fp.insert.count + 100000;
+    fp.insert.require_all = false;
+    fp.rounds = c.int_value("fill_rounds");
+    fp.settle.max_time = c.num("fill_settle_time");
+    fp.settle.min_time = std::min(fp.settle.min_time, fp.settle.max_time);
+    io::Progress prog("duct_cavity fill", 1.0, stderr, 25.0);
+    const auto t0 = Clock::now();
+    const auto rep = dem::fill_bed(
+        fill, &engine, std::optional<geometry::Box>(scene.solids.back()), fp,
+        [&](const dem::FillProgress& f) {
+          prog.update(std::min(1.0, f.phase_fraction), f.phase + ", " + std::to_string(f.particles) + " beads");
+        },
+        [&](const Engine&, const dem::SettleReport& st) {
+          std::fprintf(stderr, "duct_cavity: fill %s: %.3f s simulated, KE %.3g J%s\n", st.label.c_str(), st.time,
+                       st.kinetic_energy, st.settled ? "" : " (not settled within the phase's time)");
+        });
+    fill_wall = seconds_since(t0);
+    std::fprintf(stderr, "duct_cavity: filled %lld of %lld beads (%lld removed under the block) in %.1f s\n",
+                 static_cast<long long>(engine.particle_count()), static_cast<long long>(rep.requested),
+                 static_cast<long long>(rep.removed_for_solid), fill_wall);
+  }
+  io::write_particles_csv(dir + "/bed.csv", engine.particles());  // the start bed (--bed reruns from it)
+  const Index n_start = engine.particle_count();
+  lim_check();
+
+  // ---- fluid ----
+  fluid::Inlet inlet;
+  inlet.shape = fluid::InletShape::fully_developed_duct;
+  inlet.u_mean = s.u_avg;
+  inlet.start = c.str("start") == "sudden" ? fluid::StartUp::sudden : fluid::StartUp::exponential;
+  inlet.ramp_time = c.num("ramp_t_star") * s.dh / s.u_avg;
+  Fluid fl(scene, inlet, fluid_params<Fluid>(c, s.dh));
+
+  // ---- coupler ----
+  coupling::CouplerParams cp;
+  cp.dt_fluid = c.int_value("coupling_interval") * ep.dt;
+  cp.eps_min = c.num("eps_min");
+  cp.interpolation = c.str("interpolation") == "point" ? coupling::Interpolation::point : coupling::Interpolation::stencil;
+  cp.override_advice = c.flag("override_advice");
+  force::Buoyancy::Params bp;
+  bp.gravity = ep.gravity;
+  Forces forces(drag::KochHillLadd{}, force::PressureGradient<false>{}, force::Buoyancy(bp), force::Viscous{},
+                lift::LothDorganSecondOrder{}, force::VirtualMass{});
+  Smoothing::Params sp;
+  sp.length = c.flag("smoothing") ? c.num("smoothing_length") : 0.0;
+  sp.tolerance = c.num("smoothing_tolerance");
+  coupling::Coupler<Fluid, Engine, Forces, void_fraction::Divided, Smoothing> sim(fl, engine, cp, forces, {},
+                                                                                  Smoothing(sp));
+  sim.initialize();
+  fl.initialize_void_fraction();  // the bed's eps_f is the start state, not a change over the first step
+
+  // ---- the run ----
+  analysis::TopLineParams tl;
+  tl.band_half_width = c.num("band_half_width") * s.dh;
+  tl.start = 0.0;
+  tl.end = s.geo.cavity_length * s.dh;
+  tl.bins = c.int_value("top_line_bins");
+  const double length = s.z_out - s.z_in, rho_f = c.num("rho_f"), nu = c.num("nu");
+  const double max_time = c.num("max_time"), window = c.num("steady_window");
+  const double t_ramp = inlet.start == fluid::StartUp::sudden ? 0.0 : inlet.ramp_time;
+  std::ofstream ts(dir + "/time_series.csv");
+  ts << "time,bed_kinetic_energy,beads_in_cavity_region,beads_left,pressure_drop,f_over_f0\n";
+  ts.precision(10);
+  std::ofstream diag(dir + "/diagnostics.csv");
+  diag << "time,courant,max_bead_speed,momentum_error,uncoupled,inlet_factor\n";
+  diag.precision(6);
+  io::PvdSeries beads_pvd(dir + "/beads.pvd"), fluid_pvd(dir + "/fluid.pvd");
+  double output_wall = 0.0, next_frame = 0.0;
+  int frame = 0;
+  auto write_frame = [&] {
+    const auto t0 = Clock::now();
+    char name[64];
+    std::snprintf(name, sizeof name, "beads_%04d.vtp", frame);
+    io::write_particles_vtp(dir + "/" + name, engine.particles());
+    beads_pvd.add(sim.time(), name);
+    std::snprintf(name, sizeof name, "fluid_%04d.vtr", frame);
+    io::write_grid_vtr(dir + "/" + name, fl);
+    fluid_pvd.add(sim.time(), name);
+    ++frame;
+    output_wall += seconds_since(t0);
+  };
+  auto sample = [&] {
+    Sample q;
+    q.t = sim.time();
+    q.ke = engine.kinetic_energy();
+    q.dp = rho_f * analysis::pressure_drop(fl, 2, s.z_in, s.z_out);
+    const double u_in = s.u_avg * inlet.ramp_factor(q.t, inlet.ramp_time);
+    // f Re / (f0 Re) with the inlet's current mean velocity: 2 dp Dh^2 / (rho L U nu) / 56.9083
+    q.f_over_f0 = u_in > 0.0 ? 2.0 * q.dp * s.dh * s.dh / (rho_f * length * u_in * nu) / analysis::square_duct_f_re : NAN;
+    q.in_cavity = analysis::count_in_box(engine.positions(), s.cavity_region);
+    q.left = static_cast<Index>(engine.deleted_count());
+    q.line = analysis::top_position_line(engine.positions(), engine.radii(), tl).top;
+    return q;
+  };
+  auto record = [&](const Sample& q) {
+    ts << q.t << ',' << q.ke << ',' << q.in_cavity << ',' << q.left << ',' << q.dp << ',';
+    if (std::isfinite(q.f_over_f0)) ts << q.f_over_f0;
+    ts << '\n';
+    double vmax = 0.0;
+    for (Index p = 0; p < engine.particle_count(); ++p) vmax = std::max(vmax, engine.velocities().col(p).norm());
+    diag << q.t << ',' << fl.courant_number(sim.dt()) << ',' << vmax << ',' << sim.balance().momentum_error() << ','
+         << sim.balance().uncoupled_particles << ',' << inlet.ramp_factor(q.t, inlet.ramp_time) << '\n';
+  };
+  // Steady: over the last window, KE and the cavity count vary less than their thresholds and the
+  // top line moved less than its threshold (mean over bins of |change|), once the inlet is at 99.3 %.
+  std::deque<Sample> hist;
+  auto steady_now = [&](const Sample& q) {
+    if (q.t < t_ramp + window || hist.empty() || q.t - hist.front().t < window - 0.5 * sim.dt()) return false;
+    double kmin = INFINITY, kmax = -INFINITY;
+    Index cmin = q.in_cavity, cmax = q.in_cavity;
+    for (const Sample& h : hist) {
+      kmin = std::min(kmin, h.ke), kmax = std::max(kmax, h.ke);
+      cmin = std::min(cmin, h.in_cavity), cmax = std::max(cmax, h.in_cavity);
+    }
+    double change = 0.0;
+    int bins = 0;
+    const Sample& old = hist.front();
+    for (std::size_t b = 0; b < q.line.size(); ++b) {
+      if (!std::isfinite(q.line[b]) || !std::isfinite(old.line[b])) continue;
+      change += std::abs(q.line[b] - old.line[b]);
+      ++bins;
+    }
+    change = bins ? change / bins / s.dh : INFINITY;
+    return kmax - kmin < c.num("steady_ke_change") && cmax - cmin <= c.integer_value("steady_count_change") &&
+           change < c.num("steady_line_change");
+  };
+
+  std::fprintf(stderr,
+               "duct_cavity: %s, %s fluid, %s rolling, Re %.0f (U_avg %.5f m/s), chi %.2f, %lld beads, %d cells/Dh, "
+               "coupling every %d DEM steps (%.3g s), %s start%s, smoothing %s, up to %.1f s\n",
+               cs.preset.c_str(), std::string(Fluid::name).c_str(), std::string(Rolling::name).c_str(), c.num("re"),
+               s.u_avg, c.num("chi"), static_cast<long long>(n_start), c.int_value("cells_per_dh"), sim.interval(),
+               sim.dt(), c.str("start").c_str(),
+               inlet.start == fluid::StartUp::exponential ? (" (ramp " + std::to_string(t_ramp) + " s)").c_str() : "",
+               c.flag("smoothing") ? ("L = " + std::to_string(sp.length) + " m").c_str() : "off", max_time);
+  io::Progress progress("duct_cavity", max_time, stderr, 2.0);
+  write_frame();
+  next_frame = c.num("output_interval");
+  std::string ended_by = "max_time", failure;
+  bool steady = false;
+  const auto run0 = Clock::now();
+  std::vector<double> dp_window;
+  try {
+    Sample q0 = sample();
+    record(q0);
+    hist.push_back(std::move(q0));
+    while (sim.time() < max_time - 0.5 * sim.dt()) {
+      sim.step();
+      Sample q = sample();
+      record(q);
+      char note[200];
+      std::snprintf(note, sizeof note, "t %.3f s, %lld beads left, KE %.2e J, f/f0 %.3f", q.t,
+                    static_cast<long long>(q.left), q.ke, q.f_over_f0);
+      progress.update(q.t, note);
+      if (!(std::isfinite(q.ke) && std::isfinite(q.dp)))
+        throw NumericalError("duct_cavity: non-finite bed kinetic energy or pressure drop at t = " + std::to_string(q.t) + " s");
+      if (c.num("output_interval") > 0.0 && q.t >= next_frame - 0.5 * sim.dt()) {
+        write_frame();
+        next_frame += c.num("output_interval");
+      }
+      const bool st = steady_now(q);
+      hist.push_back(std::move(q));
+      while (hist.size() > 2 && hist.back().t - hist[1].t >= window - 0.5 * sim.dt()) hist.pop_front();
+      if (st) {
+        steady = true;
+        ended_by = "steady";
+        break;
+      }
+    }
+  } catch (const std::exception& e) {
+    failure = e.what();
+    ended_by = "breakdown";
+    std::fprintf(stderr, "\nduct_cavity: the coupled run broke down at t = %.4f s: %s\n", sim.time(), e.what());
+  }
+  ts.flush();
+  diag.flush();
+  const double run_wall = seconds_since(run0);
+  if (frame == 0 || beads_pvd.size() == 0 || std::abs(sim.time() - (next_frame - c.num("output_interval"))) > 0.5 * sim.dt())
+    write_frame();
+
+  // ---- analyses of the end state ----
+  const auto out0 = Clock::now();
+  const Vec3Field& x = engine.positions();
+  const ScalarField& rad = engine.radii();
+  const analysis::TopLine line = analysis::top_position_line(x, rad, tl);
+  {
+    std::ofstream o(dir + "/top_position_line.csv");
+    o << "z_over_dh,y_max_over_dh\n";
+    o.precision(8);
+    for (std::size_t b = 0; b < line.top.size(); ++b) {
+      o << line.centre[b] / s.dh << ',';
+      if (std::isfinite(line.top[b])) o << line.top[b] / s.dh;
+      o << '\n';
+    }
+  }
+  {
+    std::ofstream o(dir + "/band_beads.csv");  // the central band's beads, for the centre-plane picture
+    o << "x,y,z,radius\n";
+    o.precision(8);
+    for (Index p = 0; p < engine.particle_count(); ++p)
+      if (std::abs(x(0, p)) <= tl.band_half_width) o << x(0, p) << ',' << x(1, p) << ',' << x(2, p) << ',' << rad[p] << '\n';
+  }
+  io::write_centre_plane_csv(dir + "/centre_plane.csv", fl, 0, 0.0, s.u_avg);
+  io::write_particles_csv(dir + "/bed_end.csv", engine.particles());
+  const analysis::HighestParticle hp = analysis::highest_particle(x, rad, s.cavity_region);
+  const analysis::Flank flank = analysis::rising_flank(line, analysis::FlankParams{s.z_block_end()});
+  const Index n_res = analysis::count_in_box(x, s.cavity_region);
+  const double n_p0 = analysis::simple_cubic_count(s.geo.cavity_depth * s.dh, s.geo.cavity_length * s.dh, s.dh,
+                                                    c.num("particle_diameter"));
+  // f / f0 of the end state: the mean over the last steady_window of the record
+  double fsum = 0.0;
+  int fn = 0;
+  for (const Sample& h : hist)
+    if (std::isfinite(h.f_over_f0) && h.t >= sim.time() - window) fsum += h.f_over_f0, ++fn;
+  const double f_over_f0 = fn ? fsum / fn : NAN;
+  if (c.flag("plots")) write_plots(dir, s, true);
+  output_wall += seconds_since(out0);
+
+  const double wall = seconds_since(wall0);
+  const coupling::CouplerTimings& tm = sim.timings();
+  auto num = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
+  json sum;
+  sum["configuration"] = cs.preset;
+  sum["re"] = c.num("re");
+  sum["chi"] = c.num("chi");
+  sum["H_star_floor"] = num(hp.top / s.dh);
+  sum["H_star_cavity_bottom"] = num(hp.top / s.dh + s.geo.cavity_depth);
+  sum["peak_z_over_dh"] = num(hp.along / s.dh);
+  sum["incline_deg"] = num(flank.angle_deg);
+  sum["n_res"] = n_res;
+  sum["n_p0"] = n_p0;
+  sum["n_res_over_n0"] = static_cast<double>(n_res) / n_p0;
+  sum["f_over_f0"] = num(f_over_f0);
+  sum["f0_re"] = analysis::square_duct_f_re;
+  sum["particles_inserted"] = n_start;
+  sum["particles_left"] = static_cast<long long>(engine.deleted_count());
+  sum["physical_time_s"] = sim.time();
+  sum["wall_time_s"] = wall;
+  sum["wall_time_share"] = json{{"dem", (tm.dem + fill_wall) / wall},
+                                {"void_fraction", tm.void_fraction / wall},
+                                {"forces", tm.forces / wall},
+                                {"fluid", tm.fluid / wall},
+                                {"output", output_wall / wall}};
+  sum["steady"] = steady;
+  sum["ended_by"] = ended_by;
+  std::ofstream(dir + "/summary.json") << sum.dump(2) << '\n';
+  if (!failure.empty()) std::ofstream(dir + "/failure.txt") << failure << '\n';
+  std::fprintf(stderr,
+               "duct_cavity: %s after %.3f s physical (%s), %.1f s wall (coupled run %.1f s: DEM %.1f, void fraction %.1f, "
+               "forces %.1f, fluid %.1f, output %.1f); %lld beads left, n_res/n_p0 %.3f, H* %.3f Dh at z %.2f Dh, "
+               "incline %.1f deg, f/f0 %.3f\n",
+               steady ? "steady" : "not steady", sim.time(), ended_by.c_str(), wall, run_wall, tm.dem, tm.void_fraction,
+               tm.forces, tm.fluid, output_wall, static_cast<long long>(engine.deleted_count()),
+               static_cast<double>(n_res) / n_p0, hp.top / s.dh, hp.along / s.dh, flank.angle_deg, f_over_f0);
+  return sum;
+}
+
+/// Picks the instantiation for the configuration's fluid and rolling law (once, at the edge).
+json run_case_any(const Case& cs, const std::optional<io::ParticleTable>& bed, const std::string& dir) {
+  const bool collocated = cs.cfg.str("fluid") == "collocated", cdt = cs.cfg.str("rolling") == "cdt";
+  if (collocated && cdt) return run_case<fluid::CollocatedPiso, dem::rolling::Cdt>(cs, bed, dir);
+  if (collocated) return run_case<fluid::CollocatedPiso, dem::rolling::Epsd>(cs, bed, dir);
+  if (cdt) return run_case<fluid::Piso, dem::rolling::Cdt>(cs, bed, dir);
+  return run_case<fluid::Piso, dem::rolling::Epsd>(cs, bed, dir);
+}
+
+// ---- parametric study outputs ----
+void write_parametric(const std::string& out, const std::vector<std::pair<std::string, json>>& rows) {
+  const std::vector<std::string> cols = {"configuration", "re", "chi", "H_star_floor", "H_star_cavity_bottom",
+                                         "peak_z_over_dh", "incline_deg", "n_res", "n_p0", "n_res_over_n0",
+                                         "f_over_f0", "f0_re", "particles_inserted", "particles_left",
+                                         "physical_time_s", "wall_time_s", "steady", "ended_by"};
+  std::ofstream csv(out + "/parametric_summary.csv"), md(out + "/parametric_summary.md");
+  csv << "case";
+  md << "| case";
+  for (const auto& k : cols) csv << ',' << k, md << " | " << k;
+  csv << '\n';
+  md << " |\n|---";
+  for (std::size_t k = 0; k < cols.size(); ++k) md << "|---";
+  md << "|\n";
+  for (const auto& [name, j] : rows) {
+    csv << name;
+    md << "| " << name;
+    for (const auto& k : cols) {
+      const std::string v = j.at(k).is_string() ? j.at(k).get<std::string>() : j.at(k).dump();
+      csv << ',' << v;
+      md << " | " << v;
+    }
+    csv << '\n';
+    md << " |\n";
+  }
+  csv.close();
+  std::ofstream gp(out + "/parametric.gp");
+  gp << "set terminal pngcairo size 900,560 noenhanced font ',11'\nset datafile separator ','\nset grid\n"
+        "set key outside right\nset xlabel 'Re'\n";
+  const char* what[3][3] = {{"n_res_over_n0", "n_res / n_p0", "11"},
+                            {"incline_deg", "incline [deg]", "8"},
+                            {"f_over_f0", "f / f0", "12"}};
+  for (const auto& w : what) {
+    gp << "set output 'parametric_" << w[0] << ".png'\nset ylabel '" << w[1] << "'\nplot ";
+    const char* chis[3] = {"1.5", "2", "2.5"};
+    for (int k = 0; k < 3; ++k)
+      gp << (k ? ", " : "") << "'parametric_summary.csv' using ($4==" << chis[k] << "?$3:1/0):" << w[2]
+         << " every ::1 with linespoints pt 7 title 'chi " << chis[k] << "'";
+    gp << '\n';
+  }
+  gp << "set output 'parametric_top_lines_re1000.png'\nset xlabel 'z / Dh'\nset ylabel 'y_max / Dh'\nplot ";
+  bool first = true;
+  for (const auto& [name, j] : rows)
+    if (j.at("re").get<double>() == 1000.0) {
+      gp << (first ? "" : ", ") << "'" << name << "/top_position_line.csv' using 1:2 every ::1 with lines lw 2 title '"
+         << name << "'";
+      first = false;
+    }
+  if (first) gp << "0 notitle";
+  gp << '\n';
+  gp.close();
+  if (std::system(("cd '" + out + "' && gnuplot parametric.gp 2>gnuplot.log").c_str()) != 0)
+    std::fprintf(stderr, "duct_cavity: gnuplot failed for the parametric plots (see %s/gnuplot.log)\n", out.c_str());
+}
+
+void usage(const Configuration& c) {
+  std::printf(
+      "Usage: duct_cavity --out DIR [--run validation|parametric|re=R,chi=X] [--config FILE.json]\n"
+      "                   [--bed FILE.csv] [--threads T] [key=value ...]\n\n"
+      "  The four-way coupled duct-cavity run: fill the cavity with glass beads (or read --bed), run the\n"
+      "  coupled simulation until the bed is steady (or max_time), write summary.json,\n"
+      "  top_position_line.csv, time_series.csv, ParaView series (beads.pvd, fluid.pvd) and PNG plots.\n\n"
+      "  --out DIR       output folder (created; one sub-folder per case for --run parametric)\n"
+      "  --run R         validation (default): the scene's validation configuration, Re 1241, chi 2.5;\n"
+      "                  parametric: Re {600, 800, 1000} x chi {1.5, 2, 2.5} with the parametric contact\n"
+      "                  configuration, each from its own filled bed; re=R,chi=X: one parametric case\n"
+      "  --config FILE   JSON object of entries (applied after the built-in defaults and the preset)\n"
+      "  --bed FILE      start from this settled bed (shared CSV format) instead of filling\n"
+      "  --threads T     OpenMP threads (same as threads=T)\n"
+      "  key=value       any entry below (applied last; value as JSON, e.g. start=sudden smoothing=false)\n\n"
+      "Entries (the defaults are the validation configuration):\n%s",
+      c.help_table().c_str());
+}
+
+int main_(int argc, char** argv) {
+  std::string out, run = "validation", config, bed;
+  std::vector<std::string> overrides;
+  bool help = false;
+  for (int a = 1; a < argc; ++a) {
+    const std::string arg = argv[a];
+    auto value = [&]() -> std::string {
+      if (a + 1 >= argc) throw InvalidArgument("duct_cavity: " + arg + " needs a value (see --help)");
+      return argv[++a];
+    };
+    if (arg == "--help" || arg == "-h") help = true;
+    else if (arg == "--out") out = value();
+    else if (arg == "--run") run = value();
+    else if (arg == "--config") config = value();
+    else if (arg == "--bed") bed = value();
+    else if (arg == "--threads") overrides.push_back("threads=" + value());
+    else if (arg.rfind("--", 0) == 0) throw InvalidArgument("duct_cavity: unknown option " + arg + " (see --help)");
+    else overrides.push_back(arg);
+  }
+  if (help) {
+    usage(schema());
+    return 0;
+  }
+  if (out.empty()) throw InvalidArgument("duct_cavity: --out DIR is required (see --help)");
+
+  // The cases: built-in defaults, the preset, the file, the command line.
+  struct Spec {
+    std::string name;
+    double re, chi;
+  };
+  std::vector<Spec> specs;
+  std::string preset = "validation";
+  if (run == "validation") {
+    specs.push_back({"", NAN, NAN});
+  } else if (run == "parametric") {
+    preset = "parametric";
+    for (double re : {600.0, 800.0, 1000.0})
+      for (double chi : {1.5, 2.0, 2.5}) {
+        char n[64];
+        std::snprintf(n, sizeof n, "re%.0f_chi%.1f", re, chi);
+        specs.push_back({n, re, chi});
+      }
+  } else {
+    double re = NAN, chi = NAN;
+    if (std::sscanf(run.c_str(), "re=%lf,chi=%lf", &re, &chi) != 2)
+      throw InvalidArgument("duct_cavity: --run " + run + " is not validation, parametric or re=R,chi=X");
+    preset = "parametric";
+    specs.push_back({"", re, chi});
+  }
+  std::vector<Case> cases;
+  for (const Spec& sp : specs) {
+    Configuration c = schema();
+    if (preset == "parametric") {
+      apply_parametric_contact(c);
+      c.set("re", sp.re, "--run");
+      c.set("chi", sp.chi, "--run");
+    }
+    if (!config.empty()) c.merge_file(config);
+    for (const auto& o : overrides) c.apply_override(o);
+    cases.push_back(Case{sp.name, preset, std::move(c)});
+  }
+  // Check the bed before anything is written.
+  std::optional<io::ParticleTable> bed_table;
+  if (!bed.empty()) {
+    geometry::DuctCavityParams g;
+    g.dh = cases.front().cfg.num("dh");
+    bed_table = read_checked_bed(bed, geometry::duct_cavity(g), cases.front().cfg.num("bed_overlap_max"));
+  }
+#ifdef _OPENMP
+  if (const int t = cases.front().cfg.int_value("threads"); t > 0) omp_set_num_threads(t);
+#endif
+  std::filesystem::create_directories(out);
+  std::vector<std::pair<std::string, json>> rows;
+  bool all_ok = true;
+  for (const Case& cs : cases) {
+    const std::string dir = cs.name.empty() ? out : out + "/" + cs.name;
+    const json sum = run_case_any(cs, bed_table, dir);
+    all_ok = all_ok && sum.at("ended_by") != "breakdown";
+    rows.emplace_back(cs.name.empty() ? "run" : cs.name, sum);
+    std::printf("%s\n", sum.dump().c_str());
+    std::fflush(stdout);
+  }
+  if (run == "parametric") write_parametric(out, rows);
+  return all_ok ? 0 : 3;
+}
+
+}  // namespace duct_cavity
+
+int main(int argc, char** argv) {
+  cfddem::io::prefer_polite_omp_wait(argv);
+  try {
+    return duct_cavity::main_(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: MIT
+// duct_cavity's configuration: every entry with its unit, default and range (docs/validation.md
+// lists them too). The defaults are the study's validation configuration; the parametric preset
+// changes the contact parameters (scene: "Contact model") and the Reynolds number / density ratio
+// per case.
+#pragma once
+
+#include "../common/configuration.hpp"
+
+#include <string>
+
+namespace duct_cavity {
+
+using cfddem::Bound;
+using cfddem::examples::Configuration;
+
+inline Configuration schema() {
+  Configuration c("duct_cavity");
+  // ---- flow and particles ----
+  c.number("re", 1241.0, "-", "Reynolds number U_avg Dh / nu (U_avg: mean inlet velocity)", 0.0, Bound::open, 1e4);
+  c.number("chi", 2.5, "-", "density ratio rho_p / rho_f", 1.0, Bound::open, 20.0);
+  c.number("rho_f", 1000.0, "kg/m^3", "fluid density", 0.0, Bound::open);
+  c.number("nu", 1.002e-6, "m^2/s", "kinematic viscosity", 0.0, Bound::open);
+  c.number("gravity", 9.81, "m/s^2", "gravity, along -y", 0.0, Bound::closed, 100.0);
+  c.number("dh", 0.02, "m", "hydraulic diameter = duct side", 0.0, Bound::open);
+  c.number("particle_diameter", 1.4e-3, "m", "bead diameter (scene: 0.07 Dh)", 0.0, Bound::open);
+  c.integer("particles", 7000, "-", "beads to insert when filling the cavity", 1, 200000);
+  c.integer("seed", 1, "-", "random seed of the insertion (same seed, same bed for a thread count)", 0, 4e18);
+  c.integer("fill_rounds", 3, "-", "insertion rounds of the fill", 1, 100);
+  c.number("fill_settle_time", 0.2, "s", "longest settling per fill round", 0.0, Bound::open, 10.0);
+  // ---- fluid ----
+  c.integer("cells_per_dh", 12, "-", "fluid cells per Dh (cubic cells)", 2, 64);
+  c.choice("fluid", "collocated", {"collocated", "staggered"},
+           "fluid arrangement: collocated (OpenFOAM icoFoam discretisation) or staggered (MAC grid)");
+  c.choice("start", "exponential", {"exponential", "sudden"}, "inlet start-up: exponential ramp or sudden");
+  c.number("ramp_t_star", 25.0, "-", "exponential start: t* = t U_avg / Dh at which the inlet reaches 99.3 %", 0.0,
+           Bound::open, 1e3);
+  c.number("max_courant", 10.0, "-", "fluid Courant guard (face-flux definition, both arrangements)", 0.0, Bound::open,
+           1e3);
+  // ---- coupling ----
+  c.number("dt_dem", 4.3e-6, "s", "DEM time step", 0.0, Bound::open, 1e-3);
+  c.integer("coupling_interval", 1000, "-", "DEM steps per fluid step", 1, 100000);
+  c.number("eps_min", 0.1, "-", "void-fraction floor", 0.0, Bound::open, 1.0, Bound::open);
+  c.boolean("smoothing", true, "constant-diffusion smoothing of the coupling fields");
+  c.number("smoothing_length", 0.005, "m", "smoothing length L", 0.0, Bound::open, 1.0);
+  c.number("smoothing_tolerance", 1e-8, "-", "relative residual of the smoothing solves", 0.0, Bound::open, 1e-2);
+  c.choice("interpolation", "stencil", {"stencil", "point"},
+           "fluid velocity at the particles: void-fraction stencil (conservative) or the fluid's point value");
+  c.boolean("override_advice", false, "run even where the coupler's time-step advice refuses");
+  // ---- contact (validation configuration of the scene) ----
+  c.choice("rolling", "cdt", {"cdt", "epsd"}, "rolling resistance law");
+  c.number("youngs_pp", 3.3e8, "Pa", "effective particle-particle Young's modulus E*", 0.0, Bound::open);
+  c.number("youngs_pw", 2.9e7, "Pa", "effective particle-wall Young's modulus E*", 0.0, Bound::open);
+  c.number("poisson_particle", 0.23, "-", "Poisson ratio of the beads", 0.0, Bound::closed, 0.5, Bound::open);
+  c.number("poisson_wall", 0.37, "-", "Poisson ratio of the walls (acrylic)", 0.0, Bound::closed, 0.5, Bound::open);
+  c.number("restitution_pp", 0.05, "-", "coefficient of restitution particle-particle", 0.0, Bound::open, 1.0);
+  c.number("restitution_pw", 0.05, "-", "coefficient of restitution particle-wall", 0.0, Bound::open, 1.0);
+  c.number("friction_pp", 0.06, "-", "sliding friction particle-particle", 0.0, Bound::closed, 10.0);
+  c.number("friction_pw", 0.06, "-", "sliding friction particle-wall", 0.0, Bound::closed, 10.0);
+  c.number("rolling_friction_pp", 0.3, "-", "rolling friction particle-particle", 0.0, Bound::closed, 10.0);
+  c.number("rolling_friction_pw", 0.3, "-", "rolling friction particle-wall", 0.0, Bound::closed, 10.0);
+  // ---- run length, steady state, output ----
+  c.number("max_time", 20.0, "s", "longest physical time of the coupled run (guard)", 0.0, Bound::open, 1e4);
+  c.number("steady_window", 1.0, "s", "window over which the steady-state criteria must hold", 0.0, Bound::open, 1e3);
+  c.number("steady_ke_change", 2e-8, "J", "steady: bed kinetic energy varies less than this over the window", 0.0,
+           Bound::open);
+  c.integer("steady_count_change", 5, "-", "steady: beads in the cavity region vary by at most this over the window",
+            0, 1e9);
+  c.number("steady_line_change", 0.01, "-",
+           "steady: mean |change| of the top position line over the window, in Dh", 0.0, Bound::open, 1.0);
+  c.number("output_interval", 0.5, "s", "physical time between ParaView frames (0: first and last only)", 0.0,
+           Bound::closed, 1e4);
+  c.integer("top_line_bins", 40, "-", "bins of the top position line over the cavity span", 2, 10000);
+  c.number("band_half_width", 0.1, "-", "half width of the central band, in Dh", 0.0, Bound::open, 0.5);
+  c.number("bed_overlap_max", 0.05, "-", "--bed: largest accepted overlap, as a fraction of the smaller radius", 0.0,
+           Bound::closed, 1.0);
+  c.integer("threads", 0, "-", "OpenMP threads (0: OMP_NUM_THREADS or all cores)", 0, 1024);
+  c.boolean("plots", true, "write the PNG plots (gnuplot)");
+  return c;
+}
+
+/// The study's parametric contact configuration (scene: "Contact model", parametric table).
+inline void apply_parametric_contact(Configuration& c) {
+  const std::string o = "the parametric preset";
+  c.set("youngs_pw", 3e6, o);
+  c.set("restitution_pp", 0.69, o);
+  c.set("restitution_pw", 0.69, o);
+  c.set("friction_pp", 0.4, o);
+  c.set("friction_pw", 0.4, o);
+  c.set("rolling_friction_pp", 1.0, o);
+  c.set("rolling_friction_pw", 0.7, o);
+}
+
+}  // namespace duct_cavity
