@@ -53,6 +53,7 @@
 #include <cfddem/models/void_fraction/void_fraction_field.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
@@ -105,6 +106,15 @@ struct CouplerParams {
     require_non_negative(o, "expected_slip", expected_slip, "m/s");
     require_in_range(o, "interval_tolerance", interval_tolerance, "", 0.0, Bound::open, 1e-3, Bound::closed);
   }
+};
+
+/// Wall time spent in the parts of the coupling steps so far [s] (steady_clock; a few clock reads
+/// per coupling step). void_fraction covers locating the particles, the stencils, eps_f and its
+/// smoothing; forces covers interpolation, the force models and the spreading (with its smoothing)
+/// of the fluid-side fields.
+struct CouplerTimings {
+  double dem = 0.0, void_fraction = 0.0, forces = 0.0, fluid = 0.0;
+  [[nodiscard]] double total() const noexcept { return dem + void_fraction + forces + fluid; }
 };
 
 /// Conservation bookkeeping of the last coupling (exposed to observers and tests).
@@ -243,10 +253,14 @@ class Coupler {
   /// max_dt() (the fluid throws otherwise).
   void step() {
     if (!initialized_) initialize();
+    const auto t0 = Clock::now();
     dem_.step(interval_);
+    timings_.dem += seconds_since_(t0);
     t_ += p_.dt_fluid;
     couple_();
+    const auto t1 = Clock::now();
     fluid_.step(p_.dt_fluid);
+    timings_.fluid += seconds_since_(t1);
     ++steps_;
   }
 
@@ -266,6 +280,7 @@ class Coupler {
   [[nodiscard]] const Correction& correction() const noexcept { return correction_; }
   [[nodiscard]] const CouplingBalance& balance() const noexcept { return balance_; }
   [[nodiscard]] const TimeStepAdvice& advice() const noexcept { return advice_; }
+  [[nodiscard]] const CouplerTimings& timings() const noexcept { return timings_; }
   /// Per-particle data of the last coupling (index = DEM index then).
   [[nodiscard]] const ScalarField& beta() const noexcept { return beta_; }                 ///< drag coefficient [kg/s]
   [[nodiscard]] const Vec3Field& fluid_velocity() const noexcept { return u_f_; }          ///< u_f handed to the DEM [m/s]
@@ -297,6 +312,11 @@ class Coupler {
   IdTracker ids_;
   CouplingBalance balance_;
   TimeStepAdvice advice_;
+  CouplerTimings timings_;
+  using Clock = std::chrono::steady_clock;
+  static double seconds_since_(Clock::time_point t0) noexcept {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+  }
   // cell fields
   ScalarField eps_, ksl_;
   Vec3Field u_cells_, us_, fdens_, ksl_us_;
@@ -369,6 +389,7 @@ class Coupler {
   }
 
   void couple_() {
+    const auto t_vf = Clock::now();
     const void_fraction::StructuredCells g = structured_cells(fluid_.cells());
     const Index n = static_cast<Index>(dem_.particle_count());
     follow_particles_(n);
@@ -387,6 +408,8 @@ class Coupler {
     const void_fraction::CellWeights& w = vff_.weights();
     sample_cell_velocity(fluid_, g, u_cells_);  // the stencil interpolation and the bookkeeping read it
     interpolate_to_particles(w, eps_, eps_p_, 1.0);
+    const auto t_forces = Clock::now();
+    timings_.void_fraction += std::chrono::duration<double>(t_forces - t_vf).count();
 
     // 3. forces
     if constexpr (!correction::is_noop_v<Correction>)
@@ -502,6 +525,7 @@ class Coupler {
     copy_to(ksl_, fluid_.exchange_coefficient());
     fluid_.particle_velocity() = us_;
     fluid_.force_density() = fdens_;
+    timings_.forces += seconds_since_(t_forces);
   }
 
   void build_advice_() {
