@@ -14,6 +14,7 @@
 #include <cfddem/core/types.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -193,12 +194,24 @@ class PcgMic {
       z[s] = t * precon_[s];
     }
   }
+  /// x . y summed in at most 256 fixed blocks (in parallel), then over the blocks in order: the
+  /// same bits for every thread count (an OpenMP reduction combines in arrival order). No allocation.
   static double dot(const double* x, const double* y, Index n) {
-    double s = 0.0;
+    constexpr Index max_blocks = 256;
+    const Index block = std::max<Index>(4096, (n + max_blocks - 1) / max_blocks);
+    const Index nb = (n + block - 1) / block;
+    std::array<double, max_blocks> part{};
 #ifdef _OPENMP
-#pragma omp parallel for reduction(+ : s) schedule(static) if(static_cast<Index>(n) >= parallel_min_work)
+#pragma omp parallel for schedule(static) if(static_cast<Index>(n) >= parallel_min_work)
 #endif
-    for (Index c = 0; c < n; ++c) s += x[c] * y[c];
+    for (Index b = 0; b < nb; ++b) {
+      double s = 0.0;
+      const Index end = std::min(n, (b + 1) * block);
+      for (Index c = b * block; c < end; ++c) s += x[c] * y[c];
+      part[static_cast<std::size_t>(b)] = s;
+    }
+    double s = 0.0;
+    for (Index b = 0; b < nb; ++b) s += part[static_cast<std::size_t>(b)];
     return s;
   }
 

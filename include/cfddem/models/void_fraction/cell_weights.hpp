@@ -16,16 +16,6 @@
 
 namespace cfddem::void_fraction {
 
-namespace detail {
-/// Whether parallel loops run on more than one thread (scatter then needs atomics).
-inline bool use_threads() noexcept {
-#ifdef _OPENMP
-  return omp_get_max_threads() > 1;
-#else
-  return false;
-#endif
-}
-}  // namespace detail
 
 /// Stencils of n particles in fixed-stride storage (stride = the model's max_cells). Storage grows
 /// only when n or the stride grows, so a time loop with a steady particle count does not allocate.
@@ -81,41 +71,21 @@ class CellWeights {
 
   /// Conservative transfer: per_cell(c) = sum_p w_pc per_particle(p) (totals preserved to round-off for
   /// coupled particles). per_cell is resized to the grid and overwritten.
+  /// Serial on purpose: with threads the additions into a cell would come in the order the threads
+  /// reach it (atomics), so the sums and everything downstream would differ from run to run in the
+  /// last bits; the serial pass is a few additions per particle (well under a millisecond for
+  /// 10^4 particles), so the coupled run stays bitwise reproducible for a thread count.
   void spread(const Vec3Field& per_particle, Vec3Field& per_cell) const {
     CFDDEM_ASSERT(per_particle.cols() == n_);
     per_cell.setZero(3, grid_size_);
-    if (!detail::use_threads()) {  // atomics cost ~5x on one thread
-      for (Index p = 0; p < n_; ++p)
-        for (Index k = 0; k < count(p); ++k) per_cell.col(cells(p)[k]) += weights(p)[k] * per_particle.col(p);
-      return;
-    }
-#pragma omp parallel for schedule(static)
-    for (Index p = 0; p < n_; ++p) {
-      for (Index k = 0; k < count(p); ++k) {
-        const Index c = cells(p)[k];
-        const double w = weights(p)[k];
-        for (Index a = 0; a < 3; ++a) {
-#pragma omp atomic
-          per_cell(a, c) += w * per_particle(a, p);
-        }
-      }
-    }
+    for (Index p = 0; p < n_; ++p)
+      for (Index k = 0; k < count(p); ++k) per_cell.col(cells(p)[k]) += weights(p)[k] * per_particle.col(p);
   }
   void spread(const ScalarField& per_particle, ScalarField& per_cell) const {
     CFDDEM_ASSERT(per_particle.size() == n_);
     per_cell.setZero(grid_size_);
-    if (!detail::use_threads()) {
-      for (Index p = 0; p < n_; ++p)
-        for (Index k = 0; k < count(p); ++k) per_cell[cells(p)[k]] += weights(p)[k] * per_particle[p];
-      return;
-    }
-#pragma omp parallel for schedule(static)
-    for (Index p = 0; p < n_; ++p) {
-      for (Index k = 0; k < count(p); ++k) {
-#pragma omp atomic
-        per_cell[cells(p)[k]] += weights(p)[k] * per_particle[p];
-      }
-    }
+    for (Index p = 0; p < n_; ++p)
+      for (Index k = 0; k < count(p); ++k) per_cell[cells(p)[k]] += weights(p)[k] * per_particle[p];
   }
 
  private:
