@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 /// @file hertz_mindlin.hpp  Hertz normal force with viscoelastic damping from the coefficient of
 /// restitution, Mindlin tangential spring with history and Coulomb cap: the LIGGGHTS 3.8
-/// `hertz tangential history` law of MODEL.md section 11, with two cfddem defaults that differ from
-/// LIGGGHTS (both switchable, see Params):
+/// `hertz tangential history` law (docs/dem.md, "Contact law", has the formulas), with three cfddem
+/// defaults that differ from LIGGGHTS (all switchable, see Params):
 ///
 /// 1. The normal force is clipped at zero (no pull at the end of a damped rebound). Clipping changes
 ///    the restitution the damping law returns (e = 0.69 requested gives 0.710, 0.05 gives 0.213),
@@ -22,7 +22,13 @@
 ///    half_step where static stiffness matters more. docs/dem.md has the e-versus-dt table.
 ///
 /// 3. The Coulomb cap applies to the whole tangential force (spring + dashpot), as LAMMPS does, so
-///    |F_t| <= mu |F_n| holds at every step; LIGGGHTS tests the spring force only.
+///    |F_t| <= mu |F_n| holds at every step; LIGGGHTS tests the spring force only. When capped, the
+///    spring is reset to carry the whole capped force, xi = -F_t / k_t (LIGGGHTS' reset), so that the
+///    stored spring energy never exceeds (mu F_n)^2 / (2 k_t). An earlier reset, xi = -(F_t +
+///    gamma_t v_t) / k_t, preloaded the spring against the dashpot: where the dashpot alone exceeded
+///    mu F_n (the first steps of an oblique impact) the spring was set pointing along the slip, and as
+///    k_t grew with sqrt(delta) it outgrew the dashpot, so friction pushed the contact along its slip
+///    (an oblique impact spun the wrong way, a damped bed gained energy and erupted; docs/dem.md).
 ///
 /// Params::liggghts() reproduces LIGGGHTS exactly (tensile end, standard beta, half-step dashpot,
 /// spring-only Coulomb test).
@@ -174,7 +180,7 @@ struct HertzMindlin {
     return c;
   }
 
-  /// Force of one touching contact (delta > 0), updating its history @p xi (MODEL.md section 11).
+  /// Force of one touching contact (delta > 0), updating its history @p xi (docs/dem.md, "Contact law").
   [[nodiscard]] CFDDEM_DEM_INLINE ContactOutput evaluate(const PairCoefficients& c, const ContactInput& in,
                                                          History& xi, double dt) const noexcept {
     const double sq = std::sqrt(in.r_eff * in.delta);
@@ -203,13 +209,14 @@ struct HertzMindlin {
     const double ft2 = norm2(f_t);
     const double gamma_t = c.gt_s * sqm;
     if (p_.cap_total_tangential) {
-      // Cap spring + dashpot together (LAMMPS-style), so |F_t| <= mu |F_n| always holds; the spring
-      // is shortened to carry what the dashpot does not.
+      // Cap spring + dashpot together (LAMMPS-style), so |F_t| <= mu |F_n| always holds. The spring
+      // carries the whole capped force: shortening it only by the dashpot's share would preload it
+      // along the slip whenever the dashpot alone exceeds the cap (see the file comment).
       f_t -= gamma_t * v_t;
       const double f2 = norm2(f_t);
       if (f2 > f_cap * f_cap) {
         f_t *= f_cap / std::sqrt(f2);
-        xi = (-1.0 / k_t) * (f_t + gamma_t * v_t);
+        xi = (-1.0 / k_t) * f_t;
       }
     } else if (ft2 > f_cap * f_cap) {  // LIGGGHTS: spring-only cap test, no dashpot while sliding
       f_t *= f_cap / std::sqrt(ft2);

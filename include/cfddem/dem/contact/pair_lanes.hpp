@@ -385,7 +385,7 @@ CFDDEM_AVX2_INLINE GroupOut pair_finish_avx2(const HertzMindlin::Params& p, cons
     const __m256d capped = _mm256_cmp_pd(f2, fc2, _CMP_GT_OQ);
     if (_mm256_movemask_pd(capped) != 0) {
       const L3 ftc = scale(_mm256_div_pd(f_cap, _mm256_sqrt_pd(f2)), f_t);
-      const L3 xic = scale(_mm256_div_pd(mone, k_t), add(ftc, gv));
+      const L3 xic = scale(_mm256_div_pd(mone, k_t), ftc);
       f_t = blend(f_t, ftc, capped);
       xi = blend(xi, xic, capped);
     }
