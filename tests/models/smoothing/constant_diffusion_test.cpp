@@ -133,3 +133,54 @@ TEST_CASE("smoothing: none, temporal relaxation, bad parameters", "[models][smoo
   REQUIRE_THROWS_WITH(TemporalRelaxation(TemporalRelaxation::Params{-1.0}),
                       Catch::StartsWith("TemporalRelaxation::Params: gamma = -1"));
 }
+
+TEST_CASE("constant diffusion: a warm start gives the same filter in fewer iterations", "[models][smoothing][constant_diffusion]") {
+  // 1D example above (L = 1, five cells): the exact answer of f0 = (0,0,1,0,0) is (1,2,5,2,1)/11.
+  // Started from that answer the residual is already at round-off: no iteration. Started from the
+  // answer of a slightly different field (the last coupling step's), the result is still the exact
+  // filter of f0, to the tolerance.
+  const StructuredCells g = line(5);
+  ConstantDiffusion cd(ConstantDiffusion::Params{1.0, 1e-12});
+  const double ref[5] = {1.0 / 11, 2.0 / 11, 5.0 / 11, 2.0 / 11, 1.0 / 11};
+  ScalarField exact(5);
+  for (int i = 0; i < 5; ++i) exact[i] = ref[i];
+  ScalarField f(5);
+  f << 0, 0, 1, 0, 0;
+  cd.smooth(g, f, exact);
+  CHECK(cd.last_iterations() == 0);
+  for (int i = 0; i < 5; ++i) CHECK_THAT(f[i], WithinRel(ref[i], 1e-12));
+  ScalarField near = exact * 1.01;
+  f << 0, 0, 1, 0, 0;
+  cd.smooth(g, f, near);
+  for (int i = 0; i < 5; ++i) CHECK_THAT(f[i], WithinRel(ref[i], 1e-11));
+  // A 3D field: warm start from a nearby solution takes fewer iterations than the cold start and
+  // agrees with it to the tolerance.
+  StructuredCells g3;
+  g3.n = {12, 10, 14};
+  g3.h = Vec3(1.0, 1.0, 1.0);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  ScalarField f0(g3.size());
+  for (Index c = 0; c < f0.size(); ++c) f0[c] = u(rng);
+  ConstantDiffusion cd3(ConstantDiffusion::Params{3.0, 1e-10});
+  ScalarField cold = f0;
+  cd3.smooth(g3, cold);
+  const int cold_its = cd3.last_iterations();
+  ScalarField f1 = f0;
+  for (Index c = 0; c < f1.size(); ++c) f1[c] += 1e-4 * (u(rng) - 0.5);  // the next step's field
+  ScalarField ref1 = f1;
+  cd3.smooth(g3, ref1);
+  ScalarField warm = f1;
+  cd3.smooth(g3, warm, cold);
+  CHECK(cd3.last_iterations() < cold_its);
+  CHECK((warm - ref1).norm() < 1e-8 * ref1.norm());
+  Vec3Field v(3, g3.size()), vg(3, g3.size());
+  for (Index c = 0; c < g3.size(); ++c) v.col(c) = Vec3(f1[c], 2.0 * f1[c], -f1[c]);
+  vg = v;
+  cd3.smooth(g3, vg);  // cold, all three components
+  const int cold3 = cd3.last_iterations();
+  Vec3Field vw = v;
+  cd3.smooth(g3, vw, vg);
+  CHECK(cd3.last_iterations() < cold3);
+  CHECK((vw - vg).norm() < 1e-8 * vg.norm());
+}

@@ -21,8 +21,10 @@ namespace cfddem::smoothing {
 /// the matrix is an M-matrix with A 1 = V, so f is a convex combination of f0 and stays within
 /// [min f0, max f0] (eps_f stays in [eps_min, 1] without a clamp). smooth_bounded() still clamps to
 /// [lo, hi] to remove the solver's round-off and reports the largest correction in last_clamp().
-/// Solver: conjugate gradients with Jacobi preconditioner to a relative residual `tolerance`; work
-/// vectors are sized on the first call and reused (no allocation per call for a fixed grid).
+/// Solver: conjugate gradients with Jacobi preconditioner to a relative residual `tolerance`, from
+/// f0 or (warm start) from a given guess; work vectors are sized on the first call and reused (no
+/// allocation per call for a fixed grid). a vector field's three components are solved together (one matrix sweep serves all three) and
+/// last_iterations() is the iteration count of the slowest.
 /// Throws NumericalError if it does not converge within max_iterations.
 class ConstantDiffusion {
  public:
@@ -49,31 +51,35 @@ class ConstantDiffusion {
   void smooth(const StructuredCells& g, ScalarField& f) {
     CFDDEM_ASSERT(f.size() == g.size());
     if (p_.length == 0.0) return;
-    solve(g, f.data());
+    solve(g, f.data(), nullptr);
   }
-  void smooth(const StructuredCells& g, Vec3Field& v) {
-    CFDDEM_ASSERT(v.cols() == g.size());
-    if (p_.length == 0.0) return;
-    if (comp_.size() != g.size()) comp_.resize(g.size());
-    for (Index a = 0; a < 3; ++a) {
-      comp_ = v.row(a).transpose();
-      solve(g, comp_.data());
-      v.row(a) = comp_.transpose();
-    }
-  }
+  void smooth(const StructuredCells& g, Vec3Field& v) { smooth_components(g, v, nullptr); }
   void smooth_bounded(const StructuredCells& g, ScalarField& f, double lo, double hi) {
     smooth(g, f);
-    clamp_ = 0.0;
-    for (Index c = 0; c < f.size(); ++c) {
-      const double b = std::clamp(f[c], lo, hi);
-      clamp_ = std::max(clamp_, std::abs(b - f[c]));
-      f[c] = b;
-    }
+    clamp(f, lo, hi);
+  }
+  /// Warm starts: the same filters, with CG started from @p guess (the last coupling step's result,
+  /// same size) instead of from f0. The answer is the same to the tolerance; fields that change
+  /// little between coupling steps need fewer iterations.
+  void smooth(const StructuredCells& g, ScalarField& f, const ScalarField& guess) {
+    CFDDEM_ASSERT(f.size() == g.size() && guess.size() == g.size());
+    if (p_.length == 0.0) return;
+    solve(g, f.data(), guess.data());
+  }
+  void smooth(const StructuredCells& g, Vec3Field& v, const Vec3Field& guess) {
+    CFDDEM_ASSERT(guess.cols() == v.cols());
+    smooth_components(g, v, &guess);
+  }
+  void smooth_bounded(const StructuredCells& g, ScalarField& f, double lo, double hi, const ScalarField& guess) {
+    smooth(g, f, guess);
+    clamp(f, lo, hi);
   }
 
  private:
-  // y = A x on fluid cells. Solid cells are not unknowns: y = 0 there, and since their residual and
-  // preconditioner entries are 0 too, CG never changes them (and they do not distort the norms).
+  // y = A x on fluid cells for K interleaved fields (x[K c + q] is field q in cell c). Solid cells
+  // are not unknowns: y = 0 there, and since their residual and preconditioner entries are 0 too, CG
+  // never changes them (and they do not distort the norms).
+  template <int K>
   void apply(const StructuredCells& g, const double* x, double* y) const {
     const Index nx = g.n[0], ny = g.n[1], nz = g.n[2];
     const double l2 = p_.length * p_.length;
@@ -83,16 +89,21 @@ class ConstantDiffusion {
       for (Index j = 0; j < ny; ++j)
         for (Index i = 0; i < nx; ++i) {
           const Index c = g.flat(i, j, k);
+          double* yc = y + K * c;
           if (!g.is_fluid(c)) {
-            y[c] = 0.0;
+            for (int q = 0; q < K; ++q) yc[q] = 0.0;
             continue;
           }
-          double s = g.cell_volume(c) * x[c];
-          const double xc = x[c];
+          const double* xc = x + K * c;
+          double s[K];
+          const double v = g.cell_volume(c);
+          for (int q = 0; q < K; ++q) s[q] = v * xc[q];
           auto face = [&](Index ii, Index jj, Index kk, double coef) {
             if (!g.inside(ii, jj, kk)) return;
             const Index nb = g.flat(ii, jj, kk);
-            if (g.is_fluid(nb)) s += coef * (xc - x[nb]);
+            if (!g.is_fluid(nb)) return;
+            const double* xn = x + K * nb;
+            for (int q = 0; q < K; ++q) s[q] += coef * (xc[q] - xn[q]);
           };
           face(i - 1, j, k, cx);
           face(i + 1, j, k, cx);
@@ -100,7 +111,7 @@ class ConstantDiffusion {
           face(i, j + 1, k, cy);
           face(i, j, k - 1, cz);
           face(i, j, k + 1, cz);
-          y[c] = s;
+          for (int q = 0; q < K; ++q) yc[q] = s[q];
         }
   }
   double diagonal(const StructuredCells& g, Index i, Index j, Index k) const {
@@ -115,55 +126,117 @@ class ConstantDiffusion {
     return d;
   }
 
-  // Solves A f = V f0 in place (f holds f0 on entry).
-  void solve(const StructuredCells& g, double* f) {
-    const Index n = g.size();
-    if (r_.size() != n) {
-      r_.resize(n);
-      z_.resize(n);
-      p_dir_.resize(n);
-      q_.resize(n);
-      inv_diag_.resize(n);
+  void clamp(ScalarField& f, double lo, double hi) {
+    clamp_ = 0.0;
+    for (Index c = 0; c < f.size(); ++c) {
+      const double b = std::clamp(f[c], lo, hi);
+      clamp_ = std::max(clamp_, std::abs(b - f[c]));
+      f[c] = b;
     }
+  }
+  void smooth_components(const StructuredCells& g, Vec3Field& v, const Vec3Field* guess) {
+    CFDDEM_ASSERT(v.cols() == g.size());
+    if (p_.length == 0.0) return;
+    solve<3>(g, v.data(), guess ? guess->data() : nullptr);  // a 3 x n field is 3 interleaved fields
+  }
+  void solve(const StructuredCells& g, double* f, const double* x0) { solve<1>(g, f, x0); }
+
+  // Solves A f_q = V f0_q for K interleaved fields in place (f holds f0 on entry), starting from x0
+  // (nullptr: from f0): K independent conjugate-gradient iterations that share each matrix sweep.
+  template <int K>
+  void solve(const StructuredCells& g, double* f, const double* x0) {
+    const Index n = g.size(), m = K * n;
+    if (r_.size() != m) {
+      r_.resize(m);
+      z_.resize(m);
+      p_dir_.resize(m);
+      q_.resize(m);
+      b_.resize(m);
+    }
+    if (inv_diag_.size() != n) inv_diag_.resize(n);
     for (Index k = 0; k < g.n[2]; ++k)
       for (Index j = 0; j < g.n[1]; ++j)
         for (Index i = 0; i < g.n[0]; ++i) {
           const Index c = g.flat(i, j, k);
           inv_diag_[c] = g.is_fluid(c) ? 1.0 / diagonal(g, i, j, k) : 0.0;
         }
-    // b = V f0; start from x = f0 (already close for small L): r = b - A f0.
-    apply(g, f, q_.data());
-    double bnorm = 0.0;
+    double bnorm[K] = {}, rz[K] = {}, alpha[K] = {}, rn[K] = {};
+    bool active[K];
     for (Index c = 0; c < n; ++c) {
-      const double b = g.is_fluid(c) ? g.cell_volume(c) * f[c] : 0.0;
-      bnorm += b * b;
-      r_[c] = b - q_[c];
-    }
-    bnorm = std::sqrt(bnorm);
-    iterations_ = 0;
-    if (bnorm == 0.0) return;
-    z_ = r_.cwiseProduct(inv_diag_);
-    p_dir_ = z_;
-    double rz = r_.dot(z_);
-    Eigen::Map<ScalarField> x(f, n);
-    while (r_.norm() > p_.tolerance * bnorm) {
-      if (++iterations_ > p_.max_iterations) {
-        throw NumericalError("ConstantDiffusion: CG did not converge in " + std::to_string(p_.max_iterations) +
-                             " iterations (relative residual " + std::to_string(r_.norm() / bnorm) + ")");
+      const bool fl = g.is_fluid(c);
+      const double v = fl ? g.cell_volume(c) : 0.0;
+      for (int q = 0; q < K; ++q) {
+        const Index e = K * c + q;
+        b_[e] = v * f[e];
+        bnorm[q] += b_[e] * b_[e];
+        if (x0 != nullptr && fl) f[e] = x0[e];
       }
-      apply(g, p_dir_.data(), q_.data());
-      const double alpha = rz / p_dir_.dot(q_);
-      x += alpha * p_dir_;
-      r_ -= alpha * q_;
-      z_ = r_.cwiseProduct(inv_diag_);
-      const double rz_new = r_.dot(z_);
-      p_dir_ = z_ + (rz_new / rz) * p_dir_;
-      rz = rz_new;
+    }
+    iterations_ = 0;
+    bool any = false;
+    for (int q = 0; q < K; ++q) {
+      bnorm[q] = std::sqrt(bnorm[q]);
+      active[q] = bnorm[q] > 0.0;
+      any = any || active[q];
+      if (bnorm[q] == 0.0)  // f0 = 0 on the fluid cells: so is the answer
+        for (Index c = 0; c < n; ++c)
+          if (g.is_fluid(c)) f[K * c + q] = 0.0;
+    }
+    if (!any) return;
+    apply<K>(g, f, q_.data());
+    for (Index e = 0; e < m; ++e) {
+      r_[e] = b_[e] - q_[e];
+      z_[e] = r_[e] * inv_diag_[e / K];
+      p_dir_[e] = z_[e];
+    }
+    auto dots = [&](const ScalarField& a, const ScalarField& bb, double* out) {
+      for (int q = 0; q < K; ++q) out[q] = 0.0;
+      for (Index c = 0; c < n; ++c)
+        for (int q = 0; q < K; ++q) out[q] += a[K * c + q] * bb[K * c + q];
+    };
+    dots(r_, z_, rz);
+    dots(r_, r_, rn);
+    auto converged = [&] {
+      bool none = true;
+      for (int q = 0; q < K; ++q) {
+        active[q] = active[q] && std::sqrt(rn[q]) > p_.tolerance * bnorm[q];
+        none = none && !active[q];
+      }
+      return none;
+    };
+    while (!converged()) {
+      if (++iterations_ > p_.max_iterations) {
+        double worst = 0.0;
+        for (int q = 0; q < K; ++q)
+          if (active[q]) worst = std::max(worst, std::sqrt(rn[q]) / bnorm[q]);
+        throw NumericalError("ConstantDiffusion: CG did not converge in " + std::to_string(p_.max_iterations) +
+                             " iterations (relative residual " + std::to_string(worst) + ")");
+      }
+      apply<K>(g, p_dir_.data(), q_.data());
+      double pq[K];
+      dots(p_dir_, q_, pq);
+      for (int q = 0; q < K; ++q) alpha[q] = active[q] ? rz[q] / pq[q] : 0.0;
+      double rz_new[K] = {};
+      for (int q = 0; q < K; ++q) rn[q] = 0.0;
+      for (Index c = 0; c < n; ++c)
+        for (int q = 0; q < K; ++q) {
+          const Index e = K * c + q;
+          f[e] += alpha[q] * p_dir_[e];
+          r_[e] -= alpha[q] * q_[e];
+          z_[e] = r_[e] * inv_diag_[c];
+          rz_new[q] += r_[e] * z_[e];
+          rn[q] += r_[e] * r_[e];
+        }
+      for (int q = 0; q < K; ++q) {
+        const double beta = active[q] ? rz_new[q] / rz[q] : 0.0;
+        rz[q] = rz_new[q];
+        for (Index c = 0; c < n; ++c) p_dir_[K * c + q] = z_[K * c + q] + beta * p_dir_[K * c + q];
+      }
     }
   }
 
   Params p_;
-  ScalarField r_, z_, p_dir_, q_, inv_diag_, comp_;
+  ScalarField r_, z_, p_dir_, q_, b_, inv_diag_;
   int iterations_ = 0;
   double clamp_ = 0.0;
 };
