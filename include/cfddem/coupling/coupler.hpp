@@ -320,10 +320,24 @@ class Coupler {
   // cell fields
   ScalarField eps_, ksl_;
   Vec3Field u_cells_, us_, fdens_, ksl_us_;
+  ScalarField eps_s_, ksl_s_;   // last smoothed fields (warm starts)
+  Vec3Field ksl_us_s_, fdens_s_;
   // particle fields
   ScalarField d_, vol_, eps_p_, beta_, beta_dem_, m_add_;
   Vec3Field u_int_, u_self_, u_f_, f_exp_, f_react_, v_fs_, v_prev_;
 
+  /// Smooths @p f, warm-starting from its last smoothed value @p last when the model can (the fields
+  /// change little from one coupling step to the next), and keeps the result in @p last.
+  template <class F>
+  void smooth_(const void_fraction::StructuredCells& g, F& f, F& last) {
+    if constexpr (requires { smoothing_.smooth(g, f, last); }) {
+      if (last.size() == f.size()) smoothing_.smooth(g, f, last);
+      else smoothing_.smooth(g, f);
+      last = f;
+    } else {
+      smoothing_.smooth(g, f);
+    }
+  }
   /// Sizes the per-step particle arrays (recomputed every coupling step, nothing to keep).
   void resize_(Index n) {
     if (beta_.size() == n) return;
@@ -404,7 +418,15 @@ class Coupler {
 
     // 2. void fraction (+ smoothing)
     const void_fraction::VoidFractionReport rep = vff_.update(g, x, r, eps_);
-    if constexpr (!smoothing::is_noop_v<Smoothing>) smoothing_.smooth_bounded(g, eps_, p_.eps_min, 1.0);
+    if constexpr (!smoothing::is_noop_v<Smoothing>) {
+      if constexpr (requires { smoothing_.smooth_bounded(g, eps_, 0.0, 1.0, eps_s_); }) {
+        if (eps_s_.size() == eps_.size()) smoothing_.smooth_bounded(g, eps_, p_.eps_min, 1.0, eps_s_);
+        else smoothing_.smooth_bounded(g, eps_, p_.eps_min, 1.0);
+        eps_s_ = eps_;
+      } else {
+        smoothing_.smooth_bounded(g, eps_, p_.eps_min, 1.0);
+      }
+    }
     const void_fraction::CellWeights& w = vff_.weights();
     sample_cell_velocity(fluid_, g, u_cells_);  // the stencil interpolation and the bookkeeping read it
     interpolate_to_particles(w, eps_, eps_p_, 1.0);
@@ -500,9 +522,9 @@ class Coupler {
     if constexpr (!smoothing::is_noop_v<Smoothing>) {
       ksl_us_.resize(3, g.size());
       for (Index c = 0; c < g.size(); ++c) ksl_us_.col(c) = ksl_[c] * us_.col(c);
-      smoothing_.smooth(g, ksl_);
-      smoothing_.smooth(g, ksl_us_);
-      smoothing_.smooth(g, fdens_);
+      smooth_(g, ksl_, ksl_s_);
+      smooth_(g, ksl_us_, ksl_us_s_);
+      smooth_(g, fdens_, fdens_s_);
       for (Index c = 0; c < g.size(); ++c) us_.col(c) = ksl_[c] > 0.0 ? Vec3(ksl_us_.col(c) / ksl_[c]) : Vec3::Zero();
     }
 
