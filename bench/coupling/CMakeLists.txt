@@ -3,3 +3,10 @@
 add_executable(coupling_runtime_vs_error runtime_vs_error.cpp)
 cfddem_target(coupling_runtime_vs_error)
 target_include_directories(coupling_runtime_vs_error PRIVATE ${PROJECT_SOURCE_DIR}/tests/coupling)
+# Per-part time of the coupled duct-cavity step beside the same scene's DEM alone and fluid alone.
+find_package(nlohmann_json CONFIG QUIET)
+if(nlohmann_json_FOUND)
+  add_executable(duct_cavity_parts duct_cavity_parts.cpp)
+  cfddem_target(duct_cavity_parts)
+  target_link_libraries(duct_cavity_parts PRIVATE nlohmann_json::nlohmann_json)
+endif()

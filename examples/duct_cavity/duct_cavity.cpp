@@ -13,6 +13,7 @@
 // value of the configuration.
 #include "bed_input.hpp"
 #include "settings.hpp"
+#include "setup.hpp"
 
 #include <cfddem/analysis/bed_profile.hpp>
 #include <cfddem/analysis/friction_factor.hpp>
@@ -62,21 +63,6 @@ struct Case {
   std::string name;    ///< folder name below --out ("" = --out itself)
   std::string preset;  ///< validation | parametric
   Configuration cfg;
-};
-
-/// The study's force models (CFDEMcoupling names): KochHillDrag (implicit), gradPForce, viscForce,
-/// MeiLift with second-order terms, virtualMassForce. The fluid carries no gravity, so its pressure
-/// is the dynamic one: PressureGradient<false> plus Buoyancy for the hydrostatic part.
-using Forces = coupling::ForceSet<drag::KochHillLadd, force::PressureGradient<false>, force::Buoyancy, force::Viscous,
-                                  lift::LothDorganSecondOrder, force::VirtualMass>;
-using Smoothing = smoothing::ConstantDiffusion;
-
-/// Everything the analyses need about the scene, in SI.
-struct SceneFacts {
-  geometry::DuctCavityParams geo;
-  double dh = 0.0, h = 0.0, z_in = 0.0, z_out = 0.0, u_avg = 0.0;  ///< h: fluid cell size
-  geometry::Box cavity_region;  ///< z 0..L, whole width and height (cavity and the channel above)
-  [[nodiscard]] double z_block_end() const { return (geo.block_start + geo.block_length) * dh; }
 };
 
 /// Time series kept for the steady-state test and the plots.
@@ -139,16 +125,6 @@ void write_plots(const std::string& dir, const SceneFacts& s, bool run_gnuplot) 
     std::fprintf(stderr, "duct_cavity: gnuplot failed or is missing (see %s/gnuplot.log); plot.gp kept\n", dir.c_str());
 }
 
-template <class Fluid>
-typename Fluid::Params fluid_params(const Configuration& c, double dh) {
-  typename Fluid::Params p;
-  p.cell_size = dh / c.int_value("cells_per_dh");
-  p.nu = c.num("nu");
-  p.rho = c.num("rho_f");
-  p.max_courant = c.num("max_courant");
-  return p;
-}
-
 /// One coupled run into @p dir. Returns the summary (also written as summary.json).
 template <class Fluid, class Rolling>
 json run_case(const Case& cs, const std::optional<io::ParticleTable>& bed_in, const std::string& dir) {
@@ -157,36 +133,11 @@ json run_case(const Case& cs, const std::optional<io::ParticleTable>& bed_in, co
   std::filesystem::create_directories(dir);
   std::ofstream(dir + "/configuration.json") << c.to_json().dump(2) << '\n';
 
-  // ---- scene ----
-  SceneFacts s;
-  s.geo.dh = c.num("dh");
-  s.dh = s.geo.dh;
-  s.h = s.dh / c.int_value("cells_per_dh");
-  const geometry::Scene scene = geometry::duct_cavity(s.geo);
-  s.z_in = scene.domain.lo.z();
-  s.z_out = scene.domain.hi.z();
-  s.u_avg = c.num("re") * c.num("nu") / s.dh;
-  s.cavity_region = geometry::Box{Vec3(scene.domain.lo.x(), scene.domain.lo.y(), 0.0),
-                                  Vec3(scene.domain.hi.x(), scene.domain.hi.y(), s.geo.cavity_length * s.dh)};
+  const SceneFacts s = scene_facts(c);
+  const geometry::Scene& scene = s.scene;
   const double r = 0.5 * c.num("particle_diameter");
-  const double rho_p = c.num("chi") * c.num("rho_f");
-
-  // ---- DEM ----
-  const double nu_p = c.num("poisson_particle"), nu_w = c.num("poisson_wall");
-  const Material glass{rho_p, youngs_modulus_for_self_effective(c.num("youngs_pp"), nu_p), nu_p};
-  const Material acrylic{1190.0, youngs_modulus_for_effective(c.num("youngs_pw"), nu_w, glass), nu_w};
-  const dem::Interaction pp{c.num("restitution_pp"), c.num("friction_pp"), c.num("rolling_friction_pp"), 0.0};
-  const dem::Interaction pw{c.num("restitution_pw"), c.num("friction_pw"), c.num("rolling_friction_pw"), 0.0};
-  dem::MaterialTable mats({glass, acrylic}, pp);
-  mats.set_interaction(0, 1, pw);
-  mats.set_interaction(1, 1, pw);
-  dem::EngineParams ep;
-  ep.dt = c.num("dt_dem");
-  ep.skin = r;
-  ep.gravity = Vec3(0.0, -c.num("gravity"), 0.0);
-  ep.expected_impact_speed = 1.0;  // a fall from the channel ceiling into the cavity: 0.77 m/s
-  ep.max_dt_fraction = 0.6;        // the study's 4.3e-6 s is 0.57 of the Rayleigh time
-  ep.wall_type = 1;
+  const dem::MaterialTable mats = materials(c);
+  const dem::EngineParams ep = engine_params(c);
   using Engine = dem::Engine<dem::contact::HertzMindlin, Rolling>;
   Engine engine(scene, mats, ep);
   const auto lim_check = [&] {
@@ -235,29 +186,11 @@ json run_case(const Case& cs, const std::optional<io::ParticleTable>& bed_in, co
   const Index n_start = engine.particle_count();
   lim_check();
 
-  // ---- fluid ----
-  fluid::Inlet inlet;
-  inlet.shape = fluid::InletShape::fully_developed_duct;
-  inlet.u_mean = s.u_avg;
-  inlet.start = c.str("start") == "sudden" ? fluid::StartUp::sudden : fluid::StartUp::exponential;
-  inlet.ramp_time = c.num("ramp_t_star") * s.dh / s.u_avg;
+  // ---- fluid and coupler ----
+  const fluid::Inlet inlet = inlet_of(c, s);
   Fluid fl(scene, inlet, fluid_params<Fluid>(c, s.dh));
-
-  // ---- coupler ----
-  coupling::CouplerParams cp;
-  cp.dt_fluid = c.int_value("coupling_interval") * ep.dt;
-  cp.eps_min = c.num("eps_min");
-  cp.interpolation = c.str("interpolation") == "point" ? coupling::Interpolation::point : coupling::Interpolation::stencil;
-  cp.override_advice = c.flag("override_advice");
-  force::Buoyancy::Params bp;
-  bp.gravity = ep.gravity;
-  Forces forces(drag::KochHillLadd{}, force::PressureGradient<false>{}, force::Buoyancy(bp), force::Viscous{},
-                lift::LothDorganSecondOrder{}, force::VirtualMass{});
-  Smoothing::Params sp;
-  sp.length = c.flag("smoothing") ? c.num("smoothing_length") : 0.0;
-  sp.tolerance = c.num("smoothing_tolerance");
-  coupling::Coupler<Fluid, Engine, Forces, void_fraction::Divided, Smoothing> sim(fl, engine, cp, forces, {},
-                                                                                  Smoothing(sp));
+  const Smoothing::Params sp = smoothing_params(c);
+  Coupled<Fluid, Engine> sim(fl, engine, coupler_params(c), forces(c), {}, Smoothing(sp));
   sim.initialize();
   fl.initialize_void_fraction();  // the bed's eps_f is the start state, not a change over the first step
 

@@ -1,0 +1,155 @@
+// SPDX-License-Identifier: MIT
+// duct_cavity_parts: where the time of the coupled duct-cavity step goes, side by side with the same
+// scene's DEM alone and fluid alone, in one invocation (docs/validation.md, "Run time").
+//
+//   DEM alone      dem::Engine over the duct-cavity scene (outlet, block) with the study's contact
+//                  settings from the bed, N x interval steps, no coupling hooks
+//   fluid alone    the fluid solver, N steps of interval x dt_dem from rest (sudden start: full flow)
+//   coupled        the duct_cavity composition, N coupling steps from the bed (sudden start), with
+//                  Coupler::timings() per part
+// for each thread count given. Prints a table and one JSON line per row on stdout.
+//
+// Usage: duct_cavity_parts --bed FILE [--steps N=20] [--threads 1,2] [key=value ...]
+//        (key=value: any duct_cavity configuration entry, e.g. fluid=staggered smoothing=false)
+#include "../../examples/duct_cavity/setup.hpp"
+
+#include <cfddem/fluid/cartesian/collocated_piso.hpp>
+#include <cfddem/fluid/cartesian/piso.hpp>
+#include <cfddem/io/omp_wait.hpp>
+#include <cfddem/io/particles_csv.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+using namespace duct_cavity;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+using Engine = dem::Engine<dem::contact::HertzMindlin, dem::rolling::Cdt>;
+
+void load(Engine& e, const io::ParticleTable& t, const geometry::Scene& scene) {
+  Vec3Field x(3, t.size());
+  ScalarField r(t.size());
+  Index k = 0;
+  for (Index i = 0; i < t.size(); ++i) {
+    if (!scene.is_open(t.x.col(i))) continue;
+    x.col(k) = t.x.col(i);
+    r[k++] = t.radius[i];
+  }
+  x.conservativeResize(3, k);
+  r.conservativeResize(k);
+  e.add_particles(0, r, x);
+}
+
+template <class Fluid>
+void run(const Configuration& c, const io::ParticleTable& bed, int steps, int threads) {
+#ifdef _OPENMP
+  omp_set_num_threads(threads);
+#endif
+  const SceneFacts s = scene_facts(c);
+  const int interval = c.int_value("coupling_interval");
+  // DEM alone
+  double dem_alone = 0.0, psteps = 0.0;
+  {
+    Engine e(s.scene, materials(c), engine_params(c));
+    load(e, bed, s.scene);
+    e.step(interval);  // lists built, first sort done
+    const auto t0 = Clock::now();
+    for (int k = 0; k < steps; ++k) e.step(interval);
+    dem_alone = since(t0) / steps;
+    psteps = static_cast<double>(e.particle_count()) * interval / dem_alone;
+  }
+  // fluid alone
+  double fluid_alone = 0.0;
+  {
+    Configuration cs = c;
+    cs.set("start", "sudden", "duct_cavity_parts");
+    Fluid fl(s.scene, inlet_of(cs, s), fluid_params<Fluid>(cs, s.dh));
+    const double dt = interval * c.num("dt_dem");
+    fl.step(dt);
+    const auto t0 = Clock::now();
+    for (int k = 0; k < steps; ++k) fl.step(dt);
+    fluid_alone = since(t0) / steps;
+  }
+  // coupled
+  Configuration cs = c;
+  cs.set("start", "sudden", "duct_cavity_parts");
+  Engine e(s.scene, materials(cs), engine_params(cs));
+  load(e, bed, s.scene);
+  Fluid fl(s.scene, inlet_of(cs, s), fluid_params<Fluid>(cs, s.dh));
+  coupling::CouplerParams cp = coupler_params(cs);
+  cp.print_advice = false;
+  Coupled<Fluid, Engine> sim(fl, e, cp, forces(cs), {}, Smoothing(smoothing_params(cs)));
+  sim.initialize();
+  fl.initialize_void_fraction();
+  sim.step();
+  const coupling::CouplerTimings t_before = sim.timings();
+  const auto t0 = Clock::now();
+  for (int k = 0; k < steps; ++k) sim.step();
+  const double total = since(t0) / steps;
+  coupling::CouplerTimings tm = sim.timings();
+  tm.dem = (tm.dem - t_before.dem) / steps;
+  tm.void_fraction = (tm.void_fraction - t_before.void_fraction) / steps;
+  tm.forces = (tm.forces - t_before.forces) / steps;
+  tm.fluid = (tm.fluid - t_before.fluid) / steps;
+  std::printf("%-10s %7d %9.4f %9.4f | %9.4f %9.4f %9.4f %9.4f %9.4f | %9.3g %9.3g\n", std::string(Fluid::name).substr(0, 10).c_str(),
+              threads, dem_alone, fluid_alone, total, tm.dem, tm.void_fraction, tm.forces, tm.fluid, psteps,
+              static_cast<double>(e.particle_count()) * interval / tm.dem);
+  std::printf("{\"fluid\": \"%s\", \"threads\": %d, \"particles\": %lld, \"steps\": %d, \"dem_alone_s\": %.5f, "
+              "\"fluid_alone_s\": %.5f, \"coupled_step_s\": %.5f, \"coupled_dem_s\": %.5f, \"coupled_void_fraction_s\": %.5f, "
+              "\"coupled_forces_s\": %.5f, \"coupled_fluid_s\": %.5f, \"dem_alone_particle_steps_per_s\": %.4g, "
+              "\"coupled_dem_particle_steps_per_s\": %.4g}\n",
+              std::string(Fluid::name).c_str(), threads, static_cast<long long>(e.particle_count()), steps, dem_alone,
+              fluid_alone, total, tm.dem, tm.void_fraction, tm.forces, tm.fluid, psteps,
+              static_cast<double>(e.particle_count()) * interval / tm.dem);
+  std::fflush(stdout);
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  io::prefer_polite_omp_wait(argv);
+  try {
+    std::string bed;
+    int steps = 20;
+    std::vector<int> threads{1, 2};
+    Configuration c = schema();
+    for (int a = 1; a < argc; ++a) {
+      const std::string arg = argv[a];
+      auto value = [&]() -> std::string {
+        if (a + 1 >= argc) throw InvalidArgument(arg + " needs a value");
+        return argv[++a];
+      };
+      if (arg == "--bed") bed = value();
+      else if (arg == "--steps") steps = std::stoi(value());
+      else if (arg == "--threads") {
+        threads.clear();
+        std::stringstream ss(value());
+        for (std::string t; std::getline(ss, t, ',');) threads.push_back(std::stoi(t));
+      } else c.apply_override(arg);
+    }
+    require(!bed.empty(), "duct_cavity_parts", "--bed FILE is required (e.g. a duct_cavity run's bed.csv)");
+    const io::ParticleTable t = io::read_particles_csv(bed);
+    std::printf("# per coupling step [s] (interval %d): DEM alone, fluid alone | coupled: total, DEM, void fraction "
+                "(+ smoothing), forces (+ spreading, smoothing), fluid | particle-steps/s alone, coupled\n",
+                c.int_value("coupling_interval"));
+    std::printf("%-10s %7s %9s %9s | %9s %9s %9s %9s %9s | %9s %9s\n", "fluid", "threads", "dem", "fluid", "coupled",
+                "dem", "vf", "forces", "fluid", "ps/s", "ps/s");
+    for (int th : threads) {
+      if (c.str("fluid") == "collocated") run<fluid::CollocatedPiso>(c, t, steps, th);
+      else run<fluid::Piso>(c, t, steps, th);
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "duct_cavity_parts: %s\n", e.what());
+    return 1;
+  }
+}

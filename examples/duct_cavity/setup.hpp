@@ -1,0 +1,118 @@
+// SPDX-License-Identifier: MIT
+// duct_cavity's composition from its configuration: the scene, materials, DEM step, fluid, force set,
+// smoothing and coupler settings of the study (docs/validation.md, "The study's set-up"). Shared by
+// the program and bench/coupling/duct_cavity_parts.
+#pragma once
+
+#include "settings.hpp"
+
+#include <cfddem/core/material.hpp>
+#include <cfddem/coupling.hpp>
+#include <cfddem/dem/engine.hpp>
+#include <cfddem/fluid/boundary.hpp>
+#include <cfddem/geometry/duct_cavity.hpp>
+#include <cfddem/models.hpp>
+
+namespace duct_cavity {
+
+using namespace cfddem;
+
+/// The study's force models (CFDEMcoupling names): KochHillDrag (implicit), gradPForce, viscForce,
+/// MeiLift with second-order terms, virtualMassForce. The fluid carries no gravity, so its pressure
+/// is the dynamic one: PressureGradient<false> plus Buoyancy for the hydrostatic part.
+using Forces = coupling::ForceSet<drag::KochHillLadd, force::PressureGradient<false>, force::Buoyancy, force::Viscous,
+                                  lift::LothDorganSecondOrder, force::VirtualMass>;
+using Smoothing = smoothing::ConstantDiffusion;
+template <class Fluid, class Engine>
+using Coupled = coupling::Coupler<Fluid, Engine, Forces, void_fraction::Divided, Smoothing>;
+
+/// The scene and the lengths the analyses need, in SI.
+struct SceneFacts {
+  geometry::DuctCavityParams geo;
+  geometry::Scene scene;
+  double dh = 0.0, h = 0.0, z_in = 0.0, z_out = 0.0, u_avg = 0.0;  ///< h: fluid cell size
+  geometry::Box cavity_region;  ///< z 0..L, whole width and height (cavity and the channel above)
+  [[nodiscard]] double z_block_end() const { return (geo.block_start + geo.block_length) * dh; }
+};
+
+inline SceneFacts scene_facts(const Configuration& c) {
+  SceneFacts s;
+  s.geo.dh = c.num("dh");
+  s.dh = s.geo.dh;
+  s.h = s.dh / c.int_value("cells_per_dh");
+  s.scene = geometry::duct_cavity(s.geo);
+  s.z_in = s.scene.domain.lo.z();
+  s.z_out = s.scene.domain.hi.z();
+  s.u_avg = c.num("re") * c.num("nu") / s.dh;
+  s.cavity_region = geometry::Box{Vec3(s.scene.domain.lo.x(), s.scene.domain.lo.y(), 0.0),
+                                  Vec3(s.scene.domain.hi.x(), s.scene.domain.hi.y(), s.geo.cavity_length * s.dh)};
+  return s;
+}
+
+/// Type 0 the beads, type 1 the walls (acrylic); per-material moduli from the effective pair moduli.
+inline dem::MaterialTable materials(const Configuration& c) {
+  const double nu_p = c.num("poisson_particle"), nu_w = c.num("poisson_wall");
+  const Material glass{c.num("chi") * c.num("rho_f"), youngs_modulus_for_self_effective(c.num("youngs_pp"), nu_p), nu_p};
+  const Material acrylic{1190.0, youngs_modulus_for_effective(c.num("youngs_pw"), nu_w, glass), nu_w};
+  const dem::Interaction pp{c.num("restitution_pp"), c.num("friction_pp"), c.num("rolling_friction_pp"), 0.0};
+  const dem::Interaction pw{c.num("restitution_pw"), c.num("friction_pw"), c.num("rolling_friction_pw"), 0.0};
+  dem::MaterialTable mats({glass, acrylic}, pp);
+  mats.set_interaction(0, 1, pw);
+  mats.set_interaction(1, 1, pw);
+  return mats;
+}
+
+inline dem::EngineParams engine_params(const Configuration& c) {
+  dem::EngineParams ep;
+  ep.dt = c.num("dt_dem");
+  ep.skin = 0.5 * c.num("particle_diameter");  // one radius, as the study's LIGGGHTS input
+  ep.gravity = Vec3(0.0, -c.num("gravity"), 0.0);
+  ep.expected_impact_speed = 1.0;  // a fall from the channel ceiling into the cavity: 0.77 m/s
+  ep.max_dt_fraction = 0.6;        // the study's 4.3e-6 s is 0.57 of the Rayleigh time
+  ep.wall_type = 1;
+  return ep;
+}
+
+inline fluid::Inlet inlet_of(const Configuration& c, const SceneFacts& s) {
+  fluid::Inlet inlet;
+  inlet.shape = fluid::InletShape::fully_developed_duct;
+  inlet.u_mean = s.u_avg;
+  inlet.start = c.str("start") == "sudden" ? fluid::StartUp::sudden : fluid::StartUp::exponential;
+  inlet.ramp_time = c.num("ramp_t_star") * s.dh / s.u_avg;
+  return inlet;
+}
+
+template <class Fluid>
+typename Fluid::Params fluid_params(const Configuration& c, double dh) {
+  typename Fluid::Params p;
+  p.cell_size = dh / c.int_value("cells_per_dh");
+  p.nu = c.num("nu");
+  p.rho = c.num("rho_f");
+  p.max_courant = c.num("max_courant");
+  return p;
+}
+
+inline coupling::CouplerParams coupler_params(const Configuration& c) {
+  coupling::CouplerParams cp;
+  cp.dt_fluid = c.int_value("coupling_interval") * c.num("dt_dem");
+  cp.eps_min = c.num("eps_min");
+  cp.interpolation = c.str("interpolation") == "point" ? coupling::Interpolation::point : coupling::Interpolation::stencil;
+  cp.override_advice = c.flag("override_advice");
+  return cp;
+}
+
+inline Forces forces(const Configuration& c) {
+  force::Buoyancy::Params bp;
+  bp.gravity = Vec3(0.0, -c.num("gravity"), 0.0);
+  return Forces(drag::KochHillLadd{}, force::PressureGradient<false>{}, force::Buoyancy(bp), force::Viscous{},
+                lift::LothDorganSecondOrder{}, force::VirtualMass{});
+}
+
+inline Smoothing::Params smoothing_params(const Configuration& c) {
+  Smoothing::Params sp;
+  sp.length = c.flag("smoothing") ? c.num("smoothing_length") : 0.0;
+  sp.tolerance = c.num("smoothing_tolerance");
+  return sp;
+}
+
+}  // namespace duct_cavity
