@@ -4,7 +4,8 @@
 //  - CDT, mu = 0.4, mu_r(pw) = 0.7, sphere set rolling at v = 0.1 m/s: the CDT wall torque
 //    mu_r m g r would need a friction force 0.5 m g > mu m g, so the sphere slides:
 //    dv/dt = -mu g = -3.924 m/s^2, d(omega_z r)/dt = (mu_r - mu) g / 0.4 = 7.3575 m/s^2
-//    (RESULTS.md section 4b prediction; LIGGGHTS measured -3.9240 and 7.3576).
+//    (LIGGGHTS 3.8 measured -3.9240 and 7.3576, docs/dem.md). The wall lever is R* = r exactly
+//    (an earlier lever c_i = r - delta/2 was 0.01 % shorter here, inside this test's tolerance).
 //  - Rolling without slip against a resisting torque M (I = 0.4 m r^2): F (1/m + r^2/I) = -M r/I, so
 //    dv/dt = -M / (1.4 m r). EPSD saturates at M_max = mu_r |F_n| R* with R* = r at a wall and
 //    |F_n| = m g at rest, so dv/dt = -mu_r g / 1.4 = -0.700714 m/s^2 for mu_r = 0.1 (mu = 0.4 is
@@ -86,4 +87,38 @@ TEST_CASE("a small spin at rest: EPSD stops it, CDT keeps chattering", "[dem][ro
   CHECK(w_epsd < 1e-4);
   CHECK(w_cdt > 10.0 * w_epsd);  // CDT has no stick state (RESULTS.md section 4b: residual ~1e-3 rad/s)
   CHECK(epsd.particles().v.col(0).norm() < 1e-6);
+}
+
+// One-step CDT torque, lever R* for every contact (T_r = mu_r (k_n delta) R*, k_n delta = 4/3 Y* sqrt(R*
+// delta) delta, the elastic force). Hand values for r = 0.7 mm, delta = 1 um, mu_r = 1, Y* = 3.3e8 Pa
+// (a wall of the particle material, nu 0.23 on both sides):
+//  - wall, R* = r: k_n delta = 4/3 3.3e8 sqrt(7e-10) 1e-6 = 1.1641306e-2 N, T_r = 8.148914e-6 N m
+//    (LIGGGHTS 3.8 measured 8.14891e-6 with these parameters; the lever c_i = r - delta/2 gave 8.143093e-6);
+//  - pair, R* = r/2: k_n delta = 4/3 3.3e8 sqrt(3.5e-10) 1e-6 = 8.231646e-3 N, T_r = 2.881076e-6 N m.
+// The torque on i is -T_r along the spin (perpendicular to n here, so nothing is removed as twist).
+// mu = 0 removes the tangential torque; dt = 1e-9 s keeps the overlap at 1 um over the step (the
+// half kick moves the sphere by dt^2 F / (2 m) = 2e-15 m); e = 1 leaves k_n unreduced by the
+// pair-implicit dashpot (for e < 1 the default law's k_n is divided by 1 + dt gamma_n / (2 m*)).
+TEST_CASE("CDT torque after one step: lever R* at a wall (r_i) and between particles (R*)", "[dem][rolling]") {
+  using HM = contact::HertzMindlin;
+  const double delta = 1e-6, w = 10.0;
+  for (const bool simd : {true, false}) {
+    for (const HM::Params& cp : {HM::Params{}, HM::Params::liggghts()}) {
+      CAPTURE(simd, cp.tensile);
+      EngineParams p = params(1e-9);
+      p.simd = simd;
+      const Interaction in{cp.tensile ? 0.69 : 1.0, 0.0, 1.0, 0.0};
+      Engine<contact::HertzMindlin, rolling::Cdt> wall(box_scene(), MaterialTable({glass, glass}, in), p, cp);
+      wall.add_particle(0, r, Vec3(0, -0.01 + r - delta, 0), Vec3::Zero(), Vec3(0, 0, w));
+      wall.step();
+      CHECK_THAT(wall.particles().torque(2, 0), WithinRel(-8.148914e-6, 1e-6));
+      CHECK_THAT(wall.particles().torque(0, 0), WithinAbs(0.0, 1e-20));
+      Engine<contact::HertzMindlin, rolling::Cdt> pair(box_scene(), MaterialTable({glass, glass}, in), p, cp);
+      pair.add_particle(0, r, Vec3(0, r - 0.5 * delta, 0), Vec3::Zero(), Vec3(0, 0, w));
+      pair.add_particle(0, r, Vec3(0, -r + 0.5 * delta, 0));
+      pair.step();
+      CHECK_THAT(pair.particles().torque(2, 0), WithinRel(-2.881076e-6, 1e-6));
+      CHECK_THAT(pair.particles().torque(2, 1), WithinRel(2.881076e-6, 1e-6));
+    }
+  }
 }

@@ -126,7 +126,7 @@ struct WallBatch {
 };
 
 /// Reference wall kernel: the engine's scalar wall arithmetic (HertzMindlin::evaluate with
-/// R* = r_i, m* = m_i, c_j = 0; Cdt::torque<true>, whose lever is c_i) for each contact in turn.
+/// R* = r_i, m* = m_i, c_j = 0; Cdt::torque<true>, whose lever is R* = r_i) for each contact in turn.
 template <bool WithCdt>
 inline void wall_forces_scalar(const HertzMindlin& law, const WallBatch& b, double* out, std::size_t stride) noexcept {
   const rolling::Cdt cdt;
@@ -328,7 +328,7 @@ CFDDEM_AVX2_INLINE void pair_geometry_avx2(const PairBatch& b, std::size_t q0, G
 }
 
 /// The rest of the law for the group at q0 (its history is read and written here). With @p Wall,
-/// lane l is particle I[l] against a wall: v_rel = v_i and the CDT lever is c_i (Cdt::torque<true>).
+/// lane l is particle I[l] against a wall: v_rel = v_i and R* = r_i (also the CDT lever, Cdt::torque<true>).
 template <bool WithCdt, bool Wall = false>
 CFDDEM_AVX2_INLINE GroupOut pair_finish_avx2(const HertzMindlin::Params& p, const PairBatch& b, std::size_t q0,
                                              const Geo& g, Index* I, Index* J) noexcept {
@@ -411,8 +411,7 @@ CFDDEM_AVX2_INLINE GroupOut pair_finish_avx2(const HertzMindlin::Params& p, cons
   if constexpr (WithCdt) {  // rolling::Cdt::torque<false>
     const __m256d mu_r = field(C, offsetof(PairCoefficients, mu_r), same);
     const __m256d spinning = _mm256_cmp_pd(g.w2, zero, _CMP_GT_OQ);
-    const __m256d lever = Wall ? g.ci : g.r_eff;
-    const __m256d s = _mm256_div_pd(_mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(mu_r, k_n), g.delta), lever), g.sw);
+    const __m256d s = _mm256_div_pd(_mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(mu_r, k_n), g.delta), g.r_eff), g.sw);
     L3 t = scale(s, g.wr);
     t = sub(t, scale(dot3(t, n), n));
     o.rolling = blend(L3{zero, zero, zero}, t, spinning);

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: MIT
 /// @file cdt.hpp  Constant directional torque rolling resistance (LIGGGHTS `rolling_friction cdt`,
-/// MODEL.md section 11): T_r = mu_r (k_n delta) L omega_rel/|omega_rel|, twisting part removed,
-/// -T_r on i and +T_r on j, with lever L = R* between particles and L = c_i = r_i - delta/2 at a
-/// wall (so a wall resists about twice as hard as a particle of the same size for the same mu_r).
+/// docs/dem.md "Rolling resistance"): T_r = mu_r (k_n delta) R* omega_rel/|omega_rel|, twisting part
+/// removed, -T_r on i and +T_r on j. The lever is R* for every contact, R* = r_i r_j / (r_i + r_j)
+/// between particles and R* = r_i at a wall (the wall as a sphere of infinite radius), as LIGGGHTS 3.8
+/// does; so a wall resists twice as hard as an equal sphere for the same mu_r. (An earlier version
+/// used c_i = r_i - delta/2 at walls only: inconsistent with R* between particles, and not LIGGGHTS.)
 /// Uses the elastic normal force only. No stick state: at rest the torque flips sign with omega at
 /// full magnitude (a resting sphere chatters, as in LIGGGHTS).
 #pragma once
@@ -29,8 +31,7 @@ struct Cdt {
   [[nodiscard]] CFDDEM_DEM_INLINE V3 torque(const RollingInput& in, History&) const noexcept {
     const double w2 = norm2(in.omega_rel);
     if (!(w2 > 0.0)) return V3{};
-    const double lever = Wall ? in.c_i : in.r_eff;
-    V3 t = (in.mu_r * in.k_n * in.delta * lever / std::sqrt(w2)) * in.omega_rel;
+    V3 t = (in.mu_r * in.k_n * in.delta * in.r_eff / std::sqrt(w2)) * in.omega_rel;
     t -= dot(t, in.n) * in.n;
     return t;
   }
