@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 // Engine: input validation, time-step limits, reproducibility, removal and outlet deletion.
-// Limits reference (MODEL.md section 11, anchor spheres): Rayleigh time 7.546e-6 s; undamped Hertz
-// time 36.318 us at v = 0.26 m/s (pp: m* = m/2, R* = r/2 is the shortest pair here); damped
-// contact time 37.911 us for e = 0.69 (fine RK4, RESULTS.md section 4).
+// Limits reference (docs/dem.md "Time-step limits", anchor spheres): Rayleigh time 7.546e-6 s; undamped
+// Hertz time 36.318 us at v = 0.26 m/s (pp: m* = m/2, R* = r/2 is the shortest pair here); damped
+// contact time 37.911 us for e = 0.69 (fine RK4 of the law); damping limit of the default
+// (pair-implicit) dashpot 2 t_c / 4.030246 = 18.0227 us.
 #include "contact_setup.hpp"
 
 #include <catch2/catch.hpp>
@@ -54,6 +55,7 @@ TEST_CASE("time-step limits and refusal of a too large dt", "[dem][engine]") {
   CHECK_THAT(L.rayleigh, WithinRel(7.54598e-6, 1e-5));
   CHECK_THAT(L.hertz, WithinRel(36.318e-6, 2e-4));
   CHECK_THAT(L.collision, WithinRel(37.911e-6, 3e-4));
+  CHECK_THAT(L.damping, WithinRel(18.0227e-6, 2e-4));
   CHECK(L.smallest == L.rayleigh);
   CHECK(L.smallest_name == "rayleigh");
   // 5e-6 s > 0.6 x 7.546e-6 s = 4.528e-6 s: refused, naming the limit and its value.

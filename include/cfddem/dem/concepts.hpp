@@ -14,12 +14,15 @@
 namespace cfddem::dem {
 
 /// The engine's time-step limits for its current particles and materials [s].
+/// (docs/dem.md, "Time-step limits", has the formulas.)
 struct TimeStepLimits {
-  double rayleigh = 0.0;   ///< Rayleigh time of the smallest particle (MODEL.md section 11)
+  double rayleigh = 0.0;   ///< Rayleigh time of the smallest particle
   double hertz = 0.0;      ///< undamped Hertz contact time at the expected impact speed
   double collision = 0.0;  ///< damped contact time from integrate_hertz_collision at that speed
-  double smallest = 0.0;   ///< min of the three
-  std::string smallest_name = "none";  ///< "rayleigh", "hertz" or "collision" ("none" without particles)
+  double damping = 0.0;    ///< stability limit of the damped normal contact under the integrator at that speed
+  double damping_ratio = 0.0;  ///< damping ratio zeta of the contact that sets `damping` [-]
+  double smallest = 0.0;   ///< min of the four
+  std::string smallest_name = "none";  ///< "rayleigh", "hertz", "collision" or "damping" ("none" without particles)
 };
 
 /// A DEM engine the coupler can drive. All fields are structure of arrays, one column/entry per

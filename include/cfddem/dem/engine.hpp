@@ -17,7 +17,6 @@
 
 #include <cfddem/core/error.hpp>
 #include <cfddem/core/material.hpp>
-#include <cfddem/core/time_step.hpp>
 #include <cfddem/core/types.hpp>
 #include <cfddem/core/validate.hpp>
 #include <cfddem/dem/concepts.hpp>
@@ -33,6 +32,7 @@
 #include <cfddem/dem/rolling/cdt.hpp>
 #include <cfddem/dem/rolling/epsd.hpp>
 #include <cfddem/dem/rolling/none.hpp>
+#include <cfddem/dem/time_step_limits.hpp>
 #include <cfddem/dem/walls/wall_set.hpp>
 #include <cfddem/geometry/scene.hpp>
 
@@ -58,7 +58,7 @@ struct EngineParams {
   double dt = 1e-6;                    ///< DEM time step [s]
   Vec3 gravity{0.0, -9.81, 0.0};       ///< [m/s^2]
   double skin = 1e-4;                  ///< Verlet skin [m], > 0 (0.5 to 1 radius is typical)
-  double expected_impact_speed = 1.0;  ///< relative impact speed for the Hertz and collision limits [m/s]
+  double expected_impact_speed = 1.0;  ///< relative impact speed for the Hertz, collision and damping limits [m/s]
   /// Refuse dt above this fraction of the smallest limit. 0.6 admits the duct-cavity study's
   /// dt = 4.3e-6 s (0.57 of the Rayleigh time); 0.2 is the usual conservative rule.
   double max_dt_fraction = 0.6;
@@ -379,48 +379,21 @@ class Engine {
   bool forces_valid_ = false, list_valid_ = false;
   bool coupled_ = false;  ///< a coupling hook has been handed out (see coupling_beta())
 
-  // ---- limits ----
+  // ---- limits (dem/time_step_limits.hpp) ----
+  /// The normal dashpot form of the contact law (laws without the option are treated as the
+  /// explicit half-step dashpot, the stricter bound).
+  [[nodiscard]] contact::NormalDamping damping_form_() const noexcept {
+    if constexpr (requires { contact_.params().damping; })
+      return contact_.params().damping;
+    else
+      return contact::NormalDamping::half_step;
+  }
   [[nodiscard]] TimeStepLimits compute_limits_(const std::vector<double>& min_r) const {
-    TimeStepLimits L;
-    L.rayleigh = L.hertz = L.collision = INFINITY;
-    const int nt = materials_.type_count();
-    const double v = params_.expected_impact_speed;
-    const bool clip = false;  // the LIGGGHTS (tensile) law's contact time: the shorter, safer one
-    auto mass_of = [&](int t, double r) { return materials_.material(t).density * 4.0 / 3.0 * pi * r * r * r; };
-    auto pair = [&](double m_eff, double r_eff, int a, int b) {
-      const double y = coeff_[static_cast<std::size_t>(a * nt + b)].y_eff;
-      const double e = materials_.interaction(a, b).restitution;
-      L.hertz = std::min(L.hertz, hertz_contact_time(m_eff, r_eff, y, v));
-      L.collision = std::min(L.collision, integrate_hertz_collision(m_eff, r_eff, y, e, v, clip).duration);
-    };
-    bool any = false;
-    for (int a = 0; a < nt; ++a) {
-      const double ra = min_r[static_cast<std::size_t>(a)];
-      if (!std::isfinite(ra)) continue;
-      any = true;
-      const double ma = mass_of(a, ra);
-      L.rayleigh = std::min(L.rayleigh, rayleigh_time(ra, materials_.material(a)));
-      pair(ma, ra, a, params_.wall_type);  // against a wall
-      for (int b = a; b < nt; ++b) {
-        const double rb = min_r[static_cast<std::size_t>(b)];
-        if (!std::isfinite(rb)) continue;
-        const double mb = mass_of(b, rb);
-        pair(effective_mass(ma, mb), effective_radius(ra, rb), a, b);
-      }
-    }
-    if (!any) return TimeStepLimits{};
-    L.smallest = std::min({L.rayleigh, L.hertz, L.collision});
-    L.smallest_name = L.smallest == L.rayleigh ? "rayleigh" : (L.smallest == L.hertz ? "hertz" : "collision");
-    return L;
+    return compute_time_step_limits(materials_, coeff_, damping_form_(), params_.expected_impact_speed,
+                                    params_.wall_type, min_r);
   }
   void check_dt_(const TimeStepLimits& L) const {
-    if (L.smallest <= 0.0) return;
-    const double allowed = params_.max_dt_fraction * L.smallest;
-    if (params_.dt <= allowed) return;
-    throw InvalidArgument("Engine: dt = " + cfddem::detail::format_value(params_.dt) + " s exceeds max_dt_fraction " +
-                          cfddem::detail::format_value(params_.max_dt_fraction) + " x " + L.smallest_name + " time " +
-                          cfddem::detail::format_value(L.smallest) + " s = " + cfddem::detail::format_value(allowed) +
-                          " s; lower dt or raise EngineParams::max_dt_fraction");
+    check_time_step(params_.dt, params_.max_dt_fraction, L, damping_form_(), params_.expected_impact_speed);
   }
 
   // ---- step ----

@@ -14,10 +14,11 @@
 ///    v* = (v_half + dt F_el / (2 m*)) / (1 + a) with a = dt gamma_n / (2 m*), which gives
 ///    F_n = (k_n delta - gamma_n v_n,half) / (1 + a). LIGGGHTS uses the half-step velocity
 ///    (NormalDamping::half_step), which loses accuracy at coarse dt for strong damping (e = 0.05
-///    needs about t_c/650 for 1 %) and becomes unstable (energy gain) when dt gamma_n / m* > ~1.
-///    The pair-implicit form is the explicit force divided by (1 + a) > 1, a function of delta only
-///    in its elastic part and dissipative in its damping part, so it cannot add energy in a
-///    many-body bed; for e = 1 it is identical to LIGGGHTS. Its price: a resting contact is softer
+///    needs about t_c/650 for 1 %) and becomes unstable at a much smaller step (the engine's damping
+///    limit, dem/time_step_limits.hpp). The pair-implicit form is the explicit force divided by
+///    (1 + a) > 1, a function of delta only in its elastic part and dissipative in its damping part,
+///    stable for one contact up to omega dt = 2 at any damping; for e = 1 it is identical to
+///    LIGGGHTS. Its price: a resting contact is softer
 ///    by 1 + a (2-3 % for e = 0.69, up to 48 % for the clipped e = 0.05 law at dt = 4.3e-6 s); use
 ///    half_step where static stiffness matters more. docs/dem.md has the e-versus-dt table.
 ///
