@@ -26,6 +26,7 @@ using namespace cfddem::dem;
 namespace {
 struct Out {
   double e = NAN, tc = NAN;
+  bool refused = false;  ///< the engine refused dt (its damping limit, docs/dem.md)
 };
 
 Out collide(double e, double dt, const contact::HertzMindlin::Params& cp, double extra_gap = 0.0) {
@@ -40,7 +41,13 @@ Out collide(double e, double dt, const contact::HertzMindlin::Params& cp, double
   p.expected_impact_speed = 0.26;
   p.max_dt_fraction = 1.0;
   Engine<> eng(s, mt, p, cp);
-  eng.add_particle(0, 7e-4, Vec3(-0.71e-3 - 0.5 * extra_gap, 0, 0), Vec3(0.13, 0, 0));
+  try {
+    eng.add_particle(0, 7e-4, Vec3(-0.71e-3 - 0.5 * extra_gap, 0, 0), Vec3(0.13, 0, 0));
+  } catch (const InvalidArgument&) {
+    Out o;
+    o.refused = true;
+    return o;
+  }
   eng.add_particle(0, 7e-4, Vec3(0.71e-3 + 0.5 * extra_gap, 0, 0), Vec3(-0.13, 0, 0));
   const auto& P = eng.particles();
   // Contact time from the linearly interpolated zero crossings of the overlap (as the anchor).
@@ -85,8 +92,16 @@ int main() {
         const auto it = tab.find(dt);
         if (it != tab.end()) anchor = std::to_string(it->second);
       }
-      std::printf("| %.3g | %.1f | %.4f | %+.1f%% | %.4f | %+.1f%% | %.4f | %+.1f%% | %s |\n", dt, tc / dt, a.e,
-                  100 * (a.e / e - 1), b.e, 100 * (b.e / e - 1), c.e, 100 * (c.e / e - 1), anchor.c_str());
+      auto cell = [e](const Out& o) {
+        char buf[64];
+        if (o.refused)
+          std::snprintf(buf, sizeof buf, "refused | ");
+        else
+          std::snprintf(buf, sizeof buf, "%.4f | %+.1f%%", o.e, 100 * (o.e / e - 1));
+        return std::string(buf);
+      };
+      std::printf("| %.3g | %.1f | %s | %s | %s | %s |\n", dt, tc / dt, cell(a).c_str(), cell(b).c_str(), cell(c).c_str(),
+                  anchor.c_str());
     }
   }
   std::printf("\n### Phase sensitivity: range of e over 10 first-touch phases\n\n");
