@@ -60,7 +60,8 @@ struct EngineParams {
   double skin = 1e-4;                  ///< Verlet skin [m], > 0 (0.5 to 1 radius is typical)
   double expected_impact_speed = 1.0;  ///< relative impact speed for the Hertz, collision and damping limits [m/s]
   /// Refuse dt above this fraction of the smallest limit. 0.6 admits the duct-cavity study's
-  /// dt = 4.3e-6 s (0.57 of the Rayleigh time); 0.2 is the usual conservative rule.
+  /// dt = 4.3e-6 s (0.57 of the Rayleigh time) with the default law; 0.2 is the usual conservative
+  /// rule. Below 1 it is also the margin for what the damping limit does not cover (docs/dem.md).
   double max_dt_fraction = 0.6;
   int wall_type = 0;                   ///< material type of the scene's walls
   /// Least steps between cell-order sorts of the particles (0 = never). The sort is done only where
