@@ -14,9 +14,16 @@
 ///     rest explicit; the Basset history if enabled) and the new DEM coupling data;
 ///  4. the fluid-side fields: K_sl and U_s (implicit coupling) and the explicit force density,
 ///     spread with the same stencils (conservative transfer), then smoothed;
-///  5. the fluid advances one step with the new eps_f, K_sl, U_s and force density.
-/// So the DEM interval [t, t + T_c] uses fluid data from t (explicit, lagged one interval) and the
-/// fluid uses particle data at t + T_c, as in CFDEMcoupling.
+///  5. the fluid advances one step with the new eps_f, K_sl, U_s and force density;
+///  6. (refresh_dem_data, default) the particles' coupling data of step 3 are evaluated again with
+///     the fluid at t + T_c (same positions, stencils and eps_f), and those go to the DEM.
+/// So the fluid step [t, t + T_c] uses particle data at t + T_c, and the DEM interval
+/// [t + T_c, t + 2 T_c] uses fluid data from t + T_c (lag T_c / 2 at its midpoint). Without step 6
+/// (CFDEMcoupling's order) that interval uses the fluid data of step 3, from t (lag 3 T_c / 2):
+/// against a dense bed, where the fluid's continuity with d eps/dt makes the pressure gradient and
+/// the fluid acceleration respond to the particles' own motion, that extra interval of lag in the
+/// explicit pressure-gradient and virtual-mass forces (and in u_f) drives a period-2 oscillation
+/// that grows at coupling intervals with T_c / tau_p ~ 0.2 (duct-cavity sudden start, 1000 x 4.3e-6 s).
 ///
 /// Which forces the fluid feels back (model A momentum balance): drag (through K_sl), and every
 /// explicit force whose model neither provides buoyancy nor reads the pressure gradient or the
@@ -87,6 +94,15 @@ struct CouplerParams {
   /// simplifies to f = beta / (1 + alpha k) (u_f - v): the coupler hands the DEM beta / (1 + alpha k).
   double crank_nicolson_alpha = 0.5;
   double eps_min = 0.1;         ///< void-fraction floor (CFDEMcoupling alphaMin)
+  /// Re-evaluate the DEM's coupling data (beta, u_f, explicit forces, X) with the fluid after its
+  /// step (file comment, step 6): one more force evaluation per coupling step (no DEM, fluid or
+  /// smoothing work). false: CFDEMcoupling's order, the DEM one interval further behind the fluid.
+  bool refresh_dem_data = true;
+  /// Added mass the DEM integrates with, as X = m_add / m (its kicks use m (1 + X)), and the
+  /// fluid's reaction X m dv/dt: negative (default) takes m_add from the force models (the virtual-
+  /// mass force's C_add rho_f V_p, consistent with the force); X >= 0 sets it for every particle
+  /// apart from the force's coefficient, as LIGGGHTS's CAddRhoFluid (C_add rho_f / rho_p) does.
+  double dem_added_mass_ratio = -1.0;
   bool history = false;         ///< add the Basset history force (explicit, frozen over the interval)
   double history_window = 0.0;  ///< exact window of the history [s] (0: 10 coupling steps)
   /// Slip speed for the particle response time of the advice [m/s]; 0 uses each particle's slip at
@@ -102,6 +118,7 @@ struct CouplerParams {
     require_positive(o, "dt_fluid", dt_fluid, "s");
     require_in_range(o, "crank_nicolson_alpha", crank_nicolson_alpha, "", 0.0, Bound::closed, 1.0, Bound::closed);
     require_in_range(o, "eps_min", eps_min, "", 0.0, Bound::open, 1.0, Bound::open, "the usual floor is 0.1");
+    require(std::isfinite(dem_added_mass_ratio), o, "dem_added_mass_ratio must be finite (negative: from the force models)");
     require_non_negative(o, "history_window", history_window, "s");
     require_non_negative(o, "expected_slip", expected_slip, "m/s");
     require_in_range(o, "interval_tolerance", interval_tolerance, "", 0.0, Bound::open, 1e-3, Bound::closed);
@@ -261,6 +278,11 @@ class Coupler {
     const auto t1 = Clock::now();
     fluid_.step(p_.dt_fluid);
     timings_.fluid += seconds_since_(t1);
+    if (p_.refresh_dem_data) {
+      const auto t2 = Clock::now();
+      refresh_dem_data_();
+      timings_.forces += seconds_since_(t2);
+    }
     ++steps_;
   }
 
@@ -324,7 +346,7 @@ class Coupler {
   Vec3Field ksl_us_s_, fdens_s_;
   // particle fields
   ScalarField d_, vol_, eps_p_, beta_, beta_dem_, m_add_;
-  Vec3Field u_int_, u_self_, u_f_, f_exp_, f_react_, v_fs_, v_prev_;
+  Vec3Field u_int_, u_self_, u_f_, f_exp_, f_react_, v_fs_, v_prev_, f_bas_;
 
   /// Smooths @p f, warm-starting from its last smoothed value @p last when the model can (the fields
   /// change little from one coupling step to the next), and keeps the result in @p last.
@@ -342,7 +364,7 @@ class Coupler {
   void resize_(Index n) {
     if (beta_.size() == n) return;
     for (ScalarField* f : {&d_, &vol_, &eps_p_, &beta_, &beta_dem_, &m_add_}) f->setZero(n);
-    for (Vec3Field* f : {&u_int_, &u_self_, &u_f_, &f_exp_, &f_react_, &v_fs_}) f->setZero(3, n);
+    for (Vec3Field* f : {&u_int_, &u_self_, &u_f_, &f_exp_, &f_react_, &v_fs_, &f_bas_}) f->setZero(3, n);
   }
   /// Moves the state kept across coupling steps to the current indices when the DEM's ids changed.
   void follow_particles_(Index n) {
@@ -374,6 +396,10 @@ class Coupler {
       if constexpr (detail::reacts_on_fluid_v<M>) out.reacted += f;
       if constexpr (force::has_added_mass_v<M>) out.added_mass += m.added_mass(in);
     }
+  }
+  /// The added mass the DEM integrates with (CouplerParams::dem_added_mass_ratio).
+  [[nodiscard]] double dem_added_mass_(const detail::SplitForces& s, double m) const noexcept {
+    return p_.dem_added_mass_ratio >= 0.0 ? p_.dem_added_mass_ratio * m : s.added_mass;
   }
   [[nodiscard]] detail::SplitForces evaluate_(const force::ForceInput& in) const noexcept {
     detail::SplitForces out;
@@ -466,17 +492,19 @@ class Coupler {
       detail::SplitForces s = evaluate_(in);
       if (basset_) {
         const Vec3 fb = basset_->advance(basset_state_, p, in.u_r, in.d, in.rho_f, in.nu);
+        f_bas_.col(p) = fb;  // kept for refresh_dem_data_()
         s.force += fb;
         s.reacted += fb;
       }
-      const double x_add = s.added_mass / m[p];
+      const double m_add = dem_added_mass_(s, m[p]);
+      const double x_add = m_add / m[p];
       beta_[p] = s.beta;
       beta_dem_[p] = cn ? s.beta / (1.0 + p_.crank_nicolson_alpha * s.beta * ddem / (2.0 * m[p] * (1.0 + x_add)))
                         : s.beta;
-      m_add_[p] = s.added_mass;
+      m_add_[p] = m_add;
       f_exp_.col(p) = s.force;
       Vec3 react = s.reacted;
-      if (vprev) react += s.added_mass * (vp - v_prev_.col(p)) / tc;  // reaction of -m_add dv/dt
+      if (vprev) react += m_add * (vp - v_prev_.col(p)) / tc;  // reaction of -m_add dv/dt
       f_react_.col(p) = react;
       v_fs_.col(p) = vp + us;  // beta (u_i - (v + u_self)) = beta (u_f - v): exact balance with the correction
       if constexpr (!correction::is_noop_v<Correction>)
@@ -548,6 +576,51 @@ class Coupler {
     fluid_.particle_velocity() = us_;
     fluid_.force_density() = fdens_;
     timings_.forces += seconds_since_(t_forces);
+  }
+
+  /// Step 6 of the file comment: the particles' coupling data for the coming DEM interval from the
+  /// fluid after its step, with the positions, stencils, eps_f and correction estimate of couple_()
+  /// (the particles have not moved since). The Basset force of couple_() is reused (its history is
+  /// advanced once per coupling step). The fluid-side fields and the balance stay those of couple_();
+  /// beta(), fluid_velocity(), interpolated_velocity() and explicit_force() then hold what the DEM uses.
+  void refresh_dem_data_() {
+    const void_fraction::StructuredCells g = structured_cells(fluid_.cells());
+    const Index n = static_cast<Index>(dem_.particle_count());
+    const Vec3Field& x = dem_.positions();
+    const Vec3Field& v = dem_.velocities();
+    const ScalarField& m = dem_.masses();
+    const void_fraction::CellWeights& w = vff_.weights();
+    sample_cell_velocity(fluid_, g, u_cells_);
+    const bool cn = p_.drag_update == DragUpdate::crank_nicolson;
+    const double ddem = static_cast<double>(dem_.dt());
+#pragma omp parallel for schedule(static)
+    for (Index p = 0; p < n; ++p) {
+      if (!w.coupled(p)) continue;  // couple_() zeroed its data
+      const Vec3 xp = x.col(p), vp = v.col(p);
+      const Vec3 ui = p_.interpolation == Interpolation::stencil ? w.interpolate(p, u_cells_) : Vec3(fluid_.velocity_at(xp));
+      u_int_.col(p) = ui;
+      const Vec3 uf = ui - Vec3(u_self_.col(p));
+      u_f_.col(p) = uf;
+      detail::SplitForces s = evaluate_(input_(p, xp, uf - vp));
+      if (basset_) s.force += f_bas_.col(p);
+      const double m_add = dem_added_mass_(s, m[p]);
+      const double x_add = m_add / m[p];
+      beta_[p] = s.beta;
+      beta_dem_[p] = cn ? s.beta / (1.0 + p_.crank_nicolson_alpha * s.beta * ddem / (2.0 * m[p] * (1.0 + x_add)))
+                        : s.beta;
+      m_add_[p] = m_add;
+      f_exp_.col(p) = s.force;
+    }
+    ScalarField& b = dem_.coupling_beta();
+    Vec3Field& ufd = dem_.coupling_fluid_velocity();
+    Vec3Field& fe = dem_.coupling_force();
+    ScalarField& xa = dem_.added_mass_coefficient();
+    for (Index p = 0; p < n; ++p) {
+      b[p] = beta_dem_[p];
+      ufd.col(p) = u_f_.col(p);
+      fe.col(p) = f_exp_.col(p);
+      xa[p] = m_add_[p] / m[p];
+    }
   }
 
   void build_advice_() {
