@@ -166,14 +166,19 @@ json run_case(const Case& cs, const std::optional<io::ParticleTable>& bed_in, co
     fp.rounds = c.int_value("fill_rounds");
     fp.settle.max_time = c.num("fill_settle_time");
     fp.settle.min_time = std::min(fp.settle.min_time, fp.settle.max_time);
-    io::Progress prog("duct_cavity fill", 1.0, stderr, 25.0);
+    // Progress over the phases' time budgets: rounds x max_time, then the settling with the block.
+    const double budget = fp.rounds * fp.settle.max_time + fp.final_settle.max_time;
+    double done_before = 0.0;
+    io::Progress prog("duct_cavity fill", budget, stderr, 10.0);
     const auto t0 = Clock::now();
     const auto rep = dem::fill_bed(
         fill, &engine, std::optional<geometry::Box>(scene.solids.back()), fp,
         [&](const dem::FillProgress& f) {
-          prog.update(std::min(1.0, f.phase_fraction), f.phase + ", " + std::to_string(f.particles) + " beads");
+          const double phase = f.phase == "with solid" ? fp.final_settle.max_time : fp.settle.max_time;
+          prog.update(done_before + f.phase_fraction * phase, f.phase + ", " + std::to_string(f.particles) + " beads");
         },
         [&](const Engine&, const dem::SettleReport& st) {
+          done_before += st.label == "with solid" ? fp.final_settle.max_time : fp.settle.max_time;
           std::fprintf(stderr, "duct_cavity: fill %s: %.3f s simulated, KE %.3g J%s\n", st.label.c_str(), st.time,
                        st.kinetic_energy, st.settled ? "" : " (not settled within the phase's time)");
         });

@@ -47,6 +47,11 @@ inline Configuration schema() {
   c.choice("interpolation", "stencil", {"stencil", "point"},
            "fluid velocity at the particles: void-fraction stencil (conservative) or the fluid's point value");
   c.boolean("override_advice", false, "run even where the coupler's time-step advice refuses");
+  c.boolean("refresh_dem_data", true,
+            "re-evaluate the DEM's coupling data with the fluid after its step (false: CFDEMcoupling's order)");
+  c.number("dem_added_mass_ratio", -1.0, "-",
+           "added mass the DEM integrates with, X = m_add/m (negative: from the virtual-mass force, 0.2 for "
+           "glass in water; the study's LIGGGHTS input: 0.4)", -1.0, Bound::closed, 10.0);
   // ---- contact (validation configuration of the scene) ----
   c.choice("rolling", "cdt", {"cdt", "epsd"}, "rolling resistance law");
   c.number("youngs_pp", 3.3e8, "Pa", "effective particle-particle Young's modulus E*", 0.0, Bound::open);

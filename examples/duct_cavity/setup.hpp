@@ -98,6 +98,8 @@ inline coupling::CouplerParams coupler_params(const Configuration& c) {
   cp.eps_min = c.num("eps_min");
   cp.interpolation = c.str("interpolation") == "point" ? coupling::Interpolation::point : coupling::Interpolation::stencil;
   cp.override_advice = c.flag("override_advice");
+  cp.refresh_dem_data = c.flag("refresh_dem_data");
+  cp.dem_added_mass_ratio = c.num("dem_added_mass_ratio");
   return cp;
 }
 
