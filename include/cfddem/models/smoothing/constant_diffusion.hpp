@@ -146,7 +146,7 @@ class ConstantDiffusion {
   template <int K>
   void solve(const StructuredCells& g, double* f, const double* x0) {
     const Index n = g.size(), m = K * n;
-    if (r_.size() != m) {
+    if (r_.size() < m) {  // sized for the largest K used (scalar and vector calls alternate)
       r_.resize(m);
       z_.resize(m);
       p_dir_.resize(m);
