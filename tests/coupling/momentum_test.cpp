@@ -149,3 +149,31 @@ TEST_CASE("explicit coupling returns minus the particle forces", "[coupling][mom
   const Vec3 expect = -f.rowwise().sum();
   for (int a = 0; a < 3; ++a) CHECK_THAT(total[a], WithinAbs(expect[a], 1e-20));
 }
+
+TEST_CASE("implicit coupling: drag-weighted and count-weighted (CFDEMcoupling dense) U_s", "[coupling][momentum]") {
+  // Two particles in one 2 mm cell (centre void fraction: weight 1 each), beta = 1e-5 and 3e-5 kg/s,
+  // v = (0.1, 0, 0) and (0, 0.2, 0) m/s. Drag-weighted: U_s = (1e-6, 6e-6, 0) / 4e-5 = (0.025, 0.15, 0);
+  // count-weighted: U_s = (0.1, 0.2, 0) / 2 = (0.05, 0.1, 0); K_sl = 4e-5 / 8e-9 = 5000 in both.
+  StructuredCells g;
+  g.h = Vec3::Constant(2e-3);
+  Vec3Field x = Vec3Field::Constant(3, 2, 1e-3);
+  CellWeights w;
+  w.build(Centre{}, g, x, ScalarField::Constant(2, 0.3e-3));
+  ScalarField beta(2);
+  beta << 1e-5, 3e-5;
+  Vec3Field v(3, 2);
+  v << 0.1, 0.0, 0.0, 0.2, 0.0, 0.0;
+  ScalarField ksl;
+  Vec3Field us;
+  ImplicitCoupling ic;
+  ic.assemble(g, w, beta, v, ksl, us);
+  CHECK_THAT(ksl[0], WithinRel(5000.0, 1e-12));
+  CHECK_THAT(us(0, 0), WithinRel(0.025, 1e-12));
+  CHECK_THAT(us(1, 0), WithinRel(0.15, 1e-12));
+  ic.average = ParticleVelocityAverage::count_weighted;
+  ic.assemble(g, w, beta, v, ksl, us);
+  CHECK_THAT(ksl[0], WithinRel(5000.0, 1e-12));
+  CHECK_THAT(us(0, 0), WithinRel(0.05, 1e-12));
+  CHECK_THAT(us(1, 0), WithinRel(0.1, 1e-12));
+  CHECK(us(2, 0) == 0.0);
+}

@@ -303,6 +303,8 @@ class Coupler {
   [[nodiscard]] const CouplingBalance& balance() const noexcept { return balance_; }
   [[nodiscard]] const TimeStepAdvice& advice() const noexcept { return advice_; }
   [[nodiscard]] const CouplerTimings& timings() const noexcept { return timings_; }
+  /// The momentum-coupling policy (to set its options, e.g. ImplicitCoupling::average).
+  [[nodiscard]] MomentumCoupling& momentum_coupling() noexcept { return momentum_; }
   /// Per-particle data of the last coupling (index = DEM index then).
   [[nodiscard]] const ScalarField& beta() const noexcept { return beta_; }                 ///< drag coefficient [kg/s]
   [[nodiscard]] const Vec3Field& fluid_velocity() const noexcept { return u_f_; }          ///< u_f handed to the DEM [m/s]

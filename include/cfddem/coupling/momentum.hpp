@@ -24,22 +24,37 @@ using void_fraction::StructuredCells;
 /// so the momentum the fluid gets equals minus what the particles get, to round-off.
 /// CFDEMcoupling instead forms K_sl = |F_c| / (|U_c - U_s,c| V_c) from magnitudes (MODEL.md 8.1), which
 /// conserves only when all slips in a cell are parallel; cfdem_ksl() gives that value for comparison.
+/// How U_s averages the particle velocities in a cell.
+enum class ParticleVelocityAverage {
+  drag_weighted,   ///< sum w beta v / sum w beta (default: conserves momentum exactly, as above)
+  count_weighted,  ///< sum w v / sum w: CFDEMcoupling's `dense` averaging (each particle weighs 1,
+                   ///< whatever its drag); the fluid then gets K_sl (U_s - U), which differs from
+                   ///< -sum F_p where the betas in a cell differ (balance() shows by how much)
+};
+
 class ImplicitCoupling {
  public:
   static constexpr std::string_view name = "implicit";
+  /// Set before the coupling step (Coupler::momentum_coupling()).
+  ParticleVelocityAverage average = ParticleVelocityAverage::drag_weighted;
 
   /// ksl (cells) and us (3 x cells) are resized and overwritten.
   void assemble(const StructuredCells& g, const CellWeights& cw, const ScalarField& beta, const Vec3Field& v,
                 ScalarField& ksl, Vec3Field& us) {
     require(beta.size() == cw.size() && v.cols() == cw.size(), "ImplicitCoupling::assemble",
             "beta, v and the stencils must have the same particle count");
+    const bool by_drag = average == ParticleVelocityAverage::drag_weighted;
     if (bv_.cols() != v.cols()) bv_.resize(3, v.cols());
-    for (Index p = 0; p < v.cols(); ++p) bv_.col(p) = beta[p] * v.col(p);
+    for (Index p = 0; p < v.cols(); ++p) bv_.col(p) = (by_drag ? beta[p] : 1.0) * v.col(p);
     cw.spread(bv_, us);
     cw.spread(beta, ksl);
+    if (!by_drag) {
+      if (ones_.size() != v.cols()) ones_.setOnes(v.cols());
+      cw.spread(ones_, count_);
+    }
     for (Index c = 0; c < g.size(); ++c) {
       if (ksl[c] > 0.0) {
-        us.col(c) /= ksl[c];
+        us.col(c) /= by_drag ? ksl[c] : count_[c];
         ksl[c] /= g.cell_volume(c);
       } else {
         us.col(c).setZero();
@@ -61,6 +76,7 @@ class ImplicitCoupling {
 
  private:
   Vec3Field bv_;
+  ScalarField ones_, count_;
 };
 
 /// Explicit momentum coupling: the reaction of the particles' explicit forces F_p on the fluid,
