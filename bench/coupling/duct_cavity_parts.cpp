@@ -89,6 +89,7 @@ void run(const Configuration& c, const io::ParticleTable& bed, int steps, int th
   coupling::CouplerParams cp = coupler_params(cs);
   cp.print_advice = false;
   Coupled<Fluid, Engine> sim(fl, e, cp, forces(cs), {}, Smoothing(smoothing_params(cs)));
+  configure(sim, cs);
   sim.initialize();
   fl.initialize_void_fraction();
   sim.step();

@@ -196,6 +196,7 @@ json run_case(const Case& cs, const std::optional<io::ParticleTable>& bed_in, co
   Fluid fl(scene, inlet, fluid_params<Fluid>(c, s.dh));
   const Smoothing::Params sp = smoothing_params(c);
   Coupled<Fluid, Engine> sim(fl, engine, coupler_params(c), forces(c), {}, Smoothing(sp));
+  configure(sim, c);
   sim.initialize();
   fl.initialize_void_fraction();  // the bed's eps_f is the start state, not a change over the first step
 

@@ -47,6 +47,9 @@ inline Configuration schema() {
   c.choice("interpolation", "stencil", {"stencil", "point"},
            "fluid velocity at the particles: void-fraction stencil (conservative) or the fluid's point value");
   c.boolean("override_advice", false, "run even where the coupler's time-step advice refuses");
+  c.choice("particle_velocity_average", "drag_weighted", {"drag_weighted", "count_weighted"},
+           "U_s per cell in the implicit coupling: drag-weighted (conserves momentum) or count-weighted "
+           "(CFDEMcoupling's dense averaging, the study's)");
   c.boolean("refresh_dem_data", true,
             "re-evaluate the DEM's coupling data with the fluid after its step (false: CFDEMcoupling's order)");
   c.number("dem_added_mass_ratio", -1.0, "-",

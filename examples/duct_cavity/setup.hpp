@@ -103,6 +103,14 @@ inline coupling::CouplerParams coupler_params(const Configuration& c) {
   return cp;
 }
 
+/// Options of the coupler's parts that are not in CouplerParams.
+template <class Sim>
+void configure(Sim& sim, const Configuration& c) {
+  sim.momentum_coupling().average = c.str("particle_velocity_average") == "count_weighted"
+                                        ? coupling::ParticleVelocityAverage::count_weighted
+                                        : coupling::ParticleVelocityAverage::drag_weighted;
+}
+
 inline Forces forces(const Configuration& c) {
   force::Buoyancy::Params bp;
   bp.gravity = Vec3(0.0, -c.num("gravity"), 0.0);
