@@ -498,13 +498,7 @@ class Coupler {
         s.force += fb;
         s.reacted += fb;
       }
-      const double m_add = dem_added_mass_(s, m[p]);
-      const double x_add = m_add / m[p];
-      beta_[p] = s.beta;
-      beta_dem_[p] = cn ? s.beta / (1.0 + p_.crank_nicolson_alpha * s.beta * ddem / (2.0 * m[p] * (1.0 + x_add)))
-                        : s.beta;
-      m_add_[p] = m_add;
-      f_exp_.col(p) = s.force;
+      const double m_add = store_dem_data_(p, s, m[p], cn, ddem);
       Vec3 react = s.reacted;
       if (vprev) react += m_add * (vp - v_prev_.col(p)) / tc;  // reaction of -m_add dv/dt
       f_react_.col(p) = react;
@@ -512,23 +506,7 @@ class Coupler {
       if constexpr (!correction::is_noop_v<Correction>)
         correction_.record(p, -(beta_dem_[p] * (uf - vp) + react) * tc);
     }
-    // DEM coupling data for the next interval
-    {
-      ScalarField& b = dem_.coupling_beta();
-      Vec3Field& uf = dem_.coupling_fluid_velocity();
-      Vec3Field& fe = dem_.coupling_force();
-      Vec3Field& te = dem_.coupling_torque();
-      ScalarField& xa = dem_.added_mass_coefficient();
-      require(b.size() == n && uf.cols() == n && fe.cols() == n && te.cols() == n && xa.size() == n, "Coupler",
-              "the DEM's coupling arrays must hold particle_count() entries");
-      for (Index p = 0; p < n; ++p) {
-        b[p] = beta_dem_[p];
-        uf.col(p) = u_f_.col(p);
-        fe.col(p) = f_exp_.col(p);
-        te.col(p).setZero();
-        xa[p] = m_add_[p] / m[p];
-      }
-    }
+    hand_to_dem_();  // DEM coupling data for the next interval
     v_prev_ = v;
     have_v_prev_ = true;
 
@@ -605,22 +583,37 @@ class Coupler {
       u_f_.col(p) = uf;
       detail::SplitForces s = evaluate_(input_(p, xp, uf - vp));
       if (basset_) s.force += f_bas_.col(p);
-      const double m_add = dem_added_mass_(s, m[p]);
-      const double x_add = m_add / m[p];
-      beta_[p] = s.beta;
-      beta_dem_[p] = cn ? s.beta / (1.0 + p_.crank_nicolson_alpha * s.beta * ddem / (2.0 * m[p] * (1.0 + x_add)))
-                        : s.beta;
-      m_add_[p] = m_add;
-      f_exp_.col(p) = s.force;
+      (void)store_dem_data_(p, s, m[p], cn, ddem);
     }
+    hand_to_dem_();
+  }
+
+  /// The per-particle results of one force evaluation that the DEM receives; returns the added mass.
+  double store_dem_data_(Index p, const detail::SplitForces& s, double m, bool cn, double ddem) noexcept {
+    const double m_add = dem_added_mass_(s, m);
+    beta_[p] = s.beta;
+    beta_dem_[p] = cn ? s.beta / (1.0 + p_.crank_nicolson_alpha * s.beta * ddem / (2.0 * m * (1.0 + m_add / m)))
+                      : s.beta;
+    m_add_[p] = m_add;
+    f_exp_.col(p) = s.force;
+    return m_add;
+  }
+  /// Copies beta, u_f, the explicit forces and X = m_add / m into the DEM's coupling arrays.
+  void hand_to_dem_() {
+    const Index n = static_cast<Index>(dem_.particle_count());
+    const ScalarField& m = dem_.masses();
     ScalarField& b = dem_.coupling_beta();
-    Vec3Field& ufd = dem_.coupling_fluid_velocity();
+    Vec3Field& uf = dem_.coupling_fluid_velocity();
     Vec3Field& fe = dem_.coupling_force();
+    Vec3Field& te = dem_.coupling_torque();
     ScalarField& xa = dem_.added_mass_coefficient();
+    require(b.size() == n && uf.cols() == n && fe.cols() == n && te.cols() == n && xa.size() == n, "Coupler",
+            "the DEM's coupling arrays must hold particle_count() entries");
     for (Index p = 0; p < n; ++p) {
       b[p] = beta_dem_[p];
-      ufd.col(p) = u_f_.col(p);
+      uf.col(p) = u_f_.col(p);
       fe.col(p) = f_exp_.col(p);
+      te.col(p).setZero();
       xa[p] = m_add_[p] / m[p];
     }
   }
