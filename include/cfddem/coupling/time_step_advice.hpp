@@ -19,7 +19,7 @@ namespace cfddem::coupling {
 /// The quantities the advice judges (SI). NaN or a non-positive limit means "not available".
 struct AdviceInput {
   double dt_dem = 0.0;                ///< DEM step [s]
-  double dem_limit = 0.0;             ///< smallest DEM time-step limit (Rayleigh / Hertz / collision) [s]
+  double dem_limit = 0.0;             ///< smallest DEM time-step limit (Rayleigh / Hertz / collision / damping) [s]
   std::string dem_limit_name = "none";
   double dt_fluid = 0.0;              ///< fluid (coupling) step [s]
   double fluid_max_dt = INFINITY;     ///< the fluid's largest admissible dt now (Courant) [s]
