@@ -28,6 +28,13 @@ ${Python3_EXECUTABLE} ${dc}/check_run.py run_bed"
 fill_rounds=1 fill_settle_time=0.1 max_time=0.1 ${reduced} 2>/dev/null || exit 1; done && \
 ${Python3_EXECUTABLE} ${dc}/check_run.py run_fill_1 --same-as run_fill_2 --allow-null-incline"
              WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    # The parametric driver on a tiny configuration (100 beads, 4 cells per Dh, 0.02 s per case):
+    # nine case folders, the summary table with nine rows and the four plots.
+    add_test(NAME example_duct_cavity_parametric
+             COMMAND sh -c "rm -rf run_param && $<TARGET_FILE:duct_cavity> --out run_param --run parametric \
+particles=100 fill_rounds=1 fill_settle_time=0.05 cells_per_dh=4 max_time=0.02 output_interval=0 threads=2 \
+2>/dev/null >/dev/null && ${Python3_EXECUTABLE} ${dc}/check_parametric.py run_param"
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     add_test(NAME example_duct_cavity_bad_input
              COMMAND ${Python3_EXECUTABLE} ${dc}/check_bad_input.py $<TARGET_FILE:duct_cavity> bad_input
              WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

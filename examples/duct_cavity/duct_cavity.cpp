@@ -443,19 +443,30 @@ void write_parametric(const std::string& out, const std::vector<std::pair<std::s
   csv.close();
   std::ofstream gp(out + "/parametric.gp");
   gp << "set terminal pngcairo size 900,560 noenhanced font ',11'\nset datafile separator ','\nset grid\n"
-        "set key outside right\nset xlabel 'Re'\n";
+        "set key outside right\nset xlabel 'Re'\nset xrange [550:1050]\n";
   const char* what[3][3] = {{"n_res_over_n0", "n_res / n_p0", "11"},
                             {"incline_deg", "incline [deg]", "8"},
                             {"f_over_f0", "f / f0", "12"}};
   for (const auto& w : what) {
-    gp << "set output 'parametric_" << w[0] << ".png'\nset ylabel '" << w[1] << "'\nplot ";
+    // Explicit ranges: gnuplot stops the whole script at a plot whose autoscaled range is empty
+    // (a quantity that is null in every case, e.g. no rising flank anywhere).
+    double lo = INFINITY, hi = -INFINITY;
+    for (const auto& row : rows) {
+      const json& v = row.second.at(w[0]);
+      if (v.is_number()) lo = std::min(lo, v.get<double>()), hi = std::max(hi, v.get<double>());
+    }
+    if (!(lo <= hi)) lo = 0.0, hi = 1.0;
+    const double pad = hi > lo ? 0.05 * (hi - lo) : 0.05 * std::max(1.0, std::abs(hi));
+    gp << "set output 'parametric_" << w[0] << ".png'\nset ylabel '" << w[1] << "'\nset yrange [" << lo - pad << ":"
+       << hi + pad << "]\nplot ";
     const char* chis[3] = {"1.5", "2", "2.5"};
     for (int k = 0; k < 3; ++k)
       gp << (k ? ", " : "") << "'parametric_summary.csv' using ($4==" << chis[k] << "?$3:1/0):" << w[2]
          << " every ::1 with linespoints pt 7 title 'chi " << chis[k] << "'";
     gp << '\n';
   }
-  gp << "set output 'parametric_top_lines_re1000.png'\nset xlabel 'z / Dh'\nset ylabel 'y_max / Dh'\nplot ";
+  gp << "set output 'parametric_top_lines_re1000.png'\nset xlabel 'z / Dh'\nset ylabel 'y_max / Dh'\n"
+        "set xrange [0:4]\nset yrange [-0.55:1.05]\nplot ";
   bool first = true;
   for (const auto& [name, j] : rows)
     if (j.at("re").get<double>() == 1000.0) {
@@ -545,6 +556,12 @@ int main_(int argc, char** argv) {
       apply_parametric_contact(c);
       c.set("re", sp.re, "--run");
       c.set("chi", sp.chi, "--run");
+      // The Rayleigh time scales with sqrt(rho_p): keep the study's 0.57 of it (4.3e-6 s at chi 2.5)
+      // and the coupling time 4.3e-3 s, so lighter beads get a shorter DEM step and more of them.
+      const double dt = 4.3e-6 * std::sqrt(sp.chi / 2.5);
+      const long long interval = std::llround(4.3e-3 / dt);
+      c.set("coupling_interval", interval, "--run");
+      c.set("dt_dem", 4.3e-3 / static_cast<double>(interval), "--run");
     }
     if (!config.empty()) c.merge_file(config);
     for (const auto& o : overrides) c.apply_override(o);
