@@ -17,7 +17,7 @@ def last_json(path):
 
 
 def celik(phi, ns):
-    """phi on grids ns (coarse..fine cells per Dh); Celik 2008, Fs = 1.25 (MODEL.md 12 form)."""
+    """phi on grids ns (coarse..fine cells per Dh); Celik 2008, Fs = 1.25 (docs/reference.md 12 form)."""
     h = [1.0 / n for n in ns]
     f1, f2, f3 = phi  # coarse, medium, fine
     e21, e32 = f2 - f1, f3 - f2

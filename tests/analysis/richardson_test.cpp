@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Richardson extrapolation and GCI (MODEL.md 12, Roache 1994, Celik et al. 2008).
+// Richardson extrapolation and GCI (docs/reference.md 12, Roache 1994, Celik et al. 2008).
 // Hand values: f(h) = 8 + 3 h^2 on h = 1/8, 1/10, 1/12 (varying ratio 1.25, 1.2):
 //   f = 8.046875, 8.03, 8.0208333...; p = 2 exactly, f_0 = 8 exactly;
 //   GCI_fine = 1.25 |(8.0208333 - 8.03) / 8.0208333| / (1.2^2 - 1) = 1.25 * 0.00114286 / 0.44 = 0.00324675.

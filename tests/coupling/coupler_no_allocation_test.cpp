@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// A coupling step does not allocate once warmed up (DESIGN.md: no per-step allocation in the hot
+// A coupling step does not allocate once warmed up (docs/ARCHITECTURE.md: no per-step allocation in the hot
 // path): global operator new is counted and Eigen's heap use caught with EIGEN_RUNTIME_NO_MALLOC (its
 // check goes through eigen_assert, redefined here to count), as in tests/models/no_allocation_test.cpp.
 // Covers the coupler with fluid::Piso and dem::Engine (their steps included), virtual mass, the Basset

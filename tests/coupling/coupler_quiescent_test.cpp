@@ -3,7 +3,7 @@
 // the same forces: this checks the loop, the DEM sub-cycling with the implicit drag recomputed every
 // DEM step, and the added-mass effective mass.
 //
-// References: MODEL.md section 13 (independent forward integration, dt = 1e-5 s, quoted to about 3
+// References: docs/reference.md section 13 (independent forward integration, dt = 1e-5 s, quoted to about 3
 // digits): Schiller-Naumann fall time over 0.4 m 2.056 s, terminal 0.1970 m/s (C_M = 0 and 0.5:
 // 2.061 s), Di Felice (C_M 0.5) 2.284 s / 0.1773 m/s, Koch-Hill-Ladd (C_M 0.5) 2.665 s / 0.1513 m/s.
 // Hand check (python, RK4 at dt = 1e-5 s, g = 9.81): Schiller-Naumann C_M = 0 gives 2.05588 s and
@@ -42,7 +42,7 @@ coupling::FallMeasures quiescent_fall(const Forces& forces, double height, doubl
 }
 }  // namespace
 
-TEST_CASE("isolated-particle ODE reproduces MODEL.md 13", "[coupling][coupler][ode]") {
+TEST_CASE("isolated-particle ODE reproduces docs/reference.md 13", "[coupling][coupler][ode]") {
   const auto s = settling::ode_setup(0.4);
   const auto sn = coupling::settle_isolated(coupling::ForceSet<SN, force::PressureGradient<true>>{}, s);
   CHECK_THAT(sn.fall_time, WithinAbs(2.056, 0.0006));

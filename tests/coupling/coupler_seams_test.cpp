@@ -4,7 +4,7 @@
 // non-integer-interval error, the time-step advice with its refusal and expert override, and momentum
 // conservation over a coupling step with the reference fluid.
 //
-// Crank-Nicolson reference: MODEL.md 9.3 example (d = 1 mm, rho_p = 2500, m = 1.308997e-6 kg,
+// Crank-Nicolson reference: docs/reference.md 9.3 example (d = 1 mm, rho_p = 2500, m = 1.308997e-6 kg,
 // K_p = 4.792967e-5 kg/s, dt = 1e-5 s, u_f = 0.01 m/s, v = 0): CN alpha = 0.5 gives f = 4.792528e-7 N;
 // with X = 0.2, v^{N+1/2} = 1.525532e-6 m/s and (hand, python) f = K (u_f - alpha v^{N+1/2}) = 4.792601e-7 N.
 #include "coupler_settling.hpp"
@@ -115,7 +115,7 @@ class StubDem {
 };
 static_assert(dem::DemEngine<StubDem>);
 
-/// A drag law with a constant coefficient (MODEL.md 9.3's K_p).
+/// A drag law with a constant coefficient (docs/reference.md 9.3's K_p).
 struct ConstantDrag {
   static constexpr std::string_view name = "constant";
   double k = 4.792967e-5;
@@ -151,13 +151,13 @@ TEST_CASE("a stub fluid and a stub DEM run in the loop", "[coupling][coupler][se
   CHECK(fl.steps == 50);
   REQUIRE(dem.step_calls.size() == 50);
   CHECK(dem.step_calls.front() == 100);
-  // relaxation to the fluid velocity with tau_p = m / K = 0.02731 s (MODEL.md 9.3): after 0.05 s,
+  // relaxation to the fluid velocity with tau_p = m / K = 0.02731 s (docs/reference.md 9.3): after 0.05 s,
   // v = 0.01 (1 - exp(-0.05 / 0.027311)) = 0.008397 m/s (explicit Euler at 1e-5 s: 1e-4 relative)
   CHECK_THAT(dem.velocities()(0, 0), WithinRel(0.01 * (1.0 - std::exp(-0.05 / (1.308997e-6 / 4.792967e-5))), 2e-3));
   CHECK_THAT(c.time(), WithinRel(0.05, 1e-12));
 }
 
-TEST_CASE("Crank-Nicolson drag and added mass through the DEM hooks (MODEL.md 9.3)", "[coupling][coupler][seams]") {
+TEST_CASE("Crank-Nicolson drag and added mass through the DEM hooks (docs/reference.md 9.3)", "[coupling][coupler][seams]") {
   const auto s = box(8e-3);
   StubFluid fl(s, 2e-3, Vec3(0.01, 0.0, 0.0));
   coupling::CouplerParams cp;

@@ -49,13 +49,13 @@ TEST_CASE("ForceSet sums its models", "[coupling][force_set]") {
   drag::DragInput di;
   di.u_r = in.u_r;
   di.eps_f = 0.7;
-  CHECK_THAT(r.beta, WithinRel(4.792967e-5, 1e-6));  // MODEL.md 2.1
+  CHECK_THAT(r.beta, WithinRel(4.792967e-5, 1e-6));  // docs/reference.md 2.1
   const Vec3 expected = lift::LothDorgan{}.force(in) + force::PressureGradient<>{}.force(in) +
                         force::Viscous{}.force(in) + force::VirtualMass{}.force(in);
   CHECK_THAT((r.force - expected).norm(), WithinAbs(0.0, 1e-20));
-  CHECK_THAT(r.force.z(), WithinRel(5.136504e-6, 1e-6));                        // MODEL.md 4.1
-  CHECK_THAT(r.force.x(), WithinRel(1.047198e-10 + 2.617994e-7, 1e-6));          // MODEL.md 4.2 + 4.3
-  CHECK_THAT(r.force.y(), WithinRel(3.469215e-9, 1e-6));                         // MODEL.md 3.3
+  CHECK_THAT(r.force.z(), WithinRel(5.136504e-6, 1e-6));                        // docs/reference.md 4.1
+  CHECK_THAT(r.force.x(), WithinRel(1.047198e-10 + 2.617994e-7, 1e-6));          // docs/reference.md 4.2 + 4.3
+  CHECK_THAT(r.force.y(), WithinRel(3.469215e-9, 1e-6));                         // docs/reference.md 3.3
   CHECK_THAT(r.added_mass, WithinRel(2.617994e-7, 1e-6));
   CHECK(set.get<0>().params().form == drag::KochHillLaddForm::paper);
 }

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-// Momentum coupling. References: MODEL.md 8.1: the Koch-Hill-Ladd particle of 2.1 (eps = 0.7,
+// Momentum coupling. References: docs/reference.md 8.1: the Koch-Hill-Ladd particle of 2.1 (eps = 0.7,
 // K_p = 4.792967e-5 kg/s) alone in an 8e-9 m^3 cell with slip 0.01 gives K_sl = 5991.208 kg/(m^3 s);
-// MODEL.md 8.3: one cell, implicit Euler of the coupling term only, alpha = 0.93455, dt = 1e-3,
+// docs/reference.md 8.3: one cell, implicit Euler of the coupling term only, alpha = 0.93455, dt = 1e-3,
 // K_sl/rho = 5.9912, U0 = 0.02, Us = 0.01 -> U1 = (alpha U0/dt + K Us/rho)/(alpha/dt + K/rho) = 0.0199363.
 // Conservation: sum_c V_c K_c (Us_c - U_c) = -sum_p beta_p (u_f,p - v_p) for any U when u_f,p uses the
 // same stencil (algebra in momentum.hpp), checked to round-off on a random multi-cell configuration,
@@ -20,7 +20,7 @@ using namespace cfddem::void_fraction;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
-TEST_CASE("implicit coupling: MODEL.md 8.1 and 8.3 single-cell values", "[coupling][momentum]") {
+TEST_CASE("implicit coupling: docs/reference.md 8.1 and 8.3 single-cell values", "[coupling][momentum]") {
   StructuredCells g;
   g.h = Vec3::Constant(2e-3);
   Vec3Field x = Vec3Field::Constant(3, 1, 1e-3);

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // CollocatedPiso (icoFoam's discretisation): the developed duct against the exact discrete 2-D
 // solution with the half-cell wall gradient, divergence of the face fluxes after every step (also
-// with eps changing in time), rest stays rest, the implicit Ksl slip decay (also the MODEL.md 8.3
+// with eps changing in time), rest stays rest, the implicit Ksl slip decay (also the docs/reference.md 8.3
 // one-cell example with eps < 1), uniform eps in model A, interpolation of linear fields, the
 // bad-input errors, the same fields bit for bit with 1, 2 and 3 OpenMP threads, and a continuation
 // start that ends at the fixed point of the target dt. The duct-cavity comparison with OpenFOAM itself is bench/fluid/compare_openfoam.sh.
@@ -341,8 +341,8 @@ TEST_CASE("collocated: a uniform slip decays at the rate implicit Ksl implies", 
   CHECK((s.cell_velocity(0) - after).norm() < 1e-14);
 }
 
-TEST_CASE("collocated: MODEL.md 8.3 one-cell example with eps < 1 (models A and B)", "[fluid][collocated]") {
-  // alpha = 0.93455, dt = 1e-3, Ksl/rho = 5.9912, U0 = 0.02, Us = 0.01 (MODEL.md 8.3):
+TEST_CASE("collocated: docs/reference.md 8.3 one-cell example with eps < 1 (models A and B)", "[fluid][collocated]") {
+  // alpha = 0.93455, dt = 1e-3, Ksl/rho = 5.9912, U0 = 0.02, Us = 0.01 (docs/reference.md 8.3):
   // U1 = (alpha U0/dt + K Us) / (alpha/dt + K) = 0.0199363005; ten steps of the same recurrence:
   // 0.0193809576 (hand recurrence in python). The box has outlets on all faces, so a uniform U
   // feels neither walls nor pressure, in both models.

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Square-duct friction: f Re = 56.9083 (MODEL.md 12) for fully developed laminar flow.
+// Square-duct friction: f Re = 56.9083 (docs/reference.md 12) for fully developed laminar flow.
 // (1) Inlet-driven straight duct at 12 cells per Dh with the fully developed inlet: f Re within 1 %
 //     (the pressure drop between two interior planes; a 4 Dh duct keeps the test short; the 8.5 Dh
 //     inlet-to-outlet case of the benchmark is examples/duct_flow).

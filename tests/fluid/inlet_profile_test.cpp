@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Square-duct profile (MODEL.md 12): mean series 0.0351443, centre 0.0736714, centre/mean 2.096256,
+// Square-duct profile (docs/reference.md 12): mean series 0.0351443, centre 0.0736714, centre/mean 2.096256,
 // f Re = 2 / 0.0351443 = 56.9083. The pointwise double series is checked against an independent
 // single-series solution of -lap u = 1 on the unit square (separation of variables in x):
 //   u(x, y) = x (1 - x) / 2 - sum_{n odd} 4 / (pi^3 n^3) sin(n pi x) cosh(n pi (y - 1/2)) / cosh(n pi / 2),

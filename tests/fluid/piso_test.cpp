@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The PISO solver: discrete divergence after every step, rest under gravity, the one-cell Ksl
-// exact solution of MODEL.md 8.3, interpolation of linear fields, start-up against the analytic
+// exact solution of docs/reference.md 8.3, interpolation of linear fields, start-up against the analytic
 // transient series, and the bad-input errors. Coarse grids and few steps: the full duct cases are
 // examples/duct_flow and bench/fluid.
 #include <cfddem/fluid/cartesian/piso.hpp>
@@ -124,7 +124,7 @@ TEST_CASE("fluid started with p = 0 under gravity finds the hydrostatic pressure
   CHECK(max_hydrostatic_error(s) < 1e-7);
 }
 
-TEST_CASE("uniform slip decays at the rate Ksl implies (MODEL.md 8.3 one-cell example)", "[fluid][piso]") {
+TEST_CASE("uniform slip decays at the rate Ksl implies (docs/reference.md 8.3 one-cell example)", "[fluid][piso]") {
   // alpha = 0.93455, dt = 1e-3, Ksl/rho = 5.9912, U0 = 0.02, Us = 0.01:
   // U1 = (alpha U0/dt + K Us) / (alpha/dt + K) = 0.0199363005; ten steps of the same recurrence:
   // 0.0193809576 (hand recurrence in python). Viscosity negligible so the walls do not act.
@@ -263,7 +263,7 @@ TEST_CASE("limited-linear convection stays bounded on the duct-cavity start-up",
 TEST_CASE("model B carries the pressure without eps: rest state p = eps g (y_top - y)", "[fluid][piso]") {
   // Model B momentum: eps dU/dt = -grad p + div(nu grad U) + Ksl/rho (Us - U) + f/rho. With
   // f = rho eps g the rest state needs grad p = eps g, i.e. p = 0.6 * 9.80665 (y_top - y); the
-  // pressure equation coefficient is eps r_A instead of eps^2 r_A (MODEL.md 8.3).
+  // pressure equation coefficient is eps r_A instead of eps^2 r_A (docs/reference.md 8.3).
   auto scene = box(0.01, 0.01, 0.01);
   scene.faces[3] = geometry::FaceKind::outlet;
   fluid::Piso::Params p;

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The viscous-stress query (fluid::ViscousStressQuery): (1/rho) div tau = nu lap U at a point, for
-// force::Viscous (CFDEMcoupling viscForce, MODEL.md 4.2), and the force it gives through the coupler.
+// force::Viscous (CFDEMcoupling viscForce, docs/reference.md 4.2), and the force it gives through the coupler.
 //
-// Hand reference (MODEL.md 4.2 example): U_x = 100 y^2 gives lap U_x = 200 1/(m s); with
+// Hand reference (docs/reference.md 4.2 example): U_x = 100 y^2 gives lap U_x = 200 1/(m s); with
 // mu = rho nu = 1e-3 Pa s, div tau = (0.2, 0, 0) N/m^3, and on a 1 mm sphere
 // F = V_p div tau = (pi/6) 1e-9 m^3 * 0.2 N/m^3 = 1.047198e-10 N along x.
 #include <cfddem/coupling/coupler.hpp>
@@ -63,7 +63,7 @@ TEST_CASE("viscous-stress query: nu lap U of a parabolic field", "[fluid][viscou
   CHECK(q.viscous_stress_divergence_at(inner).norm() == 0.0);
 }
 
-TEST_CASE("force::Viscous through the coupler: MODEL.md 4.2 example", "[fluid][viscous_stress][coupling]") {
+TEST_CASE("force::Viscous through the coupler: docs/reference.md 4.2 example", "[fluid][viscous_stress][coupling]") {
   const double l = 0.01;
   fluid::Prescribed<Parabola>::Params fp{1e-3, 1e-6};
   fp.rho = 1000.0;

@@ -73,7 +73,7 @@ template <class Solver>
   return 2.0 * dp * dh / (length * u_mean * u_mean);
 }
 
-/// Fully developed laminar square-duct f Re (MODEL.md 12: 2 / 0.0351443).
+/// Fully developed laminar square-duct f Re (docs/reference.md 12: 2 / 0.0351443).
 inline constexpr double square_duct_f_re = 56.9083;
 
 /// Mean kinematic wall shear [m^2/s^2] of the streamwise component @p axis on the walls parallel

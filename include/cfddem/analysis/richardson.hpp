@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 /// @file richardson.hpp  Richardson extrapolation and the grid convergence index (Roache 1994;
-/// MODEL.md 12), for three grids with constant or varying refinement ratio (Celik et al. 2008).
+/// docs/reference.md 12), for three grids with constant or varying refinement ratio (Celik et al. 2008).
 #pragma once
 
 #include <cfddem/core/error.hpp>

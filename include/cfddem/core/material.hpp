@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 /// @file material.hpp  Elastic materials and the effective pair properties of Hertz-Mindlin contact
-/// (MODEL.md section 11; the LIGGGHTS 3.8 definitions, so the two engines compare like for like).
+/// (docs/reference.md section 11; the LIGGGHTS 3.8 definitions, so the two engines compare like for like).
 #pragma once
 
 #include <cfddem/core/constants.hpp>

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 /// @file time_step.hpp  Time-step limits: Rayleigh time, Hertz contact time (analytic and from a
-/// two-body integration of the damped law), Courant number (MODEL.md section 11).
+/// two-body integration of the damped law), Courant number (docs/reference.md section 11).
 #pragma once
 
 #include <cfddem/core/constants.hpp>
@@ -40,7 +40,7 @@ struct CollisionResult {
   double max_overlap = 0.0;  ///< [m]
 };
 
-/// Head-on collision of the damped Hertz normal law F = k_n delta - gamma_n v_n (MODEL.md section 11:
+/// Head-on collision of the damped Hertz normal law F = k_n delta - gamma_n v_n (docs/reference.md section 11:
 /// k_n = 4/3 Y* sqrt(R* delta), gamma_n = -2 sqrt(5/6) beta sqrt(2 Y* sqrt(R* delta) m*)), integrated with
 /// classical RK4 at @p steps_per_hertz_time steps per undamped contact time. This is the reference
 /// that the engine's time integration is measured against, and it gives the damped contact time

@@ -2,7 +2,7 @@
 /// @file coupler.hpp  Coupler<Fluid, Dem, Forces, VoidFraction, Smoothing, MomentumCoupling,
 /// Correction>: the generic CFD-DEM coupling loop over any FluidSolver and any DemEngine.
 ///
-/// One coupling step (DESIGN.md "The coupling loop", CFDEMcoupling's order, MODEL.md 9.2):
+/// One coupling step (CFDEMcoupling's order, docs/reference.md 9.2; docs/coupling.md):
 ///  1. the DEM runs `interval` = dt_fluid / dt_dem steps over [t, t + T_c] with the coupling data
 ///     of the previous coupling: implicit drag beta (u_f - v_now) recomputed with the particle's
 ///     current velocity every DEM step (beta and u_f frozen), explicit forces frozen, the
@@ -81,7 +81,7 @@ enum class Interpolation {
 /// How the DEM applies the implicit drag within the interval.
 enum class DragUpdate {
   current_velocity,  ///< F = beta (u_f - v_now) every DEM step (LIGGGHTS fix couple/cfd/force/implicit)
-  crank_nicolson,    ///< LIGGGHTS' CrankNicolson alpha form (MODEL.md 9.3), applied through the same hook
+  crank_nicolson,    ///< LIGGGHTS' CrankNicolson alpha form (docs/reference.md 9.3), applied through the same hook
 };
 
 /// Coupler settings (SI).
@@ -89,7 +89,7 @@ struct CouplerParams {
   double dt_fluid = 1e-4;       ///< fluid step = coupling time T_c [s]; an integer multiple of the DEM step
   Interpolation interpolation = Interpolation::stencil;
   DragUpdate drag_update = DragUpdate::current_velocity;
-  /// CN weight alpha in [0, 1]. The CN drag of MODEL.md 9.3, k = beta dt / (2 m (1 + X)),
+  /// CN weight alpha in [0, 1]. The CN drag of docs/reference.md 9.3, k = beta dt / (2 m (1 + X)),
   ///   f = beta (u_f - [(1 - alpha) v + alpha v^{N+1/2}]),  v^{N+1/2} = (v + k (u_f - (1 - alpha) v)) / (1 + alpha k),
   /// simplifies to f = beta / (1 + alpha k) (u_f - v): the coupler hands the DEM beta / (1 + alpha k).
   double crank_nicolson_alpha = 0.5;

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-/// @file force_sets.hpp  Named force sets for common scenes (STYLE.md: "offer named aliases").
+/// @file force_sets.hpp  Named force sets for common scenes, so a first program need not spell out the model list.
 #pragma once
 
 #include <cfddem/coupling/force_set.hpp>

@@ -22,7 +22,7 @@ using void_fraction::StructuredCells;
 /// Exact conservation: if each particle's drag is F_p = beta_p (u_f,p - v_p) with
 /// u_f,p = sum_c w_pc U_c (the same stencil), then sum_c V_c K_sl,c (U_s,c - U_c) = -sum_p F_p for any U,
 /// so the momentum the fluid gets equals minus what the particles get, to round-off.
-/// CFDEMcoupling instead forms K_sl = |F_c| / (|U_c - U_s,c| V_c) from magnitudes (MODEL.md 8.1), which
+/// CFDEMcoupling instead forms K_sl = |F_c| / (|U_c - U_s,c| V_c) from magnitudes (docs/reference.md 8.1), which
 /// conserves only when all slips in a cell are parallel; cfdem_ksl() gives that value for comparison.
 /// How U_s averages the particle velocities in a cell.
 enum class ParticleVelocityAverage {

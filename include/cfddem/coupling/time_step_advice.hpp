@@ -3,7 +3,7 @@
 /// Courant limit, the acceleration number (coupling time over particle response time), the
 /// cell-to-particle volume ratio and the smoothing length over the particle size, as a short table;
 /// settings out of bounds are refused unless an expert overrides (CFDEMcoupling's
-/// checkCouplingInterval, MODEL.md 9.4, with its criteria and without its tau_p bug).
+/// checkCouplingInterval, docs/reference.md 9.4, with its criteria and without its tau_p bug).
 #pragma once
 
 #include <cfddem/core/error.hpp>

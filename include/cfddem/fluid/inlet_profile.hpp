@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-/// @file inlet_profile.hpp  Fully developed laminar square-duct profile (MODEL.md section 12).
+/// @file inlet_profile.hpp  Fully developed laminar square-duct profile (docs/reference.md section 12).
 ///
 /// With x, y scaled by the side a, -lap u = 1, u = 0 on the walls has the double sine series
 ///   u(x, y) = (16 / pi^4) sum_{n, m odd} sin(n pi x) sin(m pi y) / (n m (n^2 + m^2)),

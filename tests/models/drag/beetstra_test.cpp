@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Beetstra (monodisperse). References: MODEL.md 2.5 (eps = 0.7, d = 1 mm, |u_r| = 0.01): Re = 7,
+// Beetstra (monodisperse). References: docs/reference.md 2.5 (eps = 0.7, d = 1 mm, |u_r| = 0.01): Re = 7,
 // F = 7.824418, K = 5.162038e-5. Own hand calculation (python3): eps = 0.5, |u_r| = 0.1 (Re = 50):
 // F = 36.138517, K = 1.702988e-4; d = 2 mm, eps = 0.9, |u_r| = 0.05 (Re = 90): F = 8.0225732,
 // K = 1.360997e-4.

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Di Felice. References: MODEL.md 2.3 (eps = 0.7, d = 1 mm, |u_r| = 0.01): Re = 7, C_D = 5.974258,
+// Di Felice. References: docs/reference.md 2.3 (eps = 0.7, d = 1 mm, |u_r| = 0.01): Re = 7, C_D = 5.974258,
 // chi = 3.175459, K = 3.567999e-5; chi_Rong = 3.378043. Own hand calculation (python3):
 //   Rong at the same point: K = C_D rho pi d^2 eps^(2-chi) u / 8 = 3.835354e-5;
 //   eps = 0.5, |u_r| = 0.1: Re = 50, chi = 3.0627399, K = 1.405200e-4;

@@ -78,5 +78,5 @@ TEST_CASE("drag::force is beta times the slip", "[models][drag]") {
   const DragInput in = at(1e-3, 0.01, 1.0);
   const Vec3 f = force(sn, in);
   CHECK_THAT(f.x(), WithinRel(sn.beta(in) * in.u_r.x(), 1e-15));
-  CHECK_THAT(f.norm(), WithinRel(1.630120e-7, 1e-6));  // MODEL.md 2.2
+  CHECK_THAT(f.norm(), WithinRel(1.630120e-7, 1e-6));  // docs/reference.md 2.2
 }

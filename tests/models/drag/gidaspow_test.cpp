@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Gidaspow. References: MODEL.md 2.4 (d = 1 mm, |u_r| = 0.01): eps = 0.9 -> Re = 9, K = 2.091668e-5;
+// Gidaspow. References: docs/reference.md 2.4 (d = 1 mm, |u_r| = 0.01): eps = 0.9 -> Re = 9, K = 2.091668e-5;
 // eps = 0.6 -> beta_P = 117500 (150 * 0.4 * 1e-3 / (0.6 * 1e-6) + 1.75 * 1000 * 0.01 / 1e-3),
 // K = 6.152286e-5. Own hand calculation (python3): eps = 0.9, |u_r| = 2 (Re = 1800): capped C_D = 0.44
 // -> K = 4.111899e-4, uncapped (CFDEM code) K = 3.345612e-4; at eps = 0.8 (Ergun) K = 2.879793e-5 and

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Koch-Hill-Ladd drag. References: MODEL.md 2.1 worked table (rho = 1000, nu = 1e-6, d = 1 mm,
+// Koch-Hill-Ladd drag. References: docs/reference.md 2.1 worked table (rho = 1000, nu = 1e-6, d = 1 mm,
 // |u_r| = 0.01 m/s): eps = 0.70 -> K = 4.792967e-5 kg/s, eps = 0.55 -> 8.200156e-5; branch values
 // at phi = 0.4: 18.3275 (dilute) vs 18.5185 (dense). Own hand calculation (python3, the formula of
 // the header written out independently: K = 3 pi mu d eps^2 (F0 + F3 Re/2), Re = eps d u / nu):
@@ -32,13 +32,13 @@ TEST_CASE("Koch-Hill-Ladd reference points", "[models][drag][koch_hill_ladd]") {
   CHECK_THAT(khl.beta(at(1e-3, 0.10, 0.50)), WithinRel(1.481870e-4, 1e-6));
   CHECK_THAT(KochHillLadd::f0(0.3), WithinRel(9.437280, 1e-6));
   CHECK_THAT(KochHillLadd::f3(0.3), WithinRel(0.268938, 1e-5));
-  // Force along the slip: F = K u_r, MODEL.md |F| = 4.792967e-7 N.
+  // Force along the slip: F = K u_r, docs/reference.md |F| = 4.792967e-7 N.
   CHECK_THAT(force(khl, at(1e-3, 0.01, 0.70)).norm(), WithinRel(4.792967e-7, 1e-6));
 }
 
 TEST_CASE("Koch-Hill-Ladd: CFDEMcoupling-PUBLIC variant", "[models][drag][koch_hill_ladd]") {
   const KochHillLadd pub(KochHillLadd::Params{KochHillLaddForm::cfdem_public, 0.1});
-  // The hidden eps factors resolve to the paper's per-particle value (MODEL.md 10.1).
+  // The hidden eps factors resolve to the paper's per-particle value (docs/reference.md 10.1).
   CHECK_THAT(pub.beta(at(1e-3, 0.01, 0.70)), WithinRel(4.792967e-5, 1e-6));
   CHECK_THAT(pub.beta(at(1e-3, 0.01, 0.55)), WithinRel(8.200156e-5, 1e-6));
   // It returns 0 at zero slip (the paper form returns the Re -> 0 limit instead).
@@ -47,7 +47,7 @@ TEST_CASE("Koch-Hill-Ladd: CFDEMcoupling-PUBLIC variant", "[models][drag][koch_h
   // With eps_min = 0.4 (its interpolation clamp) eps = 0.3 is evaluated at 0.4.
   const KochHillLadd pub04(KochHillLadd::Params{KochHillLaddForm::cfdem_public, 0.4});
   CHECK(pub04.beta(at(1e-3, 0.01, 0.3)) == pub04.beta(at(1e-3, 0.01, 0.4)));
-  // Two-fluid beta: phi K / V_p; MODEL.md: beta_P = K / V_p = 91538.92 at eps = 0.7.
+  // Two-fluid beta: phi K / V_p; docs/reference.md: beta_P = K / V_p = 91538.92 at eps = 0.7.
   CHECK_THAT(KochHillLadd{}.two_fluid_beta(at(1e-3, 0.01, 0.70)), WithinRel(0.3 * 91538.92, 1e-6));
 }
 

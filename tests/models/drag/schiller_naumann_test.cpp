@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Schiller-Naumann. References: MODEL.md 2.2 (d = 1 mm, rho = 1000, nu = 1e-6): |u_r| = 0.01 ->
+// Schiller-Naumann. References: docs/reference.md 2.2 (d = 1 mm, rho = 1000, nu = 1e-6): |u_r| = 0.01 ->
 // Re = 10, C_D = 4.151066, K = 1.630120e-5; |u_r| = 2 -> Re = 2000, C_D = 0.44, K = 3.455752e-4.
 // Own hand calculation (python3): |u_r| = 1e-3 -> Re = 1, C_D = 24 (1.15) = 27.6, K = 1.083849e-5;
 // d = 2 mm, |u_r| = 0.05 -> Re = 100, C_D = 1.0917311, K = 8.574436e-5.

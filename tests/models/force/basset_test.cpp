@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Basset history force. Exact check (MODEL.md 4.4b): slip growing from rest at constant a gives
+// Basset history force. Exact check (docs/reference.md 4.4b): slip growing from rest at constant a gives
 // F_B = 3 d^2 sqrt(pi rho mu) a sqrt(t): d = 1 mm, rho = 1000, mu = 1e-3, a = 0.1, t = 0.01 s ->
 // 5.317362e-8 N. The window integrates piecewise-constant du_r/dt exactly, so inside the window the
 // result is exact to round-off; the exponential tail approximates 1/sqrt(s) to ~2e-4 (python3 check

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 // Pressure gradient, viscous, virtual mass and buoyancy forces. References (d = 1 mm, rho = 1000):
-//  MODEL.md 4.1: grad(p/rho) = (0,0,-9.81) -> F = (0,0,5.136504e-6) N (V_p = 5.235988e-10 m^3).
-//  MODEL.md 4.2: U_x = 100 y^2 -> mu lap U_x = 1e-3 * 200 = 0.2 N/m^3 -> F = (1.047198e-10, 0, 0) N.
-//  MODEL.md 4.3: DU/Dt = (1,0,0), C_add = 0.5 -> F = (2.617994e-7, 0, 0) N; added mass
+//  docs/reference.md 4.1: grad(p/rho) = (0,0,-9.81) -> F = (0,0,5.136504e-6) N (V_p = 5.235988e-10 m^3).
+//  docs/reference.md 4.2: U_x = 100 y^2 -> mu lap U_x = 1e-3 * 200 = 0.2 N/m^3 -> F = (1.047198e-10, 0, 0) N.
+//  docs/reference.md 4.3: DU/Dt = (1,0,0), C_add = 0.5 -> F = (2.617994e-7, 0, 0) N; added mass
 //               0.5 * 1000 * 5.235988e-10 = 2.617994e-7 kg; CAddRhoFluid X = 0.5 * 1000 / 2500 = 0.2.
-//  MODEL.md 4.4: g = (0,0,-9.81) -> Archimedes (0,0,5.136504e-6) N, identical to the hydrostatic
+//  docs/reference.md 4.4: g = (0,0,-9.81) -> Archimedes (0,0,5.136504e-6) N, identical to the hydrostatic
 //               pressure gradient (so only one of them may be used).
 //  Own: d = 2 mm (V = 4.188790e-9), grad p = (100, -50, 0) Pa/m -> F = (-4.188790e-7, 2.094395e-7, 0).
 #include <cfddem/models/force/buoyancy.hpp>

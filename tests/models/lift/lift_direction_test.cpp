@@ -3,7 +3,7 @@
 // lagging the fluid (u_r = u_f - u_p along +x) is pushed toward the faster fluid (+y); one leading
 // the fluid is pushed toward -y. Holds for Saffman-Mei and Loth-Dorgan at e in their positive-J*
 // range (e = 0.316 here); CFDEMcoupling-PUBLIC's variant with a spin equal to the vorticity pushes
-// the wrong way (MODEL.md 10.2c), which is why it is not the default.
+// the wrong way (docs/reference.md 10.2c), which is why it is not the default.
 #include <cfddem/models/lift.hpp>
 
 #include <catch2/catch.hpp>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Magnus lift. References: MODEL.md 3.5 (same flow as 3.4: u_r = (0.01,0,0), omega = (0,0,-10)):
+// Magnus lift. References: docs/reference.md 3.5 (same flow as 3.4: u_r = (0.01,0,0), omega = (0,0,-10)):
 // omega_p = 0 -> Omega_r = (0,0,-5), Re_R = 5, C_LR = 0.4902910, F = (0, -1.925368e-8, 0);
 // omega_p = (0,0,-20) -> Omega_r = (0,0,15), C_LR = 1.201078, F = (0, 4.716624e-8, 0). Own hand
 // calculation (python3): u_r = (0,0.02,0), omega = 0, omega_p = (3,0,0): Omega_r = (-3,0,0),

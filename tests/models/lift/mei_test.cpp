@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Mei lift (Loth & Dorgan 2009) and CFDEMcoupling-PUBLIC's variant. References: MODEL.md 3.3
+// Mei lift (Loth & Dorgan 2009) and CFDEMcoupling-PUBLIC's variant. References: docs/reference.md 3.3
 // (rho = 1000, nu = 1e-6, d = 1 mm, u_r = (0.01, 0, 0), shear U_x = 10 y so omega = (0, 0, -10);
 // Re_p = 10, Re_w = 10, w* = 1, e = 0.316228):
 //   Loth-Dorgan shear: J* = 0.0679719, C_L = 0.0883428, F = (0, +3.469215e-9, 0) N
@@ -9,7 +9,7 @@
 //   PUBLIC Omega_p = (0,0,-5): F = (0, -1.689944e-10, 0)
 //   J* tables LD vs PUBLIC: e = 0.2: 0.002197 / 0.001280, 0.5: 0.320510 / 0.215024,
 //   1: 0.722016 / 0.594270, 5: 0.988652 / 0.979900.
-// Own hand calculation (python3, formulas of MODEL.md 3.2 written out independently):
+// Own hand calculation (python3, formulas of docs/reference.md 3.2 written out independently):
 //   u_r = (0.05,0,0), omega = (0,0,-50): e = 0.141421, C_L = -0.00153722, F = (0, -1.509166e-9, 0)
 //   (the small-e branch of J* is negative: Loth-Dorgan predict a reversed lift there);
 //   same with combined and Omega = (0,0,-10): C_L = 0.0551589, F = (0, +5.415212e-8, 0).

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Saffman lift with Mei's correction. References: MODEL.md 3.4 (rho = 1000, nu = 1e-6, d = 1 mm,
+// Saffman lift with Mei's correction. References: docs/reference.md 3.4 (rho = 1000, nu = 1e-6, d = 1 mm,
 // u_r = (0.01,0,0), omega = (0,0,-10)): Re_p = 10, beta = 0.5, f = 0.5160075, uncorrected
 // F = (0, 5.107078e-8, 0), with Mei (0, 2.635291e-8, 0). Own hand calculation (python3):
 //   u_r = (0.05,0,0) (Re_p = 50 > 40 branch), omega = (0,0,-10): beta = 0.1, f = 0.0524 sqrt(5) =

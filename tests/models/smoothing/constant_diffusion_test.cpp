@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
-// Smoothing. References: MODEL.md 7.1 (1D, 5 cells, dx = 1, zero-gradient ends, system
+// Smoothing. References: docs/reference.md 7.1 (1D, 5 cells, dx = 1, zero-gradient ends, system
 // (1 + 2c) f_i - c f_(i+-1) = f0_i with c = L^2/dx^2 and 1 + c in the end rows):
 //   L = 1: f0 = (0,0,1,0,0) -> (1,2,5,2,1)/11; eps0 = (1,1,0.4,1,1) -> (0.945455, 0.890909,
 //   0.727273, 0.890909, 0.945455), sum 4.4; L = 0.5: (0.985366, 0.926829, 0.575610, ...).
-//   MODEL.md 7.2 temporal: f = 0.4, f_ref = 1, gamma = 0.5 -> 0.6.
+//   docs/reference.md 7.2 temporal: f = 0.4, f_ref = 1, gamma = 0.5 -> 0.6.
 #include <cfddem/models/smoothing.hpp>
 
 #include <catch2/catch.hpp>
@@ -32,7 +32,7 @@ double weighted_sum(const StructuredCells& g, const ScalarField& f) {
 }
 }  // namespace
 
-TEST_CASE("constant diffusion: MODEL.md 7.1 1D example", "[models][smoothing][constant_diffusion]") {
+TEST_CASE("constant diffusion: docs/reference.md 7.1 1D example", "[models][smoothing][constant_diffusion]") {
   const StructuredCells g = line(5);
   ConstantDiffusion cd(ConstantDiffusion::Params{1.0});
   ScalarField f(5);

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: MIT
 // Void-fraction models, stencils and averaging. References:
-//  MODEL.md 5.2 centre: 2 mm cube cell (8e-9 m^3), one d = 1 mm particle -> eps = 0.9345502; 14 such
+//  docs/reference.md 5.2 centre: 2 mm cube cell (8e-9 m^3), one d = 1 mm particle -> eps = 0.9345502; 14 such
 //    particles -> 0.0837021, floored to 0.1; python3: lost volume (0.1 - 0.0837021) 8e-9 = 1.303829e-10 m^3.
-//  MODEL.md 5.3 divided: r_a = 0.6276065 R, r_b = 0.9085281 R, first diagonal point of shell a
+//  docs/reference.md 5.3 divided: r_a = 0.6276065 R, r_b = 0.9085281 R, first diagonal point of shell a
 //    (0.313803, 0.313803, 0.443785) R; R = 1 mm centred 0.1 mm right of a cell face: w_L = 10/29,
 //    V_L = 1.444410e-9 m^3, V_R = 2.744380e-9 m^3.
-//  MODEL.md 6 averaging: centre model, one cell, v1 = (1,0,0), v2 = (0,1,0): number-weighted
+//  docs/reference.md 6 averaging: centre model, one cell, v1 = (1,0,0), v2 = (0,1,0): number-weighted
 //    (0.5, 0.5, 0); divided weights w1 = 1, w2 = 10/29: (0.743590, 0.256410, 0). Volume-weighted with
 //    r2 = 2 r1: (1, 8)/9.
 #include <cfddem/models/void_fraction.hpp>
@@ -36,7 +36,7 @@ double total_solid(const StructuredCells& g, const ScalarField& eps) {
 }
 }  // namespace
 
-TEST_CASE("centre: MODEL.md 5.2 and the floor is reported", "[models][void_fraction][centre]") {
+TEST_CASE("centre: docs/reference.md 5.2 and the floor is reported", "[models][void_fraction][centre]") {
   const StructuredCells g = cube_grid(2e-3, 1);
   VoidFractionField<Centre> vf;
   ScalarField eps;
@@ -54,7 +54,7 @@ TEST_CASE("centre: MODEL.md 5.2 and the floor is reported", "[models][void_fract
   CHECK_THAT(rep.deposited + rep.lost_to_floor, WithinRel(rep.particle_volume, 1e-14));
 }
 
-TEST_CASE("divided: the 29 points and MODEL.md's straddling particle", "[models][void_fraction][divided]") {
+TEST_CASE("divided: the 29 points and docs/reference.md's straddling particle", "[models][void_fraction][divided]") {
   const Divided dv;
   const auto& pts = dv.unit_points();
   CHECK_THAT(pts[1].x(), WithinRel(0.3138033, 1e-6));
@@ -224,7 +224,7 @@ TEST_CASE("velocity averaging: number (CFDEM dense) and volume weighted", "[mode
     CHECK_THAT(us(0, 0), WithinRel(1.0 / 9.0, 1e-14));
     CHECK_THAT(us(1, 0), WithinRel(8.0 / 9.0, 1e-14));
   }
-  SECTION("divided weights 1 and 10/29 in the left cell (MODEL.md 6)") {
+  SECTION("divided weights 1 and 10/29 in the left cell (docs/reference.md 6)") {
     x.col(0) = Vec3(-2.5e-3, 5e-3, 5e-3);  // wholly inside the left cell
     x.col(1) = Vec3(0.1e-3, 5e-3, 5e-3);   // the straddling particle
     const ScalarField r = ScalarField::Constant(2, 1e-3);

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 /// @file epsd.hpp  Elastic-plastic spring-dashpot rolling resistance (LIGGGHTS `rolling_friction
-/// epsd`, MODEL.md section 11). omega_t = rolling part of omega_rel (at a wall (c_i/(r_i - delta))
+/// epsd`, docs/reference.md section 11). omega_t = rolling part of omega_rel (at a wall (c_i/(r_i - delta))
 /// omega_i); spring k_r = 2.25 k_n mu_r^2 R*^2 (R* = r_i at a wall); M = M_hist + k_r omega_t dt,
 /// capped at M_max = mu_r |F_n| R* (stored capped, no dashpot); below the cap the dashpot
 /// eta_r 2 sqrt(I_r k_r) omega_t is added, I_r = 1.4 (m_i r_i^2 m_j r_j^2)/(m_i r_i^2 + m_j r_j^2)

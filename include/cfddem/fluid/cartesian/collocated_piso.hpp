@@ -38,7 +38,7 @@
 /// The steady state is a fixed point of this step, so it depends on dt through rAU and ddtCorr
 /// (as OpenFOAM's does) and not on the solver tolerances.
 ///
-/// Volume-averaged form (MODEL.md 8.3, CFDEMcoupling's cfdemSolverPiso in spirit), fluid fraction
+/// Volume-averaged form (docs/reference.md 8.3, CFDEMcoupling's cfdemSolverPiso in spirit), fluid fraction
 /// eps per cell, eps_f on faces (two-cell mean; the cell value on boundary faces), phi the
 /// superficial flux eps_f U_f . S_f:
 ///   ddt(eps U) + div(phi, U) - laplacian(eps_f nu, U) = -eps grad p - Ksl/rho (U - Us) + f/rho  (A)

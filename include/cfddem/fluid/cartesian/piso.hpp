@@ -2,7 +2,7 @@
 /// @file piso.hpp  The reference fluid solver: volume-averaged incompressible PISO on a staggered
 /// (MAC) Cartesian grid of cubic cells with blocked (solid) cells.
 ///
-/// Equations (MODEL.md 8.3 and 12), interstitial velocity U, kinematic pressure p, fluid fraction eps:
+/// Equations (docs/reference.md 8.3 and 12), interstitial velocity U, kinematic pressure p, fluid fraction eps:
 ///   continuity   d eps/dt + div(eps U) = 0
 ///   model A      eps dU/dt + eps (U.grad) U = -eps grad p + div(eps nu grad U) + Ksl/rho (Us - U) + f/rho
 ///   model B      the same with -grad p and div(nu grad U).
@@ -50,7 +50,7 @@
 
 namespace cfddem::fluid {
 
-/// Where the pressure and the viscous stress act (MODEL.md 4.5).
+/// Where the pressure and the viscous stress act (docs/reference.md 4.5).
 enum class ModelType {
   A,  ///< -eps grad p, div(eps nu grad U); pressure equation coefficient eps^2 r_A
   B,  ///< -grad p, div(nu grad U); pressure equation coefficient eps r_A

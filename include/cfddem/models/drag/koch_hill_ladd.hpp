@@ -20,7 +20,7 @@ enum class KochHillLaddForm {
   /// CFDEMcoupling-PUBLIC 3.8.1 KochHillDrag as coded: the same value, evaluated through its two
   /// hidden eps factors (F = eps (F0 + F3 Re/2), beta_P = 18 nu rho eps F / d^2, K = V_p beta_P),
   /// with nu + 1e-15 in Re, phi clamped to [1e-15, 1 - 1e-15] and K = 0 when |u_r| = 0. Set
-  /// eps_min = 0.4 as well to reproduce its clamp of interpolated void fractions (MODEL.md 1.1).
+  /// eps_min = 0.4 as well to reproduce its clamp of interpolated void fractions (docs/reference.md 1.1).
   cfdem_public,
 };
 
@@ -38,7 +38,7 @@ enum class KochHillLaddForm {
 /// Void fraction clamp: eps_f in [eps_min, 1 - 1e-15] (default eps_min = 0.1, the void-fraction
 /// floor). Limits: Re_p -> 0 and eps_f -> 1 give Stokes; at eps_f = 1 and finite Re it is
 /// 3 pi mu d (1 + 0.04525 Re_p), a dense-bed correlation that overpredicts single-sphere drag at
-/// Re_p ~ 250 by about 50 % (MODEL.md 13).
+/// Re_p ~ 250 by about 50 % (docs/reference.md 13).
 struct KochHillLadd {
   static constexpr std::string_view name = "koch_hill_ladd";
   struct Params {

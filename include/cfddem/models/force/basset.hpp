@@ -16,7 +16,7 @@
 
 namespace cfddem::force {
 
-/// Boussinesq-Basset history force (MODEL.md 4.4b):
+/// Boussinesq-Basset history force (docs/reference.md 4.4b):
 ///   F_B(t) = 3/2 d^2 sqrt(pi rho_f mu) int_{-inf}^{t} (du_r/dtau) / sqrt(t - tau) dtau,  u_r = u_f - u_p.
 /// Method (van Hinsberg, ten Thije Boonkkamp & Clercx 2011, J. Comput. Phys. 230, 1465): the recent
 /// window t - T_w < tau < t is integrated exactly for a slip that is piecewise linear in time (du_r/dt
@@ -49,7 +49,7 @@ class BassetHistory {
     }
   };
 
-  /// History of n particles: owned by the caller (DESIGN.md: state is explicit), sized once.
+  /// History of n particles: owned by the caller (the law keeps no hidden state), sized once.
   class State {
    public:
     State() = default;

@@ -12,7 +12,7 @@ namespace cfddem::force {
 /// fluid carries gravity): then this force already holds Archimedes' buoyancy, and a ForceSet that
 /// also lists Buoyancy fails to compile (buoyancy counted twice). With a dynamic pressure (gravity
 /// removed from p), use PressureGradient<false> together with Buoyancy.
-/// Model B does not use this force (MODEL.md 4.5). The added-mass share (CFDEM's useAddedMass) is
+/// Model B does not use this force (docs/reference.md 4.5). The added-mass share (CFDEM's useAddedMass) is
 /// VirtualMass's job here.
 template <bool IncludesHydrostatic = true>
 struct PressureGradient {

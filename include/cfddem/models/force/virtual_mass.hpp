@@ -8,12 +8,12 @@
 
 namespace cfddem::force {
 
-/// Added mass (Auton, Hunt & Prud'homme 1988; MODEL.md 4.3, 9.3). The full force
+/// Added mass (Auton, Hunt & Prud'homme 1988; docs/reference.md 4.3, 9.3). The full force
 ///   C_add rho_f V_p (Du_f/Dt - dv_p/dt)
 /// is split: force() returns the fluid-acceleration part C_add rho_f V_p Du_f/Dt, and added_mass()
 /// returns m_add = C_add rho_f V_p [kg], which the coupler hands to the DEM so that it integrates
 /// dv/dt = f / (m + m_add) (LIGGGHTS's CAddRhoFluid X = m_add / m = C_add rho_f / rho_p).
-/// C_add = 0.5 for a sphere. CFDEMcoupling-PUBLIC's DU/Dt uses the superficial flux (MODEL.md 4.3);
+/// C_add = 0.5 for a sphere. CFDEMcoupling-PUBLIC's DU/Dt uses the superficial flux (docs/reference.md 4.3);
 /// here Du_f/Dt is whatever the fluid supplies as the material derivative.
 struct VirtualMass {
   static constexpr std::string_view name = "virtual_mass";

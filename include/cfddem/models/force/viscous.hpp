@@ -6,7 +6,7 @@
 
 namespace cfddem::force {
 
-/// Viscous force of model A (CFDEMcoupling viscForce, MODEL.md 4.2):
+/// Viscous force of model A (CFDEMcoupling viscForce, docs/reference.md 4.2):
 ///   F = V_p (div tau)      with tau the laminar deviatoric stress, div tau in N/m^3
 ///                          (for incompressible flow div tau = mu lap u_f).
 /// CFDEM's divTau field is minus this divergence; the sign here is the physical one (F along mu lap u).

@@ -8,7 +8,7 @@
 
 namespace cfddem::lift {
 
-/// Magnus lift (MODEL.md 3.5):
+/// Magnus lift (docs/reference.md 3.5):
 ///   Omega_r = omega / 2 - omega_p (relative spin), Re_R = d^2 |Omega_r| / nu, Re_p = d |u_r| / nu
 ///   C_LR = 0.45 + (Re_R / Re_p - 0.45) exp(-0.05684 Re_R^0.4 Re_p^0.3)   (Oesterle & Bui Dinh 1998, Re_p < 140)
 ///   F    = pi/8 rho_f d^2 |u_r| C_LR (Omega_r x u_r) / |Omega_r|

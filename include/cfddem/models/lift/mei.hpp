@@ -18,10 +18,10 @@ enum class MeiTerms {
 /// Which formula set.
 enum class MeiVariant {
   loth_dorgan,   ///< Loth & Dorgan (2009) as CFDEMcoupling-PFM codes it (default, the paper)
-  cfdem_public,  ///< CFDEMcoupling-PUBLIC 3.8.1 MeiLift (MODEL.md 3.1, 10.2), to reproduce the study
+  cfdem_public,  ///< CFDEMcoupling-PUBLIC 3.8.1 MeiLift (docs/reference.md 3.1, 10.2), to reproduce the study
 };
 
-/// Mei lift, Loth & Dorgan (2009, Environ. Fluid Mech. 9) Eqs. 27, 31-34, 36, 38, 39 (MODEL.md 3.2):
+/// Mei lift, Loth & Dorgan (2009, Environ. Fluid Mech. 9) Eqs. 27, 31-34, 36, 38, 39 (docs/reference.md 3.2):
 ///   Re_p = d |u_r| / nu, Re_w = |omega| d^2 / nu, w* = |omega| d / |u_r|, e = sqrt(w* / Re_p)
 ///   J*(e) = -140 e^5 ln(1/e^2)                                         e < 0.1
 ///         = 0.3 [1 + tanh(2.5 (log10 e + 0.191))] [0.667 + tanh(6 (e - 0.32))]   0.1 <= e <= 20

@@ -8,7 +8,7 @@
 
 namespace cfddem::lift {
 
-/// Saffman (1965, corrigendum 1968) shear lift in vector form, Mei (1992) correction (MODEL.md 3.4):
+/// Saffman (1965, corrigendum 1968) shear lift in vector form, Mei (1992) correction (docs/reference.md 3.4):
 ///   F = 1.615 mu d^2 (nu |omega|)^(-1/2) (u_r x omega) f(Re_p, beta)
 ///   Re_p = d |u_r| / nu (slip), beta = d |omega| / (2 |u_r|)
 ///   f = (1 - 0.3314 sqrt(beta)) exp(-Re_p/10) + 0.3314 sqrt(beta)   for Re_p <= 40

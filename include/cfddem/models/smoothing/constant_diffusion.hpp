@@ -12,7 +12,7 @@
 
 namespace cfddem::smoothing {
 
-/// Constant-diffusion smoothing (CFDEMcoupling constDiffSmoothing, MODEL.md 7.1): one implicit Euler
+/// Constant-diffusion smoothing (CFDEMcoupling constDiffSmoothing, docs/reference.md 7.1): one implicit Euler
 /// step of diffusion with D = L^2 / dt is the screened-Poisson (Helmholtz) filter
 ///   f - L^2 lap f = f0,   1D kernel exp(-|x|/L) / (2L),
 /// discretised with the 7-point finite-volume stencil on the fluid cells, zero-gradient at the grid

@@ -9,7 +9,7 @@
 
 namespace cfddem::smoothing {
 
-/// f* = (f + gamma f_ref) / (1 + gamma) (CFDEMcoupling-PFM temporalSmoothing with Euler, MODEL.md 7.2),
+/// f* = (f + gamma f_ref) / (1 + gamma) (CFDEMcoupling-PFM temporalSmoothing with Euler, docs/reference.md 7.2),
 /// with f_ref the previous result of this object (the first call passes f through). One object per
 /// field: it keeps that field's previous value (sized on first use). Conservative (a convex combination
 /// of two fields with the same total) and bounded when both are.

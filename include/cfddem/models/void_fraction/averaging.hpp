@@ -10,7 +10,7 @@ namespace cfddem::void_fraction {
 /// How particles are weighted in the cell average.
 enum class AverageWeighting {
   volume,  ///< U_s,c = sum_p w_pc V_p v_p / sum_p w_pc V_p: the solid-phase (mass) average (default)
-  number,  ///< U_s,c = sum_p w_pc v_p / sum_p w_pc: CFDEMcoupling's "dense" averaging (MODEL.md 6, 10.4)
+  number,  ///< U_s,c = sum_p w_pc v_p / sum_p w_pc: CFDEMcoupling's "dense" averaging (docs/reference.md 6, 10.4)
 };
 
 /// Dense averaging of particle velocities per cell. v: 3 x n [m/s], r: n [m]; us is resized to the

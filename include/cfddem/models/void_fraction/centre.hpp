@@ -6,7 +6,7 @@
 
 namespace cfddem::void_fraction {
 
-/// CFDEMcoupling "centre" (MODEL.md 5.2): weight 1 to the cell containing the centre. Suitable when
+/// CFDEMcoupling "centre" (docs/reference.md 5.2): weight 1 to the cell containing the centre. Suitable when
 /// cells are much larger than particles (V_cell / V_p > ~10); otherwise eps_f jumps as particles cross
 /// faces. Interpolation with these weights is the cell value.
 struct Centre {

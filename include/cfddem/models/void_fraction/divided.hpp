@@ -11,7 +11,7 @@
 
 namespace cfddem::void_fraction {
 
-/// CFDEMcoupling "divided" (MODEL.md 5.3): the sphere of radius R = porosity^(1/3) r is cut into 29
+/// CFDEMcoupling "divided" (docs/reference.md 5.3): the sphere of radius R = porosity^(1/3) r is cut into 29
 /// equal volumes: a centre sphere of radius (1/29)^(1/3) R and two shells split at (15/29)^(1/3) R,
 /// 14 points each at the shells' volume-centroid radii r_a = 0.6276065 R and r_b = 0.9085281 R: 8
 /// points (+-r/2, +-r/2, +-r/sqrt 2) (zeta = pi/4 .. 7 pi/4 outer, theta = pi/4, 3 pi/4 inner) and the

@@ -13,7 +13,7 @@ namespace cfddem::void_fraction {
 /// Gaussian kernel: fluid cells whose centre C lies within cutoff = 3 sigma of x get
 /// w ~ exp(-|x - C|^2 / (2 sigma^2)), sigma = sigma_factor R with R = r, normalised to sum 1 over the
 /// fluid cells in reach, so the particle volume is deposited exactly (CFDEMcoupling's Gauss model is
-/// not normalised and over-deposits about 7.8 times, MODEL.md 5.4; not ported). The centre cell is
+/// not normalised and over-deposits about 7.8 times, docs/reference.md 5.4; not ported). The centre cell is
 /// always part of the stencil (particles much smaller than a cell fall back to it).
 struct Gaussian {
   static constexpr std::string_view name = "gaussian";

@@ -8,7 +8,7 @@
 
 namespace cfddem::void_fraction {
 
-/// Trilinear (cloud-in-cell) weights to the 8 cell centres around x (MODEL.md 5.4). Centres outside
+/// Trilinear (cloud-in-cell) weights to the 8 cell centres around x (docs/reference.md 5.4). Centres outside
 /// the grid or in solid cells are dropped and the rest renormalised, so no volume is lost near walls.
 /// Interpolation with these weights is exact for fields linear in x away from walls, and reproduces
 /// constant fields everywhere.
