@@ -100,6 +100,8 @@ inline coupling::CouplerParams coupler_params(const Configuration& c) {
   cp.override_advice = c.flag("override_advice");
   cp.refresh_dem_data = c.flag("refresh_dem_data");
   cp.dem_added_mass_ratio = c.num("dem_added_mass_ratio");
+  cp.smoothed_exchange = c.str("smoothed_exchange") == "implicit_force" ? coupling::SmoothedExchange::implicit_force
+                                                                        : coupling::SmoothedExchange::coefficient;
   return cp;
 }
 

@@ -284,3 +284,79 @@ TEST_CASE("momentum given to the fluid equals that taken from the particles, to 
     momentum_balance_check<coupling::ExplicitCoupling>(FS(SN{}, settling::buoyancy(), {}));
   }
 }
+
+TEST_CASE("smoothed exchange: CFDEMcoupling's implicit-force smoothing follows its formula", "[coupling][coupler][seams]") {
+  // One particle (centre void fraction: all its weight in its cell c0) moving along a uniform flow
+  // U0 = 0.01 m/s: unsmoothed, K_sl = K / V_c0 and U_s = v in c0 and nothing elsewhere. With
+  // SmoothedExchange::implicit_force (docs/reference.md 7.1, 8.1) the force density
+  // K_sl (U_s - U) is smoothed as a vector, U_s by reference-field smoothing, then
+  //   K_sl,c = K_sl,0 (U0 - v) G_c / (U0 - v H_c),   U_s,c = v H_c,
+  // with G the plain filter's response to a unit value in c0 and H the reference filter's (pin 1e5
+  // in c0). With SmoothedExchange::coefficient: K_sl,c = K_sl,0 G_c and U_s,c = v wherever G_c > 0.
+  const auto s = box(8e-3);
+  const double u0 = 0.01;
+  smoothing::ConstantDiffusion::Params sp;
+  sp.length = 2e-3;  // one cell
+  const smoothing::ConstantDiffusion sm(sp);
+  for (const auto mode : {coupling::SmoothedExchange::implicit_force, coupling::SmoothedExchange::coefficient}) {
+    StubFluid fl(s, 2e-3, Vec3(u0, 0.0, 0.0));
+    StubDem dem(1e-5, Vec3::Zero());
+    dem.add(Vec3(3.1e-3, 4.2e-3, 3.7e-3), 0.5e-3, 2500.0);
+    coupling::CouplerParams cp;
+    cp.dt_fluid = 1e-3;
+    cp.override_advice = true;
+    cp.print_advice = false;
+    cp.smoothed_exchange = mode;
+    coupling::Coupler<StubFluid, StubDem, coupling::ForceSet<ConstantDrag>, void_fraction::Centre,
+                      smoothing::ConstantDiffusion>
+        c(fl, dem, cp, {}, {}, sm);
+    c.initialize();
+    c.step();
+    const double v = dem.velocities()(0, 0);  // the velocity the coupler used (the DEM moved first)
+    REQUIRE(v > 0.0);
+    REQUIRE(v < u0);
+    const auto g = coupling::structured_cells(fl.cells());
+    const Index c0 = fl.locate(dem.positions().col(0));
+    const double ksl0 = ConstantDrag{}.k / g.cell_volume(c0);
+    smoothing::ConstantDiffusion ref(sp);
+    ScalarField G = ScalarField::Zero(g.size());
+    G[c0] = 1.0;
+    ref.smooth(g, G);
+    Vec3Field H = Vec3Field::Zero(3, g.size());
+    H(0, c0) = 1.0;
+    ScalarField pin = ScalarField::Zero(g.size());
+    pin[c0] = 1e5;
+    ref.smooth_reference(g, H, pin);
+    const auto ksl = fl.exchange_coefficient();
+    const Vec3Field& us = fl.particle_velocity();
+    double far_ratio = 0.0;  // K_sl of the cell farthest from c0, against the coefficient mode's
+    for (Index cell = 0; cell < g.size(); ++cell) {
+      INFO("cell " << cell << ", mode " << static_cast<int>(mode));
+      if (mode == coupling::SmoothedExchange::implicit_force) {
+        const double expect = ksl0 * (u0 - v) * G[cell] / (u0 - v * H(0, cell));
+        CHECK_THAT(ksl[static_cast<std::size_t>(cell)], WithinRel(expect, 1e-8));
+        CHECK_THAT(us(0, cell), WithinAbs(v * H(0, cell), 1e-9 * v));  // both solves to CG tolerance 1e-12
+        far_ratio = std::max(far_ratio, expect / (ksl0 * G[cell]));
+      } else {
+        CHECK_THAT(ksl[static_cast<std::size_t>(cell)], WithinRel(ksl0 * G[cell], 1e-8));
+        CHECK_THAT(us(0, cell), WithinRel(v, 1e-8));
+      }
+    }
+    CHECK(c.balance().ksl_capped_cells == 0);
+    // The two modes differ where U_s is filled rather than measured: there the slip is larger, so the
+    // implicit-force mode gives a smaller K_sl (ratio (U0 - v) / (U0 - v H) < 1 away from c0).
+    if (mode == coupling::SmoothedExchange::implicit_force) CHECK(far_ratio <= 1.0 + 1e-9);
+  }
+}
+
+TEST_CASE("smoothed exchange: implicit_force without a reference-field smoother is refused", "[coupling][coupler][seams]") {
+  const auto s = box(8e-3);
+  StubFluid fl(s, 2e-3, Vec3(0.01, 0.0, 0.0));
+  StubDem dem(1e-5, Vec3::Zero());
+  coupling::CouplerParams cp;
+  cp.dt_fluid = 1e-3;
+  cp.smoothed_exchange = coupling::SmoothedExchange::implicit_force;
+  using C = coupling::Coupler<StubFluid, StubDem, coupling::ForceSet<ConstantDrag>, void_fraction::Centre,
+                              smoothing::TemporalRelaxation>;
+  CHECK_THROWS_WITH(C(fl, dem, cp), Contains("smooth_reference") && Contains("temporal_relaxation"));
+}

@@ -84,6 +84,20 @@ enum class DragUpdate {
   crank_nicolson,    ///< LIGGGHTS' CrankNicolson alpha form (docs/reference.md 9.3), applied through the same hook
 };
 
+/// What the smoothing model smooths on the fluid side of the implicit coupling (docs/coupling.md).
+enum class SmoothedExchange {
+  /// K_sl and K_sl U_s, each as a field (U_s = smoothed K_sl U_s / smoothed K_sl): conserves
+  /// sum V K_sl and sum V K_sl U_s, so the fluid's drag sink keeps the particles' total.
+  coefficient,
+  /// CFDEMcoupling-PUBLIC cfdemSolverPiso (docs/reference.md 7.1, 8.1): the implicit force density
+  /// f_c = K_sl,c (U_s,c - U_c) smoothed as a vector, U_s by reference-field smoothing (measured
+  /// cells kept, empty cells filled), then K_sl = |f_c| / |U_c - U_s,c| (0 below a slip of 1e-15 m/s,
+  /// capped at 1e10 kg/(m^3 s) as CFDEMcoupling's KslLimit; capped cells are counted in
+  /// CouplingBalance::ksl_capped_cells). The sink is then along the cell slip, not along f_c, so
+  /// momentum is conserved only where the two are parallel (balance() shows the difference).
+  implicit_force,
+};
+
 /// Coupler settings (SI).
 struct CouplerParams {
   double dt_fluid = 1e-4;       ///< fluid step = coupling time T_c [s]; an integer multiple of the DEM step
@@ -103,6 +117,9 @@ struct CouplerParams {
   /// mass force's C_add rho_f V_p, consistent with the force); X >= 0 sets it for every particle
   /// apart from the force's coefficient, as LIGGGHTS's CAddRhoFluid (C_add rho_f / rho_p) does.
   double dem_added_mass_ratio = -1.0;
+  /// Fields the smoothing acts on (only with a smoothing model and implicit momentum coupling;
+  /// implicit_force needs a model with smooth_reference(), such as smoothing::ConstantDiffusion).
+  SmoothedExchange smoothed_exchange = SmoothedExchange::coefficient;
   bool history = false;         ///< add the Basset history force (explicit, frozen over the interval)
   double history_window = 0.0;  ///< exact window of the history [s] (0: 10 coupling steps)
   /// Slip speed for the particle response time of the advice [m/s]; 0 uses each particle's slip at
@@ -155,6 +172,8 @@ struct CouplingBalance {
   double lost_to_floor = 0.0;          ///< removed by eps_min [m^3]
   double lost_outside = 0.0;           ///< particles outside every fluid cell [m^3]
   Index uncoupled_particles = 0;
+  /// Cells whose K_sl reached the 1e10 kg/(m^3 s) cap (SmoothedExchange::implicit_force only).
+  Index ksl_capped_cells = 0;
   /// |fluid_force + particle_force| / max(|particle_force|, 1e-300).
   [[nodiscard]] double momentum_error() const noexcept {
     return (fluid_force + particle_force).norm() / std::max(particle_force.norm(), 1e-300);
@@ -242,6 +261,16 @@ class Coupler {
                             " s (ratio " + cfddem::detail::format_value(ratio) + "); choose dt_fluid = n * " +
                             cfddem::detail::format_value(ddem) + " s with an integer n >= 1");
     interval_ = static_cast<int>(n);
+    if (p_.smoothed_exchange == SmoothedExchange::implicit_force && !smoothing::is_noop_v<Smoothing>) {
+      constexpr bool has_reference = requires(Smoothing& sm, const void_fraction::StructuredCells& g, Vec3Field& v,
+                                              const ScalarField& pin) { sm.smooth_reference(g, v, pin, &v); };
+      if (!implicit_momentum || !has_reference)
+        throw InvalidArgument(std::string("Coupler::Params: smoothed_exchange = implicit_force needs implicit momentum "
+                                          "coupling and a smoothing model with smooth_reference() "
+                                          "(smoothing::ConstantDiffusion); this composition has ") +
+                              std::string(MomentumCoupling::name) + " coupling and " + std::string(Smoothing::name) +
+                              " smoothing");
+    }
     t_ = static_cast<double>(fluid_.time());
     if (p_.history) {
       force::BassetHistory::Params hp;
@@ -346,6 +375,9 @@ class Coupler {
   Vec3Field u_cells_, us_, fdens_, ksl_us_;
   ScalarField eps_s_, ksl_s_;   // last smoothed fields (warm starts)
   Vec3Field ksl_us_s_, fdens_s_;
+  Vec3Field fimp_, fimp_s_, us_ref_s_;  // SmoothedExchange::implicit_force: force density, warm starts
+  ScalarField pin_;                     // its reference-field mask (1e5 in cells with particles)
+  Index ksl_capped_ = 0;
   // particle fields
   ScalarField d_, vol_, eps_p_, beta_, beta_dem_, m_add_;
   Vec3Field u_int_, u_self_, u_f_, f_exp_, f_react_, v_fs_, v_prev_, f_bas_;
@@ -360,6 +392,38 @@ class Coupler {
       last = f;
     } else {
       smoothing_.smooth(g, f);
+    }
+  }
+
+  /// SmoothedExchange::implicit_force (CouplerParams): CFDEMcoupling's smoothing of the implicit
+  /// exchange. ksl_ and us_ hold the unsmoothed K_sl and U_s on entry and the smoothed ones on exit.
+  void smooth_implicit_force_(const void_fraction::StructuredCells& g) {
+    if constexpr (requires(Vec3Field& v, const ScalarField& pin) { smoothing_.smooth_reference(g, v, pin, &v); }) {
+      constexpr double pinned = 1e5;     // CFDEMcoupling's NLarge
+      constexpr double ksl_limit = 1e10;  // CFDEMcoupling's KslLimit [kg/(m^3 s)]
+      const Index n = g.size();
+      fimp_.resize(3, n);
+      pin_.resize(n);
+      for (Index c = 0; c < n; ++c) {
+        fimp_.col(c) = ksl_[c] * (us_.col(c) - u_cells_.col(c));
+        pin_[c] = ksl_[c] > 0.0 ? pinned : 0.0;
+      }
+      smooth_(g, fimp_, fimp_s_);
+      smoothing_.smooth_reference(g, us_, pin_, us_ref_s_.cols() == n ? &us_ref_s_ : nullptr);
+      us_ref_s_ = us_;
+      for (Index c = 0; c < n; ++c) {
+        const double slip = (u_cells_.col(c) - us_.col(c)).norm();
+        double k = g.is_fluid(c) && slip > 1e-15 ? fimp_.col(c).norm() / slip : 0.0;
+        if (k > ksl_limit) {
+          k = ksl_limit;
+          ++ksl_capped_;
+        }
+        ksl_[c] = k;
+      }
+    } else {
+      throw InvalidArgument(std::string("Coupler: smoothed_exchange = implicit_force needs a smoothing model with "
+                                        "smooth_reference() (smoothing::ConstantDiffusion); ") +
+                            std::string(Smoothing::name) + " has none");
     }
   }
   /// Sizes the per-step particle arrays (recomputed every coupling step, nothing to keep).
@@ -527,13 +591,18 @@ class Coupler {
       ksl_.setZero(g.size());
       us_.setZero(3, g.size());
     }
+    ksl_capped_ = 0;
     if constexpr (!smoothing::is_noop_v<Smoothing>) {
-      ksl_us_.resize(3, g.size());
-      for (Index c = 0; c < g.size(); ++c) ksl_us_.col(c) = ksl_[c] * us_.col(c);
-      smooth_(g, ksl_, ksl_s_);
-      smooth_(g, ksl_us_, ksl_us_s_);
+      if (implicit_momentum && p_.smoothed_exchange == SmoothedExchange::implicit_force) {
+        smooth_implicit_force_(g);
+      } else {
+        ksl_us_.resize(3, g.size());
+        for (Index c = 0; c < g.size(); ++c) ksl_us_.col(c) = ksl_[c] * us_.col(c);
+        smooth_(g, ksl_, ksl_s_);
+        smooth_(g, ksl_us_, ksl_us_s_);
+        for (Index c = 0; c < g.size(); ++c) us_.col(c) = ksl_[c] > 0.0 ? Vec3(ksl_us_.col(c) / ksl_[c]) : Vec3::Zero();
+      }
       smooth_(g, fdens_, fdens_s_);
-      for (Index c = 0; c < g.size(); ++c) us_.col(c) = ksl_[c] > 0.0 ? Vec3(ksl_us_.col(c) / ksl_[c]) : Vec3::Zero();
     }
 
     // bookkeeping, fluid side (before the fluid step, with the same U_c the particles saw)
@@ -548,6 +617,7 @@ class Coupler {
     bal.lost_to_floor = rep.lost_to_floor;
     bal.lost_outside = rep.lost_outside;
     bal.uncoupled_particles = rep.uncoupled_particles;
+    bal.ksl_capped_cells = ksl_capped_;
     balance_ = bal;
 
     // 5. hand the fields to the fluid (its step follows)

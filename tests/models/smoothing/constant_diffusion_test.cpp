@@ -184,3 +184,39 @@ TEST_CASE("constant diffusion: a warm start gives the same filter in fewer itera
   CHECK(cd3.last_iterations() < cold3);
   CHECK((vw - vg).norm() < 1e-8 * vg.norm());
 }
+
+TEST_CASE("constant diffusion: reference-field smoothing keeps measured cells and fills the rest",
+          "[models][smoothing][constant_diffusion]") {
+  // 1D, 5 cells, dx = 1, L = 1 (c = 1), zero-gradient ends; measured value 1 in cells 0 and 1
+  // (pin N = 1e5 there), cells 2-4 empty (0). Rows (class comment):
+  //   (1 + N + c) f0 - c f1 = 1 + N;  (1 + N + 2c) f1 - c (f0 + f2) = 1 + N;
+  //   (1 + 2c) f2 - c (f1 + f3) = 0;  (1 + 2c) f3 - c (f2 + f4) = 0;  (1 + c) f4 - c f3 = 0.
+  // Exact solution (python3, rational Gaussian elimination): 0.9999999999384643, 0.999993846314788,
+  // 0.38461301781338003, 0.15384520712535202, 0.07692260356267601; as N -> inf: 1, 1, 5/13, 2/13, 1/13.
+  const StructuredCells g = line(5);
+  ConstantDiffusion cd(ConstantDiffusion::Params{1.0});
+  Vec3Field v = Vec3Field::Zero(3, 5);
+  v(0, 0) = v(0, 1) = 1.0;   // x component: the case above
+  v(1, 0) = v(1, 1) = -2.0;  // y component: the same case scaled by -2 (linearity)
+  ScalarField pin = ScalarField::Zero(5);
+  pin[0] = pin[1] = 1e5;
+  cd.smooth_reference(g, v, pin);
+  const double ref[5] = {0.9999999999384643, 0.999993846314788, 0.38461301781338003, 0.15384520712535202,
+                         0.07692260356267601};
+  for (int i = 0; i < 5; ++i) {
+    CHECK_THAT(v(0, i), WithinRel(ref[i], 1e-10));
+    CHECK_THAT(v(1, i), WithinRel(-2.0 * ref[i], 1e-10));
+    CHECK(v(2, i) == 0.0);
+  }
+  // Without the pin the same call is the plain filter (rows of the 7.1 example with f0 = (1,1,0,0,0)).
+  Vec3Field plain = Vec3Field::Zero(3, 5), ref_plain = Vec3Field::Zero(3, 5);
+  plain(0, 0) = plain(0, 1) = ref_plain(0, 0) = ref_plain(0, 1) = 1.0;
+  cd.smooth_reference(g, plain, ScalarField::Zero(5));
+  cd.smooth(g, ref_plain);
+  for (int i = 0; i < 5; ++i) CHECK_THAT(plain(0, i), WithinAbs(ref_plain(0, i), 1e-12));
+  // The pin does not stay behind: a later plain call is the plain filter again.
+  Vec3Field again = Vec3Field::Zero(3, 5);
+  again(0, 0) = again(0, 1) = 1.0;
+  cd.smooth(g, again);
+  for (int i = 0; i < 5; ++i) CHECK_THAT(again(0, i), WithinAbs(ref_plain(0, i), 1e-12));
+}

@@ -26,6 +26,14 @@ namespace cfddem::smoothing {
 /// allocation per call for a fixed grid). a vector field's three components are solved together (one matrix sweep serves all three) and
 /// last_iterations() is the iteration count of the slowest.
 /// Throws NumericalError if it does not converge within max_iterations.
+///
+/// Reference-field smoothing (CFDEMcoupling smoothenReferenceField, used there for the cell particle
+/// velocity U_s; docs/reference.md 7.1): the same step with a large source N (f0 - f) / dt in the cells
+/// that hold a measured value (mask pin_c = N, else 0), i.e. row c
+///   V_c (1 + pin_c) f_c + L^2 sum_faces (A/dx)(f_c - f_nb) = V_c (1 + pin_c) f0_c,
+/// so measured cells keep f0 to about 1/N and the others take what diffuses from them (f0 there is
+/// whatever the caller holds, 0 for an empty cell, which CFDEMcoupling also keeps in the right-hand
+/// side). Not conservative (it is not meant to be): it fills, it does not redistribute.
 class ConstantDiffusion {
  public:
   static constexpr std::string_view name = "constant_diffusion";
@@ -74,6 +82,19 @@ class ConstantDiffusion {
     smooth(g, f, guess);
     clamp(f, lo, hi);
   }
+  /// Reference-field smoothing of a vector field (class comment): @p pin holds N in the cells whose
+  /// value is measured and 0 elsewhere (CFDEMcoupling's N = 1e5); @p guess (or nullptr) warm-starts.
+  void smooth_reference(const StructuredCells& g, Vec3Field& v, const ScalarField& pin, const Vec3Field* guess = nullptr) {
+    CFDDEM_ASSERT(v.cols() == g.size() && pin.size() == g.size());
+    CFDDEM_ASSERT(guess == nullptr || guess->cols() == v.cols());
+    if (p_.length == 0.0) return;
+    pin_ = pin.data();
+    struct Unpin {
+      const double*& p;
+      ~Unpin() { p = nullptr; }
+    } unpin{pin_};
+    solve<3>(g, v.data(), guess ? guess->data() : nullptr);
+  }
 
  private:
   // y = A x on fluid cells for K interleaved fields (x[K c + q] is field q in cell c). Solid cells
@@ -96,7 +117,7 @@ class ConstantDiffusion {
           }
           const double* xc = x + K * c;
           double s[K];
-          const double v = g.cell_volume(c);
+          const double v = g.cell_volume(c) * (pin_ ? 1.0 + pin_[c] : 1.0);
           for (int q = 0; q < K; ++q) s[q] = v * xc[q];
           auto face = [&](Index ii, Index jj, Index kk, double coef) {
             if (!g.inside(ii, jj, kk)) return;
@@ -118,7 +139,7 @@ class ConstantDiffusion {
     const double l2 = p_.length * p_.length;
     const double cf[3] = {l2 * g.h[1] * g.h[2] / g.h[0], l2 * g.h[0] * g.h[2] / g.h[1], l2 * g.h[0] * g.h[1] / g.h[2]};
     const Index c = g.flat(i, j, k);
-    double d = g.cell_volume(c);
+    double d = g.cell_volume(c) * (pin_ ? 1.0 + pin_[c] : 1.0);
     const Index nb[6][3] = {{i - 1, j, k}, {i + 1, j, k}, {i, j - 1, k}, {i, j + 1, k}, {i, j, k - 1}, {i, j, k + 1}};
     for (int q = 0; q < 6; ++q) {
       if (g.inside(nb[q][0], nb[q][1], nb[q][2]) && g.is_fluid(g.flat(nb[q][0], nb[q][1], nb[q][2]))) d += cf[q / 2];
@@ -164,7 +185,7 @@ class ConstantDiffusion {
     bool active[K];
     for (Index c = 0; c < n; ++c) {
       const bool fl = g.is_fluid(c);
-      const double v = fl ? g.cell_volume(c) : 0.0;
+      const double v = fl ? g.cell_volume(c) * (pin_ ? 1.0 + pin_[c] : 1.0) : 0.0;
       for (int q = 0; q < K; ++q) {
         const Index e = K * c + q;
         b_[e] = v * f[e];
@@ -236,6 +257,7 @@ class ConstantDiffusion {
   }
 
   Params p_;
+  const double* pin_ = nullptr;  // reference-field weights during smooth_reference(), else none
   ScalarField r_, z_, p_dir_, q_, b_, inv_diag_;
   int iterations_ = 0;
   double clamp_ = 0.0;
