@@ -13,6 +13,8 @@
 #include <cfddem/geometry/duct_cavity.hpp>
 #include <cfddem/models.hpp>
 
+#include <string>
+
 namespace duct_cavity {
 
 using namespace cfddem;
@@ -100,8 +102,10 @@ inline coupling::CouplerParams coupler_params(const Configuration& c) {
   cp.override_advice = c.flag("override_advice");
   cp.refresh_dem_data = c.flag("refresh_dem_data");
   cp.dem_added_mass_ratio = c.num("dem_added_mass_ratio");
-  cp.smoothed_exchange = c.str("smoothed_exchange") == "implicit_force" ? coupling::SmoothedExchange::implicit_force
-                                                                        : coupling::SmoothedExchange::coefficient;
+  const std::string sx = c.str("smoothed_exchange");
+  cp.smoothed_exchange = sx == "implicit_force"            ? coupling::SmoothedExchange::implicit_force
+                         : sx == "implicit_force_balanced" ? coupling::SmoothedExchange::implicit_force_balanced
+                                                           : coupling::SmoothedExchange::coefficient;
   return cp;
 }
 

@@ -360,3 +360,35 @@ TEST_CASE("smoothed exchange: implicit_force without a reference-field smoother 
                               smoothing::TemporalRelaxation>;
   CHECK_THROWS_WITH(C(fl, dem, cp), Contains("smooth_reference") && Contains("temporal_relaxation"));
 }
+
+TEST_CASE("smoothed exchange: the balanced mode gives the fluid exactly the smoothed force", "[coupling][coupler][seams]") {
+  // The particle crosses the flow (v has a y component, U0 is along x), so away from its cell the
+  // filled U_s no longer makes the cell slip parallel to the smoothed force: implicit_force then
+  // gives the fluid a force that differs from the particles' (balance().momentum_error() > 0);
+  // implicit_force_balanced adds the difference as an explicit force density, and the two sums
+  // agree to round-off, as they do without smoothing.
+  const auto s = box(8e-3);
+  smoothing::ConstantDiffusion::Params sp;
+  sp.length = 2e-3;
+  double err[2] = {};
+  int k = 0;
+  for (const auto mode : {coupling::SmoothedExchange::implicit_force, coupling::SmoothedExchange::implicit_force_balanced}) {
+    StubFluid fl(s, 2e-3, Vec3(0.01, 0.0, 0.0));
+    StubDem dem(1e-5, Vec3::Zero());
+    dem.add(Vec3(3.1e-3, 4.2e-3, 3.7e-3), 0.5e-3, 2500.0);
+    dem.v().col(0) = Vec3(0.0, 0.02, 0.0);
+    coupling::CouplerParams cp;
+    cp.dt_fluid = 1e-3;
+    cp.override_advice = true;
+    cp.print_advice = false;
+    cp.smoothed_exchange = mode;
+    coupling::Coupler<StubFluid, StubDem, coupling::ForceSet<ConstantDrag>, void_fraction::Centre,
+                      smoothing::ConstantDiffusion>
+        c(fl, dem, cp, {}, {}, smoothing::ConstantDiffusion(sp));
+    c.initialize();
+    c.step();
+    err[k++] = c.balance().momentum_error();
+  }
+  CHECK(err[0] > 1e-3);   // 0.70 here: the direction mismatch is not small
+  CHECK(err[1] < 1e-12);  // exact to round-off
+}

@@ -96,6 +96,10 @@ enum class SmoothedExchange {
   /// CouplingBalance::ksl_capped_cells). The sink is then along the cell slip, not along f_c, so
   /// momentum is conserved only where the two are parallel (balance() shows the difference).
   implicit_force,
+  /// implicit_force plus the remainder f_c - K_sl,c (U_s,c - U_c) as an explicit force density, so
+  /// at the coupling instant the fluid gets exactly the smoothed force (momentum conserved to
+  /// round-off, as sum V f is); the implicit part keeps the sink's stabilising K_sl.
+  implicit_force_balanced,
 };
 
 /// Coupler settings (SI).
@@ -261,11 +265,11 @@ class Coupler {
                             " s (ratio " + cfddem::detail::format_value(ratio) + "); choose dt_fluid = n * " +
                             cfddem::detail::format_value(ddem) + " s with an integer n >= 1");
     interval_ = static_cast<int>(n);
-    if (p_.smoothed_exchange == SmoothedExchange::implicit_force && !smoothing::is_noop_v<Smoothing>) {
+    if (p_.smoothed_exchange != SmoothedExchange::coefficient && !smoothing::is_noop_v<Smoothing>) {
       constexpr bool has_reference = requires(Smoothing& sm, const void_fraction::StructuredCells& g, Vec3Field& v,
                                               const ScalarField& pin) { sm.smooth_reference(g, v, pin, &v); };
       if (!implicit_momentum || !has_reference)
-        throw InvalidArgument(std::string("Coupler::Params: smoothed_exchange = implicit_force needs implicit momentum "
+        throw InvalidArgument(std::string("Coupler::Params: smoothed_exchange = implicit_force(_balanced) needs implicit momentum "
                                           "coupling and a smoothing model with smooth_reference() "
                                           "(smoothing::ConstantDiffusion); this composition has ") +
                               std::string(MomentumCoupling::name) + " coupling and " + std::string(Smoothing::name) +
@@ -593,16 +597,19 @@ class Coupler {
     }
     ksl_capped_ = 0;
     if constexpr (!smoothing::is_noop_v<Smoothing>) {
-      if (implicit_momentum && p_.smoothed_exchange == SmoothedExchange::implicit_force) {
+      if (implicit_momentum && p_.smoothed_exchange != SmoothedExchange::coefficient) {
         smooth_implicit_force_(g);
+        smooth_(g, fdens_, fdens_s_);
+        if (p_.smoothed_exchange == SmoothedExchange::implicit_force_balanced)
+          for (Index c = 0; c < g.size(); ++c) fdens_.col(c) += fimp_.col(c) - ksl_[c] * (us_.col(c) - u_cells_.col(c));
       } else {
         ksl_us_.resize(3, g.size());
         for (Index c = 0; c < g.size(); ++c) ksl_us_.col(c) = ksl_[c] * us_.col(c);
         smooth_(g, ksl_, ksl_s_);
         smooth_(g, ksl_us_, ksl_us_s_);
         for (Index c = 0; c < g.size(); ++c) us_.col(c) = ksl_[c] > 0.0 ? Vec3(ksl_us_.col(c) / ksl_[c]) : Vec3::Zero();
+        smooth_(g, fdens_, fdens_s_);
       }
-      smooth_(g, fdens_, fdens_s_);
     }
 
     // bookkeeping, fluid side (before the fluid step, with the same U_c the particles saw)
