@@ -177,3 +177,26 @@ TEST_CASE("implicit coupling: drag-weighted and count-weighted (CFDEMcoupling de
   CHECK_THAT(us(1, 0), WithinRel(0.1, 1e-12));
   CHECK(us(2, 0) == 0.0);
 }
+
+TEST_CASE("explicit coupling: solid cells hold 0, not NaN", "[coupling][momentum]") {
+  // A solid cell has fluid volume 0; -f / V there used to be 0 * (-1/0) = NaN, harmless to the fluid
+  // (it skips solid cells) but fatal to a smoothing pass, whose norms it poisoned.
+  StructuredCells g;
+  g.h = Vec3::Constant(1e-3);
+  g.n = {4, 1, 1};
+  const std::uint8_t fluid[4] = {1, 1, 0, 1};
+  const double volume[4] = {1e-9, 1e-9, 0.0, 1e-9};
+  g.fluid = fluid;
+  g.volume = volume;
+  Vec3Field x(3, 1);
+  x.col(0) = Vec3(0.5e-3, 0.5e-3, 0.5e-3);
+  CellWeights w;
+  w.build(Centre{}, g, x, ScalarField::Constant(1, 0.2e-3));
+  Vec3Field f(3, 1);
+  f.col(0) = Vec3(1e-6, 0.0, -2e-6);
+  Vec3Field density;
+  ExplicitCoupling{}.assemble(g, w, f, density);
+  CHECK(density.allFinite());
+  CHECK(density.col(2).isZero(0.0));
+  CHECK_THAT(density(0, 0), WithinRel(-1e-6 / 1e-9, 1e-14));
+}

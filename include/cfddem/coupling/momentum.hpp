@@ -3,6 +3,7 @@
 /// cell) and explicit (force density per cell), both built with the void-fraction stencils.
 #pragma once
 
+#include <cfddem/core/error.hpp>
 #include <cfddem/core/types.hpp>
 #include <cfddem/core/validate.hpp>
 #include <cfddem/models/void_fraction/cell_weights.hpp>
@@ -89,7 +90,14 @@ class ExplicitCoupling {
   void assemble(const StructuredCells& g, const CellWeights& cw, const Vec3Field& force, Vec3Field& f_density) const {
     require(force.cols() == cw.size(), "ExplicitCoupling::assemble", "forces and stencils must have the same particle count");
     cw.spread(force, f_density);
-    for (Index c = 0; c < g.size(); ++c) f_density.col(c) *= -1.0 / g.cell_volume(c);
+    for (Index c = 0; c < g.size(); ++c) {
+      // Solid cells (volume 0) receive no stencil weight; they must hold 0, not 0 * (-1/0) = NaN,
+      // which a smoothing pass over the field would otherwise carry into its norms.
+      const double v = g.is_fluid(c) ? g.cell_volume(c) : 0.0;
+      CFDDEM_ASSERT(v > 0.0 || f_density.col(c).isZero(0.0));
+      if (v > 0.0) f_density.col(c) *= -1.0 / v;
+      else f_density.col(c).setZero();
+    }
   }
 };
 

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <iomanip>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -219,4 +220,35 @@ TEST_CASE("constant diffusion: reference-field smoothing keeps measured cells an
   again(0, 0) = again(0, 1) = 1.0;
   cd.smooth(g, again);
   for (int i = 0; i < 5; ++i) CHECK_THAT(again(0, i), WithinAbs(ref_plain(0, i), 1e-12));
+}
+
+TEST_CASE("constant diffusion: values in solid cells are not read; a NaN in a fluid cell is an error",
+          "[models][smoothing][constant_diffusion]") {
+  // 1D, 5 cells, cell 2 solid: the two sides are separate problems with zero-gradient ends, so
+  // (L = 1, c = 1) f0 = (1, 0 | solid | 0, 0) gives on the left (1 + c) f0 - c f1 = 1, (1 + c) f1 - c f0 = 0:
+  // f = (2/3, 1/3); on the right all zero. Whatever the solid cell holds (NaN here) changes nothing.
+  StructuredCells g = line(5);
+  const std::uint8_t fluid[5] = {1, 1, 0, 1, 1};
+  g.fluid = fluid;
+  ConstantDiffusion cd(ConstantDiffusion::Params{1.0});
+  for (const bool warm : {false, true}) {
+    Vec3Field v = Vec3Field::Zero(3, 5);
+    v(0, 0) = 1.0;
+    v(1, 2) = std::numeric_limits<double>::quiet_NaN();
+    const Vec3Field guess = Vec3Field::Zero(3, 5);
+    if (warm) cd.smooth(g, v, guess);
+    else cd.smooth(g, v);
+    CHECK_THAT(v(0, 0), WithinRel(2.0 / 3.0, 1e-10));
+    CHECK_THAT(v(0, 1), WithinRel(1.0 / 3.0, 1e-10));
+    CHECK(v(0, 3) == 0.0);
+    CHECK(v(0, 4) == 0.0);
+  }
+  ScalarField f = ScalarField::Zero(5);
+  f[3] = std::numeric_limits<double>::quiet_NaN();
+  CHECK_THROWS_AS(cd.smooth(g, f), NumericalError);
+  try {
+    cd.smooth(g, f);
+  } catch (const NumericalError& e) {
+    CHECK_THAT(e.what(), Catch::Matchers::Contains("fluid cell 3"));
+  }
 }

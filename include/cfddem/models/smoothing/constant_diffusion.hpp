@@ -188,7 +188,10 @@ class ConstantDiffusion {
       const double v = fl ? g.cell_volume(c) * (pin_ ? 1.0 + pin_[c] : 1.0) : 0.0;
       for (int q = 0; q < K; ++q) {
         const Index e = K * c + q;
-        b_[e] = v * f[e];
+        if (fl && !std::isfinite(f[e]))  // a NaN would poison every norm and stop the solve silently
+          throw NumericalError("ConstantDiffusion: the field to smooth is " + std::to_string(f[e]) + " in fluid cell " +
+                               std::to_string(c) + " (component " + std::to_string(q) + ")");
+        b_[e] = fl ? v * f[e] : 0.0;  // solid cells are not unknowns: whatever they hold is not read
         bnorm[q] += b_[e] * b_[e];
         if (x0 != nullptr && fl) f[e] = x0[e];
       }
