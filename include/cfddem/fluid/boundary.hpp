@@ -7,6 +7,7 @@
 
 #include <cfddem/core/types.hpp>
 #include <cfddem/core/validate.hpp>
+#include <cfddem/fluid/inlet_schedule.hpp>
 
 #include <cmath>
 #include <functional>
@@ -24,6 +25,7 @@ enum class InletShape {
 enum class StartUp {
   sudden,       ///< full value from t = 0
   exponential,  ///< factor 1 - exp(-5 t / ramp_time): 99.3 % reached at t = ramp_time
+  scheduled,    ///< factor Inlet::schedule(t), piecewise linear in [0, 1] (inlet_schedule.hpp)
 };
 
 struct Inlet {
@@ -34,6 +36,7 @@ struct Inlet {
   /// Time to (99.3 % of) the full value [s]; <= 0 means 25 Dh / u_mean (the study's t* = 25),
   /// with Dh the side of the inlet's open rectangle.
   double ramp_time = 0.0;
+  InletSchedule schedule;  ///< the factor over time for StartUp::scheduled (u_mean is its peak)
   /// Rescale the sampled face values so their discrete mean equals u_mean exactly (exact flux).
   bool rescale_to_mean = true;
 
@@ -46,6 +49,7 @@ struct Inlet {
   /// Magnitude factor at time t for the resolved ramp time.
   [[nodiscard]] double ramp_factor(double t, double resolved_ramp_time) const noexcept {
     if (start == StartUp::sudden) return 1.0;
+    if (start == StartUp::scheduled) return schedule(t);
     return t <= 0.0 ? 0.0 : 1.0 - std::exp(-5.0 * t / resolved_ramp_time);
   }
 };
