@@ -8,6 +8,7 @@
 
 #include <cfddem/core/validate.hpp>
 
+#include <cmath>
 #include <string>
 #include <utility>
 #include <vector>
