@@ -329,6 +329,7 @@ json run_ergun(const Configuration& c, const std::string& dir) {
 struct Sample {
   double t, u, dp, height, porosity, ke;
   bool up;
+  double support;  ///< the fluid's force on the beads (drag, pressure gradient, buoyancy) over their weight
 };
 
 template <class Fluid, class Drag>
@@ -369,7 +370,7 @@ json run_fluidisation(const Configuration& c, const std::string& dir) {
   const double rho = c.num("rho_f"), dts = c.num("sample_interval");
   std::vector<Sample> samples;
   std::ofstream csv(dir + "/fluidisation.csv");
-  csv << "time,u_superficial_mean,branch,dp_mean,bed_height,bed_porosity,bed_kinetic_energy\n";
+  csv << "time,u_superficial_mean,branch,dp_mean,bed_height,bed_porosity,bed_kinetic_energy,fluid_support\n";
   csv.precision(8);
   io::Progress progress("packed_bed fluidisation", t_end, stderr, 5.0);
   double next = dts;
@@ -378,24 +379,33 @@ json run_fluidisation(const Configuration& c, const std::string& dir) {
   try {
     // The pressure drop of a moving bed carries the fluid's response to d eps/dt from step to step;
     // each sample is its mean over the coupling steps of the sample interval (u its mean too).
-    double dp_sum = 0.0, u_sum = 0.0;
+    double dp_sum = 0.0, u_sum = 0.0, support_sum = 0.0, weight_total = 0.0;
+    for (Index p = 0; p < engine.particle_count(); ++p) weight_total += engine.masses()[p] * c.num("gravity");
     int n_sum = 0;
     while (sim.time() < t_end - 0.5 * sim.dt()) {
       sim.step();
       dp_sum += rho * analysis::pressure_drop(fl, 1, k.y_d, k.top);
       u_sum += peak * in.schedule(sim.time());
+      {
+        // the fluid's share of the bed's support: beta (u_f - v) + explicit forces, along y
+        const ScalarField& beta = sim.beta();
+        const Vec3Field &uf = sim.fluid_velocity(), &fe = sim.explicit_force(), &v = engine.velocities();
+        double fy = 0.0;
+        for (Index p = 0; p < engine.particle_count(); ++p) fy += beta[p] * (uf(1, p) - v(1, p)) + fe(1, p);
+        support_sum += fy / weight_total;
+      }
       ++n_sum;
       if (sim.time() < next - 0.5 * sim.dt()) continue;
       next += dts;
       const BedState b = bed_state(engine.positions(), engine.radii(), k);
       Sample q{sim.time(), u_sum / n_sum, dp_sum / n_sum, b.height, b.porosity, engine.kinetic_energy(),
-               sim.time() <= t_up + 0.5 * t_hold};
-      dp_sum = u_sum = 0.0;
+               sim.time() <= t_up + 0.5 * t_hold, support_sum / n_sum};
+      dp_sum = u_sum = support_sum = 0.0;
       n_sum = 0;
       if (!std::isfinite(q.dp) || !std::isfinite(q.ke))
         throw NumericalError("packed_bed: non-finite pressure drop or bed kinetic energy at t = " + std::to_string(q.t) + " s");
       csv << q.t << ',' << q.u << ',' << (q.up ? "up" : "down") << ',' << q.dp << ',' << q.height << ',' << q.porosity
-          << ',' << q.ke << '\n';
+          << ',' << q.ke << ',' << q.support << '\n';
       samples.push_back(q);
       char note[160];
       std::snprintf(note, sizeof note, "u %.5f m/s, dp %.2f Pa, H %.2f mm", q.u, q.dp, 1e3 * q.height);
@@ -410,15 +420,16 @@ json run_fluidisation(const Configuration& c, const std::string& dir) {
 
   // ---- analyses ----
   const double weight = analysis::buoyant_weight_per_area(b0.solid_volume, k.area(), bm);
-  double plateau = 0.0;
+  double plateau = 0.0, support = 0.0;
   int np = 0;
   std::vector<double> ud, dpd, uu, dpu;
   for (const Sample& q : samples) {
-    if (q.u >= 0.8 * peak) plateau += q.dp, ++np;
+    if (q.u >= 0.8 * peak) plateau += q.dp, support += q.support, ++np;
     (q.up ? uu : ud).push_back(q.u);
     (q.up ? dpu : dpd).push_back(q.dp);
   }
   plateau = np ? plateau / np : NAN;
+  support = np ? support / np : NAN;
   auto umf_of = [&](const std::vector<double>& u, const std::vector<double>& dp) -> double {
     try {
       return std::isfinite(plateau) && plateau > 0.0 ? analysis::u_mf_from_curve(u, dp, plateau) : NAN;
@@ -500,6 +511,7 @@ json run_fluidisation(const Configuration& c, const std::string& dir) {
   sum["buoyant_weight_per_area_pa"] = weight;
   sum["plateau_dp_pa"] = num(plateau);
   sum["plateau_error_pct"] = num(100.0 * (plateau / weight - 1.0));
+  sum["plateau_fluid_support"] = num(support);  // fluid force on the beads / their weight, same samples
   sum["richardson_zaki_n"] = rz.n;
   sum["richardson_zaki_u_i"] = rz.u_i;
   sum["richardson_zaki_mean_porosity_deviation"] = num(rz_mean_dev);
