@@ -12,7 +12,9 @@ of Ergun's value at the bed's measured porosity; every law falls short of its ow
 by the same fraction (within 4 points); the momentum bookkeeping closes (drag plus pressure-gradient
 force on the beads = pressure drop x column area within 5 %, coupler's momentum error < 1e-9).
 fluidised: the outputs exist; no bead lost; the mean pressure drop at the top of the ramp equals
-the bed's buoyant weight per area within 10 %; the bed expanded; u_mf was measured.
+the bed's buoyant weight per area within 10 %, and the share of it the fluid carries (the beads'
+drag + pressure-gradient force over their buoyant weight) within 3 %; the bed expanded; u_mf was
+measured.
 The reasons for the tolerances are in docs/packed_bed.md ("Tests").
 """
 import csv
@@ -96,7 +98,7 @@ def check_fluidised(d):
     need(d, ["summary.json", "configuration.json", "bed.csv", "fluidisation.csv", "model_lines.csv", "plot.gp"])
     s = json.load(open(os.path.join(d, "summary.json")))
     for k in COMMON + ["plateau_dp_pa", "plateau_error_pct", "buoyant_weight_per_area_pa", "particles_lost",
-                       "richardson_zaki_n", "ended_by", "samples"]:
+                       "richardson_zaki_n", "ended_by", "samples", "plateau_fluid_support"]:
         if k not in s:
             fail(f"summary.json has no field {k}")
     if s["run"] != "fluidisation" or s["ended_by"] != "end_of_ramp":
@@ -107,6 +109,14 @@ def check_fluidised(d):
     if abs(err) > 10.0:
         fail(f"fluidised pressure drop {s['plateau_dp_pa']:.2f} Pa is {err:.1f} % from the buoyant weight per area "
              f"{s['buoyant_weight_per_area_pa']:.2f} Pa (tolerance 10 %)")
+    # momentum bookkeeping of the fluidised bed: the pressure drop carries what the fluid carries, the
+    # beads' drag + pressure-gradient force (their fluid force less buoyancy, rho_f/rho_p of m g)
+    cfg = json.load(open(os.path.join(d, "configuration.json")))
+    b = cfg["rho_f"] / cfg["rho_p"]
+    carried = (finite(s["plateau_fluid_support"], "plateau_fluid_support") - b) / (1.0 - b)
+    ratio = s["plateau_dp_pa"] / s["buoyant_weight_per_area_pa"]
+    if abs(ratio / carried - 1.0) > 0.03:
+        fail(f"plateau dp / buoyant weight {ratio:.4f} differs from the fluid-carried share {carried:.4f} by more than 3 %")
     umf = finite(s["u_mf_measured"], "u_mf_measured")
     rows = list(csv.DictReader(open(os.path.join(d, "fluidisation.csv"))))
     if len(rows) != s["samples"] or len(rows) < 10:
@@ -116,9 +126,10 @@ def check_fluidised(d):
     if not hmax > 1.05 * h0:
         fail(f"the bed did not expand: largest height {hmax} m, settled {h0} m")
     for r in rows:
-        for k in ["u_superficial_mean", "dp_mean", "bed_height", "bed_porosity"]:
+        for k in ["u_superficial_mean", "dp_mean", "bed_height", "bed_porosity", "fluid_support"]:
             finite(float(r[k]), f"fluidisation.csv {k}")
-    print(f"check_run: fluidised bed OK: plateau {err:+.1f} % of the buoyant weight, u_mf {umf:.4f} m/s, "
+    print(f"check_run: fluidised bed OK: plateau {err:+.1f} % of the buoyant weight (fluid-carried share "
+          f"{carried:.4f}), u_mf {umf:.4f} m/s, "
           f"expansion {hmax / h0:.2f}")
 
 
