@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: MIT
 /// @file dem.hpp  Umbrella of the DEM layer: particles, materials, contact and rolling laws, walls,
-/// integrator, neighbour search, insertion and deletion, and the Engine.
+/// integrator, neighbour search, insertion and deletion, the Engine and the FrozenBed.
 #pragma once
 
 #include <cfddem/dem/concepts.hpp>
 #include <cfddem/dem/contact/hertz_mindlin.hpp>
 #include <cfddem/dem/engine.hpp>
+#include <cfddem/dem/frozen_bed.hpp>
 #include <cfddem/dem/insert/random_insertion.hpp>
 #include <cfddem/dem/integrate/velocity_verlet.hpp>
 #include <cfddem/dem/material_table.hpp>

@@ -9,5 +9,6 @@
 #include <cfddem/fluid/concepts.hpp>
 #include <cfddem/fluid/grid.hpp>
 #include <cfddem/fluid/inlet_profile.hpp>
+#include <cfddem/fluid/inlet_schedule.hpp>
 #include <cfddem/fluid/prescribed.hpp>
 #include <cfddem/fluid/quiescent.hpp>
