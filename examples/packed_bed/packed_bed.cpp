@@ -189,7 +189,11 @@ json run_ergun(const Configuration& c, const std::string& dir) {
   const BedState b = bed_state(x, r, k);
   double top = k.y_d;
   for (Index p = 0; p < r.size(); ++p) top = std::max(top, x(1, p) + r[p]);
-  const double y_above = std::min(k.top - 0.5 * k.h, top + k.h);  // a plane clear of the bed
+  const double y_above = top + k.h;  // a plane clear of the bed
+  if (y_above > k.top - 0.5 * k.h)
+    throw InvalidArgument("packed_bed: the settled bed reaches " + std::to_string(1e3 * top) +
+                          " mm, within a cell of the outlet at " + std::to_string(1e3 * k.top) +
+                          " mm; raise column_cells (now " + std::to_string(c.int_value("column_cells")) + ")");
   const double u_mf = analysis::wen_yu_u_mf(bm);
   std::fprintf(stderr, "packed_bed: bed of %lld beads, height %.2f mm (%.1f d), porosity %.4f; u_mf (Wen & Yu) %.5f m/s\n",
                static_cast<long long>(r.size()), 1e3 * b.height, b.height / k.d, b.porosity, u_mf);

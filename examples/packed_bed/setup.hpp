@@ -101,7 +101,6 @@ typename Fluid::Params fluid_params(const Configuration& c, const Column& k) {
 
 /// Fills @p engine (empty, over the DEM scene) with the configuration's beads: random insertion over
 /// the whole column above the distributor, settling under gravity (no fluid) after each round.
-/// Returns the wall time [s].
 inline dem::FillReport fill(Engine& engine, const Configuration& c, const Column& k) {
   const double r = 0.5 * k.d;
   dem::FillParams fp;

@@ -50,7 +50,7 @@ inline void check_void_fraction(std::string_view owner, double eps) {
   return m.d * m.d * m.d * m.rho_f * (m.rho_p - m.rho_f) * m.g / (m.mu * m.mu);
 }
 
-/// Ergun (1952, Chem. Eng. Prog. 48, Eq. 2) pressure gradient of a fixed bed [Pa/m]:
+/// Ergun (1952, Chem. Eng. Prog. 48, 89-94) pressure gradient of a fixed bed [Pa/m]:
 ///   dp/L = 150 mu (1 - eps)^2 u / (eps^3 d^2) + 1.75 rho_f (1 - eps) u^2 / (eps^3 d).
 [[nodiscard]] inline double ergun_pressure_gradient(double u, double eps, const BedMaterials& m) {
   m.validate("ergun_pressure_gradient");
@@ -134,7 +134,7 @@ template <drag::DragLaw Law>
   return terminal_reynolds(archimedes_number(m)) * m.mu / (m.rho_f * m.d);
 }
 
-/// Richardson & Zaki (1954, Trans. Instn Chem. Engrs 32, 35, their Eqs. 11-15) expansion exponent n
+/// Richardson & Zaki (1954, Trans. Instn Chem. Engrs 32, 35-53) expansion exponent n
 /// of u = u_i eps^n from the terminal Reynolds number Re_t and the bead-to-column diameter ratio:
 ///   Re_t < 0.2        n = 4.65 + 19.5 d/D
 ///   0.2 <= Re_t < 1   n = (4.35 + 17.5 d/D) Re_t^-0.03
