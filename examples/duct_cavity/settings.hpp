@@ -44,10 +44,11 @@ inline Configuration schema() {
   c.boolean("smoothing", true, "constant-diffusion smoothing of the coupling fields");
   c.number("smoothing_length", 0.005, "m", "smoothing length L", 0.0, Bound::open, 1.0);
   c.number("smoothing_tolerance", 1e-8, "-", "relative residual of the smoothing solves", 0.0, Bound::open, 1e-2);
-  c.choice("smoothed_exchange", "coefficient", {"coefficient", "implicit_force", "implicit_force_balanced"},
+  c.choice("smoothed_exchange", "implicit_force_balanced", {"coefficient", "implicit_force", "implicit_force_balanced"},
            "what the smoothing acts on in the implicit coupling: K_sl and K_sl U_s; the implicit force with U_s "
-           "as a reference field, K_sl = |f|/|U - U_s| (CFDEMcoupling's cfdemSolverPiso); or that plus the "
-           "remainder as an explicit force, so the fluid gets exactly the smoothed force");
+           "as a reference field, K_sl = |f|/|U - U_s| (CFDEMcoupling's cfdemSolverPiso, the study's); or that "
+           "plus the remainder as an explicit force, so the fluid gets exactly the smoothed force (conserves "
+           "momentum)");
   c.choice("interpolation", "stencil", {"stencil", "point"},
            "fluid velocity at the particles: void-fraction stencil (conservative) or the fluid's point value");
   c.boolean("override_advice", false, "run even where the coupler's time-step advice refuses");

@@ -392,3 +392,24 @@ TEST_CASE("smoothed exchange: the balanced mode gives the fluid exactly the smoo
   CHECK(err[0] > 1e-3);   // 0.70 here: the direction mismatch is not small
   CHECK(err[1] < 1e-12);  // exact to round-off
 }
+
+TEST_CASE("smoothed exchange: automatic picks the balanced mode where it can", "[coupling][coupler][seams]") {
+  const auto s = box(8e-3);
+  StubFluid fl(s, 2e-3, Vec3(0.01, 0.0, 0.0));
+  StubDem dem(1e-5, Vec3::Zero());
+  coupling::CouplerParams cp;
+  cp.dt_fluid = 1e-3;
+  REQUIRE(cp.smoothed_exchange == coupling::SmoothedExchange::automatic);
+  coupling::Coupler<StubFluid, StubDem, coupling::ForceSet<ConstantDrag>, void_fraction::Centre,
+                    smoothing::ConstantDiffusion>
+      with_reference(fl, dem, cp);
+  CHECK(with_reference.smoothed_exchange() == coupling::SmoothedExchange::implicit_force_balanced);
+  coupling::Coupler<StubFluid, StubDem, coupling::ForceSet<ConstantDrag>, void_fraction::Centre,
+                    smoothing::TemporalRelaxation>
+      without(fl, dem, cp);
+  CHECK(without.smoothed_exchange() == coupling::SmoothedExchange::coefficient);
+  coupling::Coupler<StubFluid, StubDem, coupling::ForceSet<ConstantDrag>, void_fraction::Centre,
+                    smoothing::ConstantDiffusion, coupling::ExplicitCoupling>
+      explicit_coupling(fl, dem, cp);
+  CHECK(explicit_coupling.smoothed_exchange() == coupling::SmoothedExchange::coefficient);
+}

@@ -86,6 +86,8 @@ enum class DragUpdate {
 
 /// What the smoothing model smooths on the fluid side of the implicit coupling (docs/coupling.md).
 enum class SmoothedExchange {
+  /// implicit_force_balanced where the smoothing model offers smooth_reference(), else coefficient.
+  automatic,
   /// K_sl and K_sl U_s, each as a field (U_s = smoothed K_sl U_s / smoothed K_sl): conserves
   /// sum V K_sl and sum V K_sl U_s, so the fluid's drag sink keeps the particles' total.
   coefficient,
@@ -121,9 +123,10 @@ struct CouplerParams {
   /// mass force's C_add rho_f V_p, consistent with the force); X >= 0 sets it for every particle
   /// apart from the force's coefficient, as LIGGGHTS's CAddRhoFluid (C_add rho_f / rho_p) does.
   double dem_added_mass_ratio = -1.0;
-  /// Fields the smoothing acts on (only with a smoothing model and implicit momentum coupling;
-  /// implicit_force needs a model with smooth_reference(), such as smoothing::ConstantDiffusion).
-  SmoothedExchange smoothed_exchange = SmoothedExchange::coefficient;
+  /// Fields the smoothing acts on (only with a smoothing model and implicit momentum coupling; the
+  /// implicit_force modes need a model with smooth_reference(), such as smoothing::ConstantDiffusion;
+  /// automatic picks implicit_force_balanced, which conserves momentum, wherever it can).
+  SmoothedExchange smoothed_exchange = SmoothedExchange::automatic;
   bool history = false;         ///< add the Basset history force (explicit, frozen over the interval)
   double history_window = 0.0;  ///< exact window of the history [s] (0: 10 coupling steps)
   /// Slip speed for the particle response time of the advice [m/s]; 0 uses each particle's slip at
@@ -265,9 +268,13 @@ class Coupler {
                             " s (ratio " + cfddem::detail::format_value(ratio) + "); choose dt_fluid = n * " +
                             cfddem::detail::format_value(ddem) + " s with an integer n >= 1");
     interval_ = static_cast<int>(n);
-    if (p_.smoothed_exchange != SmoothedExchange::coefficient && !smoothing::is_noop_v<Smoothing>) {
-      constexpr bool has_reference = requires(Smoothing& sm, const void_fraction::StructuredCells& g, Vec3Field& v,
-                                              const ScalarField& pin) { sm.smooth_reference(g, v, pin, &v); };
+    constexpr bool has_reference = requires(Smoothing& sm, const void_fraction::StructuredCells& g, Vec3Field& v,
+                                            const ScalarField& pin) { sm.smooth_reference(g, v, pin, &v); };
+    exchange_ = p_.smoothed_exchange;
+    if (exchange_ == SmoothedExchange::automatic)
+      exchange_ = implicit_momentum && has_reference ? SmoothedExchange::implicit_force_balanced
+                                                     : SmoothedExchange::coefficient;
+    if (exchange_ != SmoothedExchange::coefficient && !smoothing::is_noop_v<Smoothing>) {
       if (!implicit_momentum || !has_reference)
         throw InvalidArgument(std::string("Coupler::Params: smoothed_exchange = implicit_force(_balanced) needs implicit momentum "
                                           "coupling and a smoothing model with smooth_reference() "
@@ -327,6 +334,8 @@ class Coupler {
   /// DEM steps per coupling step.
   [[nodiscard]] int interval() const noexcept { return interval_; }
   [[nodiscard]] const Params& params() const noexcept { return p_; }
+  /// What the smoothing acts on (CouplerParams::smoothed_exchange with `automatic` resolved).
+  [[nodiscard]] SmoothedExchange smoothed_exchange() const noexcept { return exchange_; }
   [[nodiscard]] Fluid& fluid() noexcept { return fluid_; }
   [[nodiscard]] const Fluid& fluid() const noexcept { return fluid_; }
   [[nodiscard]] Dem& dem() noexcept { return dem_; }
@@ -382,6 +391,7 @@ class Coupler {
   Vec3Field fimp_, fimp_s_, us_ref_s_;  // SmoothedExchange::implicit_force: force density, warm starts
   ScalarField pin_;                     // its reference-field mask (1e5 in cells with particles)
   Index ksl_capped_ = 0;
+  SmoothedExchange exchange_ = SmoothedExchange::coefficient;  // smoothed_exchange with automatic resolved
   // particle fields
   ScalarField d_, vol_, eps_p_, beta_, beta_dem_, m_add_;
   Vec3Field u_int_, u_self_, u_f_, f_exp_, f_react_, v_fs_, v_prev_, f_bas_;
@@ -597,10 +607,10 @@ class Coupler {
     }
     ksl_capped_ = 0;
     if constexpr (!smoothing::is_noop_v<Smoothing>) {
-      if (implicit_momentum && p_.smoothed_exchange != SmoothedExchange::coefficient) {
+      if (implicit_momentum && exchange_ != SmoothedExchange::coefficient) {
         smooth_implicit_force_(g);
         smooth_(g, fdens_, fdens_s_);
-        if (p_.smoothed_exchange == SmoothedExchange::implicit_force_balanced)
+        if (exchange_ == SmoothedExchange::implicit_force_balanced)
           for (Index c = 0; c < g.size(); ++c) fdens_.col(c) += fimp_.col(c) - ksl_[c] * (us_.col(c) - u_cells_.col(c));
       } else {
         ksl_us_.resize(3, g.size());
