@@ -65,10 +65,9 @@
 #include <cfddem/core/types.hpp>
 #include <cfddem/core/validate.hpp>
 #include <cfddem/fluid/boundary.hpp>
-#include <cfddem/fluid/cartesian/multigrid.hpp>
 #include <cfddem/fluid/cartesian/piso.hpp>
 #include <cfddem/fluid/cartesian/padded_field.hpp>
-#include <cfddem/fluid/cartesian/pressure_solver.hpp>
+#include <cfddem/fluid/cartesian/pressure_solve.hpp>
 #include <cfddem/fluid/concepts.hpp>
 #include <cfddem/fluid/grid.hpp>
 #include <cfddem/fluid/inlet_profile.hpp>
@@ -236,7 +235,7 @@ class CollocatedPiso {
     for (int corr = 0; corr < prm_.n_correctors; ++corr) {
       const bool final_corr = corr + 1 == prm_.n_correctors;
       pressure_rhs();  // HbyA, phiHbyA and div(phiHbyA)
-      if (final_corr && prm_.openfoam_final_tol > 0.0) last_piters_ += mg_.solve_normalised(rhs_.data(), p_.data(), prm_.openfoam_final_tol);
+      if (final_corr && prm_.openfoam_final_tol > 0.0) last_piters_ += psolve_.solve_normalised(rhs_.data(), p_.data(), prm_.openfoam_final_tol);
       else last_piters_ += solve_pressure(prm_.pressure_tol * us * h * h, final_corr ? 0.0 : prm_.pressure_rel_tol);
       correct_fields();  // phi, grad p and U
     }
@@ -321,6 +320,8 @@ class CollocatedPiso {
   /// Largest cell divergence after the last step, relative to U_scale h^2.
   [[nodiscard]] double last_divergence() const noexcept { return last_div_; }
   [[nodiscard]] int last_pressure_iterations() const noexcept { return last_piters_; }
+  /// Closed regions (no outlet) and the compatibility defect of the last solve (pressure_level.hpp).
+  [[nodiscard]] const PressureLevel& pressure_level() const noexcept { return psolve_.level(); }
   [[nodiscard]] int last_momentum_sweeps() const noexcept { return last_sweeps_; }
   [[nodiscard]] double ramp_time() const noexcept { return ramp_time_; }
   [[nodiscard]] double inlet_width() const noexcept { return inlet_width_; }
@@ -555,25 +556,20 @@ class CollocatedPiso {
 
   void setup_pressure() {
     pmat_.resize(m_);
-    pcg_.resize(m_);
     for (Index f = 0; f < nfi_; ++f) {
       const auto sf = static_cast<std::size_t>(f);
       pmat_.upper[static_cast<std::size_t>(3 * fo_[sf] + fa_[sf])] = fn_[sf];
     }
-    if (prm_.pressure_solver == PressureSolver::multigrid) {
-      std::vector<std::array<Index, 3>> ijk(static_cast<std::size_t>(m_));
-      for (Index q = 0; q < m_; ++q) ijk[static_cast<std::size_t>(q)] = grid_.ijk(cells_[static_cast<std::size_t>(q)]);
-      mg_.setup(ijk, pmat_);
-    }
+    std::vector<std::array<Index, 3>> ijk(static_cast<std::size_t>(m_));
+    for (Index q = 0; q < m_; ++q) ijk[static_cast<std::size_t>(q)] = grid_.ijk(cells_[static_cast<std::size_t>(q)]);
+    std::vector<std::uint8_t> fixed(static_cast<std::size_t>(m_), 0);  // outlets fix the pressure level
+    for (Index f = nfi_; f < nf_; ++f)
+      if (fkind_[static_cast<std::size_t>(f - nfi_)] == side_outlet) fixed[static_cast<std::size_t>(fo_[static_cast<std::size_t>(f)])] = 1;
+    psolve_ = PressureSolve(prm_.pressure_solver, fast_multigrid());
+    psolve_.setup(ijk, pmat_, fixed);
   }
-  void prepare_pressure_solver() {
-    if (prm_.pressure_solver == PressureSolver::multigrid) mg_.update(pmat_);
-    else pcg_.factor(pmat_);
-  }
-  int solve_pressure(double abs_tol, double rel_tol) {
-    if (prm_.pressure_solver == PressureSolver::multigrid) return mg_.solve(pmat_, rhs_.data(), p_.data(), abs_tol, rel_tol);
-    return pcg_.solve(pmat_, rhs_.data(), p_.data(), abs_tol, rel_tol);
-  }
+  void prepare_pressure_solver() { psolve_.prepare(pmat_); }
+  int solve_pressure(double abs_tol, double rel_tol) { return psolve_.solve(pmat_, rhs_.data(), p_.data(), abs_tol, rel_tol); }
 
   /// Throws for eps outside (0, 1] in a fluid cell; returns whether eps equals eps^old everywhere.
   [[nodiscard]] bool check_void_fraction() const {
@@ -1211,8 +1207,7 @@ class CollocatedPiso {
   Vec3Field us_, force_;
 
   SevenPointMatrix pmat_;
-  PcgMic pcg_;
-  PcgMultigrid mg_{fast_multigrid()};
+  PressureSolve psolve_;
 
   /// The query fields (padded, with ghosts), computed lazily (update_cell_fields, query).
   mutable Vec3Field uc_, gq_, vort_, dudt_, lapu_;

@@ -29,10 +29,9 @@
 #include <cfddem/core/types.hpp>
 #include <cfddem/core/validate.hpp>
 #include <cfddem/fluid/boundary.hpp>
-#include <cfddem/fluid/cartesian/multigrid.hpp>
 #include <cfddem/fluid/cartesian/padded_field.hpp>
 #include <cfddem/fluid/cartesian/van_leer.hpp>
-#include <cfddem/fluid/cartesian/pressure_solver.hpp>
+#include <cfddem/fluid/cartesian/pressure_solve.hpp>
 #include <cfddem/fluid/concepts.hpp>
 #include <cfddem/fluid/grid.hpp>
 #include <cfddem/fluid/inlet_profile.hpp>
@@ -65,11 +64,6 @@ enum class Convection {
   /// the steady state is that of the collocated scheme. Not the answer to the OpenFOAM difference
   /// (docs/fluid.md): on the duct cavity it gives lower f/f0 than both `upwind` and icoFoam.
   collocated_upwind,
-};
-/// Preconditioner of the conjugate-gradient pressure solve.
-enum class PressureSolver {
-  multigrid,  ///< one V-cycle of 2x2x2 aggregation multigrid (grid-independent iteration count)
-  mic,        ///< modified incomplete Cholesky MIC(0)
 };
 /// Tangential-velocity closure at walls lying half a cell from the velocity node.
 enum class WallClosure {
@@ -264,6 +258,8 @@ class Piso {
   /// Largest cell divergence after the last step, relative to U_scale h^2.
   [[nodiscard]] double last_divergence() const noexcept { return last_div_; }
   [[nodiscard]] int last_pressure_iterations() const noexcept { return last_piters_; }
+  /// Closed regions (no outlet) and the compatibility defect of the last solve (pressure_level.hpp).
+  [[nodiscard]] const PressureLevel& pressure_level() const noexcept { return psolve_.level(); }
   [[nodiscard]] int last_momentum_sweeps() const noexcept { return last_sweeps_; }
   /// Inlet start-up time constant actually used [s] and the side of the (first) inlet rectangle [m].
   [[nodiscard]] double ramp_time() const noexcept { return ramp_time_; }
@@ -549,7 +545,6 @@ class Piso {
     for (Index c = 0; c < nc; ++c)
       if (cmap_[static_cast<std::size_t>(c)] >= 0) cells_[static_cast<std::size_t>(cmap_[static_cast<std::size_t>(c)])] = static_cast<std::int32_t>(c);
     pmat_.resize(m);
-    pcg_.resize(m);
     rhs_.assign(static_cast<std::size_t>(m), 0.0);
     pc_.assign(static_cast<std::size_t>(m), 0.0);
     for (Index q = 0; q < m; ++q) {
@@ -561,22 +556,16 @@ class Piso {
           pmat_.upper[static_cast<std::size_t>(3 * q + ax)] = cmap_[static_cast<std::size_t>(grid_.index(b[0], b[1], b[2]))];
       }
     }
-    if (prm_.pressure_solver == PressureSolver::multigrid) {
-      std::vector<std::array<Index, 3>> ijk(static_cast<std::size_t>(m));
-      for (Index q = 0; q < m; ++q) ijk[static_cast<std::size_t>(q)] = grid_.ijk(cells_[static_cast<std::size_t>(q)]);
-      mg_.setup(ijk, pmat_);
-    }
+    std::vector<std::array<Index, 3>> ijk(static_cast<std::size_t>(m));
+    for (Index q = 0; q < m; ++q) ijk[static_cast<std::size_t>(q)] = grid_.ijk(cells_[static_cast<std::size_t>(q)]);
+    std::vector<std::uint8_t> fixed(static_cast<std::size_t>(m), 0);  // outlets fix the pressure level
+    for (const auto& b : outlets_) fixed[static_cast<std::size_t>(cmap_[static_cast<std::size_t>(b.cell)])] = 1;
+    psolve_ = PressureSolve(prm_.pressure_solver, PcgMultigrid::Params{});
+    psolve_.setup(ijk, pmat_, fixed);
   }
 
-  void prepare_pressure_solver() {
-    if (prm_.pressure_solver == PressureSolver::multigrid) mg_.update(pmat_);
-    else pcg_.factor(pmat_);
-  }
-  int solve_pressure(double abs_tol, double rel_tol) {
-    if (prm_.pressure_solver == PressureSolver::multigrid)
-      return mg_.solve(pmat_, rhs_.data(), pc_.data(), abs_tol, rel_tol);
-    return pcg_.solve(pmat_, rhs_.data(), pc_.data(), abs_tol, rel_tol);
-  }
+  void prepare_pressure_solver() { psolve_.prepare(pmat_); }
+  int solve_pressure(double abs_tol, double rel_tol) { return psolve_.solve(pmat_, rhs_.data(), pc_.data(), abs_tol, rel_tol); }
 
   void apply_inlet(double t) {
     const double fct = inlet_.ramp_factor(t, ramp_time_);
@@ -1034,8 +1023,7 @@ class Piso {
 
   std::vector<std::int32_t> cmap_, cells_;
   SevenPointMatrix pmat_;
-  PcgMic pcg_;
-  PcgMultigrid mg_;
+  PressureSolve psolve_;
   std::vector<double> rhs_, pc_;
 
   Vec3Field uc_, uc_old_, gradp_, vort_, dudt_, lapu_;
