@@ -91,7 +91,6 @@ void run(const Configuration& c, const io::ParticleTable& bed, int steps, int th
   Coupled<Fluid, Engine> sim(fl, e, cp, forces(cs), {}, Smoothing(smoothing_params(cs)));
   configure(sim, cs);
   sim.initialize();
-  fl.initialize_void_fraction();
   sim.step();
   const coupling::CouplerTimings t_before = sim.timings();
   const auto t0 = Clock::now();

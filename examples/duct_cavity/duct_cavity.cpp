@@ -198,7 +198,6 @@ json run_case(const Case& cs, const std::optional<io::ParticleTable>& bed_in, co
   Coupled<Fluid, Engine> sim(fl, engine, coupler_params(c), forces(c), {}, Smoothing(sp));
   configure(sim, c);
   sim.initialize();
-  fl.initialize_void_fraction();  // the bed's eps_f is the start state, not a change over the first step
 
   // ---- the run ----
   analysis::TopLineParams tl;

@@ -45,6 +45,7 @@
 #include <cfddem/coupling/force_set.hpp>
 #include <cfddem/coupling/momentum.hpp>
 #include <cfddem/coupling/particle_remap.hpp>
+#include <cfddem/coupling/start_checks.hpp>
 #include <cfddem/coupling/time_step_advice.hpp>
 #include <cfddem/coupling/transfer.hpp>
 #include <cfddem/coupling/undisturbed_velocity.hpp>
@@ -254,11 +255,21 @@ class Coupler {
 
   // ---- the loop ----
 
-  /// Computes the coupling data for the initial state (steps 2-4 without a fluid step), gathers the
-  /// time-step advice and refuses out-of-bounds settings (unless override_advice). Called by the
-  /// first step() if the user did not. Postcondition: initialized().
+  /// Brings the parts to one consistent start and computes the coupling data for it (steps 2-4
+  /// without a fluid step), gathers the time-step advice and refuses out-of-bounds settings (unless
+  /// override_advice). Refuses (InvalidArgument, coupling/start_checks.hpp) DEM and fluid clocks that
+  /// differ, a DEM domain (when the engine has a scene()) reaching outside the fluid grid, and
+  /// particles in no fluid cell. Hands the first eps_f to the fluid as its start state
+  /// (fluid::VoidFractionStart: no d eps/dt over the first fluid step), so the user need not.
+  /// Called by the first step() if the user did not. Postcondition: initialized().
   void initialize() {
+    check_start_clocks(static_cast<double>(fluid_.time()), static_cast<double>(dem_.time()), static_cast<double>(dem_.dt()));
+    if constexpr (requires { dem_.scene().domain; }) check_fluid_covers_dem_domain(dem_.scene().domain, fluid_.cells());
     couple_();
+    const void_fraction::CellWeights& w = vff_.weights();
+    check_particles_coupled(static_cast<Index>(dem_.particle_count()), [&w](Index p) { return w.coupled(p); }, dem_.ids(),
+                            dem_.positions(), fluid_.cells());
+    if constexpr (fluid::VoidFractionStart<Fluid>) fluid_.initialize_void_fraction();
     build_advice_();
     if (p_.print_advice) std::fputs(advice_.table().c_str(), stderr);
     enforce(advice_, p_.override_advice);
@@ -300,6 +311,9 @@ class Coupler {
   [[nodiscard]] const Dem& dem() const noexcept { return dem_; }
   [[nodiscard]] const Forces& forces() const noexcept { return forces_; }
   [[nodiscard]] const Correction& correction() const noexcept { return correction_; }
+  /// The smoothing model (to time or tune it between steps; its parameters act from the next coupling).
+  [[nodiscard]] Smoothing& smoothing() noexcept { return smoothing_; }
+  [[nodiscard]] const Smoothing& smoothing() const noexcept { return smoothing_; }
   [[nodiscard]] const CouplingBalance& balance() const noexcept { return balance_; }
   [[nodiscard]] const TimeStepAdvice& advice() const noexcept { return advice_; }
   [[nodiscard]] const CouplerTimings& timings() const noexcept { return timings_; }

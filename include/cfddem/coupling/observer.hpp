@@ -15,7 +15,10 @@
 #include <cfddem/io/particles_vtk.hpp>
 #include <cfddem/io/progress.hpp>
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -99,24 +102,29 @@ class ProgressObserver {
   io::Progress progress_;
 };
 
-/// CSV time series: one row per tracked particle every `every` coupling steps with time, index,
-/// position, velocity, interpolated and corrected fluid velocity, drag coefficient, then the
-/// coupling balance (particle and fluid forces, momentum error, volumes).
+/// CSV time series: one row per tracked particle every `every` coupling steps with time, the
+/// particle's stable DEM id, position, velocity, interpolated and corrected fluid velocity, drag
+/// coefficient, then the coupling balance (particle and fluid forces, momentum error, volumes).
+/// Particles are tracked by id (DemEngine::ids()), not by array index: the DEM may reorder its
+/// particles (dem::Engine sorts them into cell order), and a row keeps following the same particle.
+/// A tracked id that is not (or no longer) in the DEM writes no row.
 class CsvTimeSeries {
  public:
-  /// @p tracked particle indices (default: particle 0). Throws InvalidArgument when @p path cannot
-  /// be opened.
-  explicit CsvTimeSeries(const std::string& path, std::vector<Index> tracked = {0}, int every = 1)
-      : f_(std::fopen(path.c_str(), "w")), tracked_(std::move(tracked)), every_(every < 1 ? 1 : every) {
+  /// @p tracked_ids stable DEM ids (default: the particle with id 0). Throws InvalidArgument when
+  /// @p path cannot be opened.
+  explicit CsvTimeSeries(const std::string& path, std::vector<std::int64_t> tracked_ids = {0}, int every = 1)
+      : f_(std::fopen(path.c_str(), "w")), tracked_(std::move(tracked_ids)), at_(tracked_.size(), -1),
+        every_(every < 1 ? 1 : every) {
     if (f_ == nullptr) throw InvalidArgument("CsvTimeSeries: cannot open '" + path + "' for writing");
     std::fprintf(f_,
-                 "time_s,particle,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,ufx_m_s,ufy_m_s,ufz_m_s,uselfx_m_s,uselfy_m_s,"
+                 "time_s,id,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,ufx_m_s,ufy_m_s,ufz_m_s,uselfx_m_s,uselfy_m_s,"
                  "uselfz_m_s,beta_kg_s,particle_force_x_N,particle_force_y_N,particle_force_z_N,fluid_force_x_N,"
                  "fluid_force_y_N,fluid_force_z_N,momentum_error,particle_volume_m3,deposited_volume_m3\n");
   }
   CsvTimeSeries(const CsvTimeSeries&) = delete;
   CsvTimeSeries& operator=(const CsvTimeSeries&) = delete;
-  CsvTimeSeries(CsvTimeSeries&& o) noexcept : f_(o.f_), tracked_(std::move(o.tracked_)), every_(o.every_), calls_(o.calls_) {
+  CsvTimeSeries(CsvTimeSeries&& o) noexcept
+      : f_(o.f_), tracked_(std::move(o.tracked_)), at_(std::move(o.at_)), every_(o.every_), calls_(o.calls_) {
     o.f_ = nullptr;
   }
   ~CsvTimeSeries() {
@@ -127,27 +135,46 @@ class CsvTimeSeries {
     if (calls_++ % every_ != 0) return;
     const auto& b = c.balance();
     const Index n = static_cast<Index>(c.dem().particle_count());
-    for (Index p : tracked_) {
-      if (p < 0 || p >= n || c.beta().size() != n) continue;
+    if (c.beta().size() != n) return;  // the coupler has not seen this particle set yet
+    locate_(c.dem().ids(), n);
+    for (std::size_t k = 0; k < tracked_.size(); ++k) {
+      const Index p = at_[k];
+      if (p < 0) continue;
       const Vec3 x = c.dem().positions().col(p), v = c.dem().velocities().col(p);
       const Vec3 uf = c.fluid_velocity().col(p), us = c.self_velocity().col(p);
       std::fprintf(f_, "%.10g,%lld,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.3g,%.8g,%.8g\n",
-                   c.time(), static_cast<long long>(p), x[0], x[1], x[2], v[0], v[1], v[2], uf[0], uf[1], uf[2], us[0],
-                   us[1], us[2], c.beta()[p], b.particle_force[0], b.particle_force[1], b.particle_force[2],
-                   b.fluid_force[0], b.fluid_force[1], b.fluid_force[2], b.momentum_error(), b.particle_volume,
-                   b.deposited_volume);
+                   c.time(), static_cast<long long>(tracked_[k]), x[0], x[1], x[2], v[0], v[1], v[2], uf[0], uf[1],
+                   uf[2], us[0], us[1], us[2], c.beta()[p], b.particle_force[0], b.particle_force[1],
+                   b.particle_force[2], b.fluid_force[0], b.fluid_force[1], b.fluid_force[2], b.momentum_error(),
+                   b.particle_volume, b.deposited_volume);
     }
   }
 
  private:
+  /// at_[k] = the current index of tracked_[k], -1 when absent: the last indices are checked first
+  /// (unchanged unless the DEM reordered, removed or inserted), then one scan over the ids.
+  template <class Ids>
+  void locate_(const Ids& ids_view, Index n) {
+    const std::span<const std::int64_t> ids(ids_view);
+    bool stale = false;
+    for (std::size_t k = 0; k < tracked_.size(); ++k)
+      stale = stale || at_[k] < 0 || at_[k] >= n || ids[static_cast<std::size_t>(at_[k])] != tracked_[k];
+    if (!stale) return;
+    std::fill(at_.begin(), at_.end(), Index{-1});
+    for (Index i = 0; i < n; ++i)
+      for (std::size_t k = 0; k < tracked_.size(); ++k)
+        if (ids[static_cast<std::size_t>(i)] == tracked_[k]) at_[k] = i;
+  }
+
   std::FILE* f_;
-  std::vector<Index> tracked_;
+  std::vector<std::int64_t> tracked_;
+  std::vector<Index> at_;
   int every_;
   long calls_ = 0;
 };
 
 /// VTK series for ParaView: every `every` coupling steps, particles as <dir>/<prefix>_particles_<k>.vtp
-/// (radius, velocity, omega, index as id) and, when the fluid can be written by io::write_grid_vtk
+/// (id: the DEM's stable id, radius, velocity, omega) and, when the fluid can be written by io::write_grid_vtk
 /// (grid(), cell_velocity(c), pressure(), ... as fluid::Piso), the fluid as <prefix>_fluid_<k>.vtk;
 /// <prefix>_particles.pvd and <prefix>_fluid.pvd collect them (rewritten after each write).
 class VtkSeries {
@@ -161,8 +188,8 @@ class VtkSeries {
     const auto& d = c.dem();
     io::ParticleTable t;
     const Index n = static_cast<Index>(d.particle_count());
-    t.id.resize(static_cast<std::size_t>(n));
-    for (Index i = 0; i < n; ++i) t.id[static_cast<std::size_t>(i)] = i;
+    const std::span<const std::int64_t> ids(d.ids());  // the DEM's stable ids, not the array index
+    t.id.assign(ids.begin(), ids.end());
     t.x = d.positions();
     t.radius = d.radii();
     t.v = d.velocities();

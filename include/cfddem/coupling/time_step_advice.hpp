@@ -2,8 +2,8 @@
 /// @file time_step_advice.hpp  Time-step advice before a coupled run: the DEM limits, the fluid's
 /// Courant limit, the acceleration number (coupling time over particle response time), the
 /// cell-to-particle volume ratio and the smoothing length over the particle size, as a short table;
-/// settings out of bounds are refused unless an expert overrides (CFDEMcoupling's
-/// checkCouplingInterval, MODEL.md 9.4, with its criteria and without its tau_p bug).
+/// settings out of bounds are refused unless an expert overrides (after CFDEMcoupling's
+/// checkCouplingInterval, without its tau_p bug; each row's criterion and source: docs/coupling.md).
 #pragma once
 
 #include <cfddem/core/error.hpp>
@@ -30,18 +30,26 @@ struct AdviceInput {
   double d_mean = 0.0;                ///< mean particle diameter [m]
 };
 
-/// Where "ok" ends ("warn") and where the coupler refuses ("refuse"). Defaults: CFDEMcoupling's
-/// checkCouplingInterval criteria as warnings (maxAccNr 0.005, V_cell / V_p >= 3, L <= d), and refusals
-/// where the scheme is known to break (explicit drag unstable for T_c / tau_p above about 1; at
-/// V_cell / V_p < 1 one particle fills its cell; the DEM and fluid limits themselves).
+/// Where "ok" ends ("warn") and where the coupler refuses ("refuse"). One rule for every row: a
+/// warning means "outside what the engine admits by default or what this project has validated"
+/// (so the library's own examples run without one), a refusal "where the scheme is known or
+/// expected to break". docs/coupling.md ("Time-step advice") gives each row's criterion and source.
 struct AdviceBounds {
-  double dem_fraction_warn = 0.2;       ///< dt_dem / DEM limit
+  /// dt_dem / smallest DEM limit: warn above dem::EngineParams::max_dt_fraction's default 0.6 (the
+  /// engine refuses above its own max_dt_fraction; more than 0.6 means the user raised it), refuse
+  /// above the limit itself.
+  double dem_fraction_warn = 0.6;
   double dem_fraction_refuse = 1.0;
-  double acceleration_warn = 0.005;     ///< T_c / tau_p
+  /// T_c / tau_p: warn above 0.2, beyond the largest ratio validated in a dense bed (duct cavity,
+  /// 0.176, docs/validation.md "Stability"; single-particle settling is first order in T_c, -0.05 %
+  /// at 0.06: docs/coupling.md "Run time versus error"); refuse above 0.5.
+  double acceleration_warn = 0.2;
   double acceleration_refuse = 0.5;
-  double volume_ratio_warn = 3.0;       ///< V_cell / V_p below this warns
-  double volume_ratio_refuse = 1.0;     ///< and below this refuses
-  double smoothing_warn = 1.0;          ///< L / d above this warns
+  double volume_ratio_warn = 3.0;       ///< V_cell / V_p below this warns (CFDEMcoupling's checkCouplingInterval)
+  double volume_ratio_refuse = 1.0;     ///< and below this refuses (one particle fills its cell)
+  /// L / d: warn above 4, beyond the largest validated smoothing length (the duct-cavity study's
+  /// 0.005 m = 3.6 d, docs/validation.md); refuse above 10.
+  double smoothing_warn = 4.0;
   double smoothing_refuse = 10.0;
 };
 
@@ -76,7 +84,10 @@ struct TimeStepAdvice {
     char buf[256];
     for (const auto& r : rows) {
       const char* v = r.level == AdviceLevel::ok ? "ok" : (r.level == AdviceLevel::warn ? "WARN" : "REFUSED");
-      std::snprintf(buf, sizeof buf, "%-32s %10.4g %s%9.3g %s%9.3g  %s%s%s\n", r.name.c_str(), r.value,
+      char value[32];
+      if (std::isfinite(r.value)) std::snprintf(value, sizeof value, "%10.4g", r.value);
+      else std::snprintf(value, sizeof value, "%10s", "n/a");
+      std::snprintf(buf, sizeof buf, "%-32s %s %s%9.3g %s%9.3g  %s%s%s\n", r.name.c_str(), value,
                     r.upper ? ">" : "<", r.warn, r.upper ? ">" : "<", r.refuse, v,
                     r.level == AdviceLevel::ok ? "" : ": ", r.level == AdviceLevel::ok ? "" : r.remedy.c_str());
       s += buf;
@@ -96,26 +107,34 @@ inline AdviceRow judge(std::string name, double value, double warn, double refus
 }
 }  // namespace detail
 
-/// Builds the table. Criteria without data (limit 0 or infinite) are listed with value NaN and pass.
+/// Builds the table. Criteria without data (no particles, no DEM limit, no drag) are listed with value
+/// NaN and pass; the table prints them as "n/a".
 [[nodiscard]] inline TimeStepAdvice advise(const AdviceInput& in, const AdviceBounds& b = {}) {
   TimeStepAdvice a;
   const double nan = std::nan("");
   a.rows.push_back(detail::judge("DEM dt / " + in.dem_limit_name + " time", in.dem_limit > 0.0 ? in.dt_dem / in.dem_limit : nan,
-                                 b.dem_fraction_warn, b.dem_fraction_refuse, true, "lower the DEM step"));
+                                 b.dem_fraction_warn, b.dem_fraction_refuse, true,
+                                 "lower the DEM step to at most " + cfddem::detail::format_value(b.dem_fraction_warn) +
+                                     " x " + cfddem::detail::format_value(in.dem_limit) + " s"));
+  // a fluid at rest admits any step (max_dt infinite): the ratio is 0, not "no data"
   a.rows.push_back(detail::judge("fluid dt / fluid max dt (Courant)",
-                                 std::isfinite(in.fluid_max_dt) && in.fluid_max_dt > 0.0 ? in.dt_fluid / in.fluid_max_dt : nan,
-                                 1.0, 1.0, true, "lower the fluid step"));
+                                 in.fluid_max_dt > 0.0 ? in.dt_fluid / in.fluid_max_dt : nan, 1.0, 1.0, true,
+                                 "lower the fluid step to at most " + cfddem::detail::format_value(in.fluid_max_dt) + " s"));
   a.rows.push_back(detail::judge("acceleration number T_c / tau_p",
                                  std::isfinite(in.tau_p_min) && in.tau_p_min > 0.0 ? in.dt_fluid / in.tau_p_min : nan,
                                  b.acceleration_warn, b.acceleration_refuse, true,
-                                 "lower the fluid step (the coupling interval must resolve the particle response time)"));
+                                 "lower the fluid step to at most " +
+                                     cfddem::detail::format_value(b.acceleration_warn * in.tau_p_min) +
+                                     " s (the coupling interval must resolve the particle response time)"));
   a.rows.push_back(detail::judge("V_cell / V_particle",
                                  in.particle_volume_max > 0.0 ? in.cell_volume_min / in.particle_volume_max : nan,
                                  b.volume_ratio_warn, b.volume_ratio_refuse, false,
                                  "coarsen the grid or use a spreading void-fraction model (divided, gaussian)"));
   a.rows.push_back(detail::judge("smoothing length / d_mean",
                                  in.d_mean > 0.0 ? in.smoothing_length / in.d_mean : nan, b.smoothing_warn,
-                                 b.smoothing_refuse, true, "shorten the smoothing length"));
+                                 b.smoothing_refuse, true,
+                                 "shorten the smoothing length to at most " +
+                                     cfddem::detail::format_value(b.smoothing_warn * in.d_mean) + " m"));
   return a;
 }
 

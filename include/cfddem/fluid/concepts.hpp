@@ -41,4 +41,11 @@ concept ViscousStressQuery = requires(const F cf, const Vec3& x) {
   { cf.viscous_stress_divergence_at(x) } -> std::same_as<Vec3>;
 };
 
+/// Optional: a fluid whose continuity has d eps/dt from the previous step's eps_f (fluid::Piso,
+/// fluid::CollocatedPiso) takes the current eps_f as the previous level too. Coupler::initialize()
+/// calls it after handing over the first eps_f, so a bed present at the start is not a change of
+/// eps_f from 1 to the bed value over the first fluid step.
+template <class F>
+concept VoidFractionStart = requires(F f) { f.initialize_void_fraction(); };
+
 }  // namespace cfddem::fluid

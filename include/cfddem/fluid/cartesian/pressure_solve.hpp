@@ -4,6 +4,7 @@
 /// of closed regions (pressure_level.hpp), behind one setup / prepare / solve interface.
 #pragma once
 
+#include <cfddem/core/error.hpp>
 #include <cfddem/core/types.hpp>
 #include <cfddem/fluid/cartesian/multigrid.hpp>
 #include <cfddem/fluid/cartesian/pressure_level.hpp>
@@ -60,12 +61,14 @@ class PressureSolve {
   }
   [[nodiscard]] const PressureLevel& level() const noexcept { return level_; }
 
-  /// The smallest max-norm residual worth asking for: 256 machine epsilons of
-  /// max|b| + ||a||_inf max|x| (||a||_inf <= 2 max diag for this diagonally dominant matrix), the
-  /// normwise backward-error scale (Higham, Accuracy and Stability of Numerical Algorithms, 2nd ed.,
-  /// sec. 7.1) below which the recursively updated CG residual is round-off. A divergence target
-  /// relative to the velocity of a fluid at rest in equilibrium with a body force (u = round-off)
-  /// falls below it; CG would then stagnate and break down (d.Ad <= 0) instead of stopping.
+  /// The smallest max-norm residual solve() asks for: one machine epsilon of max|b| + ||a||_inf max|x|
+  /// (||a||_inf <= 2 max diag for this diagonally dominant matrix), the scale of the rounding error
+  /// of b - a x itself (the normwise backward error, Higham, Accuracy and Stability of Numerical
+  /// Algorithms, 2nd ed., sec. 7.1). The divergence target of the PISO solvers is relative to the
+  /// flow's velocity; for a fluid at rest in equilibrium with a body force (u at round-off, the
+  /// pressure carrying the force) it falls far below this scale, and conjugate gradients then
+  /// iterate on rounding noise until they break down (d.Ad <= 0, "matrix not positive definite").
+  /// Ordinary targets lie above it and are unchanged.
   [[nodiscard]] static double roundoff_floor(const SevenPointMatrix& a, const double* b, const double* x) noexcept {
     double bmax = 0.0, xmax = 0.0, dmax = 0.0;
     for (Index q = 0; q < a.size(); ++q) {
@@ -74,7 +77,7 @@ class PressureSolve {
       xmax = std::max(xmax, std::abs(x[s]));
       dmax = std::max(dmax, a.diag[s]);
     }
-    return 256.0 * std::numeric_limits<double>::epsilon() * (bmax + 2.0 * dmax * xmax);
+    return std::numeric_limits<double>::epsilon() * (bmax + 2.0 * dmax * xmax);
   }
 
  private:
