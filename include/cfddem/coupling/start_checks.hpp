@@ -8,7 +8,7 @@
 #include <cfddem/core/error.hpp>
 #include <cfddem/core/types.hpp>
 #include <cfddem/core/validate.hpp>
-#include <cfddem/fluid/grid.hpp>
+#include <cfddem/fluid/concepts.hpp>  // CellGridView, the grid as the FluidSolver concept shows it
 #include <cfddem/geometry/box.hpp>
 
 #include <cmath>
