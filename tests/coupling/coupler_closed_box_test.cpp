@@ -15,9 +15,11 @@
 // response time m / beta = 3.592e-6 kg / 1.0730e-4 kg/s = 0.0335 s. By t = 0.2 s (6 response times)
 // the speed is within 0.1 % of v_t; the test averages the speed over t in [0.2, 0.25] s.
 // Tolerance 2 %: the coupled run differs from the isolated sphere by (a) the bead's own momentum
-// source in its cell (uncorrected self-induced velocity; at d / dx = 0.3 about 1 %, docs/coupling.md),
+// source in its cell (uncorrected self-induced velocity: the sphere falls faster, -0.4 % in fall time at
+// d / dx = 0.3 in an open column, docs/coupling.md "Run time versus error"),
 // (b) the return flow the closed box forces, N V_p v / (A h) = 4 * 1.437e-9 / (7.84e-4 * 4.667e-3)
 // = 0.16 % of v averaged over the beads' cell layer, (c) the coupling lag (T_c / tau_p = 0.03).
+// Measured: +0.46 % (Piso) and +0.80 % (CollocatedPiso) above v_t.
 #include "coupler_settling.hpp"
 
 #include <cfddem/fluid/cartesian/collocated_piso.hpp>
