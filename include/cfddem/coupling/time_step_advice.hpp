@@ -3,7 +3,8 @@
 /// Courant limit, the acceleration number (coupling time over particle response time), the
 /// cell-to-particle volume ratio and the smoothing length over the particle size, as a short table;
 /// settings out of bounds are refused unless an expert overrides (after CFDEMcoupling's
-/// checkCouplingInterval, docs/reference.md 9.4, without its tau_p bug; each row's criterion and source: docs/coupling.md).
+/// checkCouplingInterval, docs/reference.md 9.4, without its tau_p bug; each row's criterion and
+/// source: docs/coupling.md).
 #pragma once
 
 #include <cfddem/core/error.hpp>
