@@ -171,8 +171,11 @@ json run_case(const Case& cs, const std::optional<io::ParticleTable>& bed_in, co
     double done_before = 0.0;
     io::Progress prog("duct_cavity fill", budget, stderr, 10.0);
     const auto t0 = Clock::now();
+    // The last settling (with the block) runs in its own engine: the coupled run starts a fresh
+    // engine at t = 0 with the settled beads at rest, exactly as a rerun from bed.csv with --bed.
+    Engine settled(scene, mats, ep);
     const auto rep = dem::fill_bed(
-        fill, &engine, std::optional<geometry::Box>(scene.solids.back()), fp,
+        fill, &settled, std::optional<geometry::Box>(scene.solids.back()), fp,
         [&](const dem::FillProgress& f) {
           const double phase = f.phase == "with solid" ? fp.final_settle.max_time : fp.settle.max_time;
           prog.update(done_before + f.phase_fraction * phase, f.phase + ", " + std::to_string(f.particles) + " beads");
@@ -182,6 +185,7 @@ json run_case(const Case& cs, const std::optional<io::ParticleTable>& bed_in, co
           std::fprintf(stderr, "duct_cavity: fill %s: %.3f s simulated, KE %.3g J%s\n", st.label.c_str(), st.time,
                        st.kinetic_energy, st.settled ? "" : " (not settled within the phase's time)");
         });
+    engine.add_particles(0, settled.particles().radius, settled.particles().x);  // at rest
     fill_wall = seconds_since(t0);
     std::fprintf(stderr, "duct_cavity: filled %lld of %lld beads (%lld removed under the block) in %.1f s\n",
                  static_cast<long long>(engine.particle_count()), static_cast<long long>(rep.requested),
