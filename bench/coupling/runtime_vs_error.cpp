@@ -47,7 +47,6 @@ std::pair<double, double> quiescent(double height, double dt_fluid, double dt_de
   const auto s = settling::column(h, 4, height);
   fluid::Quiescent::Params qp;
   qp.cell_size = h;
-  qp.gravity = settling::gravity;
   fluid::Quiescent fl(s, qp);
   auto eng = settling::engine(s, dt_dem);
   eng.add_particle(0, 0.5 * settling::d, settling::release(s, h));
@@ -77,7 +76,7 @@ std::pair<double, double> two_way(double height, double dpdx, double dt_fluid, l
   cp.override_advice = true;
   coupling::Coupler<fluid::Piso, dem::Engine<>, FS, void_fraction::Divided, smoothing::None, coupling::ImplicitCoupling,
                     Correction>
-      c(fl, eng, cp, FS(SN{}, settling::buoyancy(), {}));
+      c(fl, eng, cp, FS(SN{}, force::Buoyancy{}, {}));
   return timed_fall(c, height);
 }
 }  // namespace

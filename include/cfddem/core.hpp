@@ -4,6 +4,7 @@
 
 #include <cfddem/core/constants.hpp>
 #include <cfddem/core/error.hpp>
+#include <cfddem/core/gravity.hpp>
 #include <cfddem/core/material.hpp>
 #include <cfddem/core/time_step.hpp>
 #include <cfddem/core/type_list.hpp>

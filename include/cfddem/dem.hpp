@@ -6,6 +6,7 @@
 #include <cfddem/dem/concepts.hpp>
 #include <cfddem/dem/contact/hertz_mindlin.hpp>
 #include <cfddem/dem/engine.hpp>
+#include <cfddem/dem/engine_params.hpp>
 #include <cfddem/dem/insert/random_insertion.hpp>
 #include <cfddem/dem/integrate/velocity_verlet.hpp>
 #include <cfddem/dem/material_table.hpp>

@@ -53,7 +53,7 @@ TEST_CASE("a warmed-up coupling step does not allocate", "[coupling][coupler][pe
     cp.override_advice = true;
     coupling::Coupler<fluid::Piso, dem::Engine<>, FS, void_fraction::Divided, smoothing::None, coupling::ImplicitCoupling,
                       correction::RegularisedStokeslet>
-        c(fl, eng, cp, FS(SN{}, settling::buoyancy(), {}, force::VirtualMass{}));
+        c(fl, eng, cp, FS(SN{}, force::Buoyancy{}, {}, force::VirtualMass{}));
     for (int k = 0; k < 3; ++k) c.step();
     Forbid f;
     for (int k = 0; k < 5; ++k) c.step();
@@ -63,7 +63,6 @@ TEST_CASE("a warmed-up coupling step does not allocate", "[coupling][coupler][pe
   SECTION("Quiescent + Engine") {
     fluid::Quiescent::Params qp;
     qp.cell_size = h;
-    qp.gravity = settling::gravity;
     fluid::Quiescent fl(s, qp);
     auto eng = settling::engine(s, 1e-5, 5e-3);
     eng.add_particle(0, 0.5 * settling::d, settling::release(s, h));

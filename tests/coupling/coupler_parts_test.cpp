@@ -141,7 +141,7 @@ TEST_CASE("observers write their series; the null observer is skipped", "[coupli
   coupling::CouplerParams cp;
   cp.dt_fluid = 1e-3;
   cp.override_advice = true;
-  coupling::Coupler<fluid::Piso, dem::Engine<>, FS> c(fl, eng, cp, FS(drag::SchillerNaumann{}, settling::buoyancy(), {}));
+  coupling::Coupler<fluid::Piso, dem::Engine<>, FS> c(fl, eng, cp, FS(drag::SchillerNaumann{}, force::Buoyancy{}, {}));
   {
     coupling::Observers obs(coupling::CsvTimeSeries((dir / "series.csv").string()),
                             coupling::VtkSeries(dir.string(), "t", 5));

@@ -28,7 +28,6 @@ coupling::FallMeasures quiescent_fall(const Forces& forces, double height, doubl
   qp.cell_size = h;
   qp.nu = settling::nu;
   qp.rho = settling::rho_f;
-  qp.gravity = settling::gravity;
   fluid::Quiescent fl(s, qp);
   auto eng = settling::engine(s, dt_dem);
   eng.add_particle(0, 0.5 * settling::d, settling::release(s, h));
@@ -61,7 +60,7 @@ TEST_CASE("isolated-particle ODE reproduces MODEL.md 13", "[coupling][coupler][o
   CHECK_THAT(khl.terminal_velocity, WithinAbs(0.1513, 0.00006));
   // Buoyancy + dynamic pressure (zero gradient in still fluid) is the same physics.
   const auto bu = coupling::settle_isolated(
-      coupling::ForceSet<SN, force::Buoyancy, force::PressureGradient<false>>(SN{}, settling::buoyancy(), {}), s);
+      coupling::ForceSet<SN, force::Buoyancy, force::PressureGradient<false>>(SN{}, force::Buoyancy{}, {}), s);
   CHECK_THAT(bu.fall_time, WithinRel(sn.fall_time, 1e-12));
   // Converged in dt: halving the step changes the fall time by far less than the 0.1 % tolerance.
   auto s2 = s;
@@ -109,7 +108,6 @@ TEST_CASE("quiescent coupled run matches the ODE to 0.1 % in fall time", "[coupl
     const geometry::Scene sc = settling::column(h, 4, height);
     fluid::Quiescent::Params qp;
     qp.cell_size = h;
-    qp.gravity = settling::gravity;
     fluid::Quiescent fl(sc, qp);
     auto eng = settling::engine(sc);
     eng.add_particle(0, 0.5 * settling::d, settling::release(sc, h));

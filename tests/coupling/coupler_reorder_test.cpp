@@ -56,7 +56,6 @@ Track settle(int reorder_every) {
   fluid::Piso fl(s, fluid::Inlet{}, settling::water(h, 1e-11, 1e-10));
   dem::EngineParams ep;
   ep.dt = 1e-5;
-  ep.gravity = settling::gravity;
   ep.skin = 0.35e-3;
   ep.reorder_every = reorder_every;
   dem::Engine<> eng(s, dem::MaterialTable({Material{settling::rho_p, 5e6, 0.25}}), ep);
@@ -72,7 +71,7 @@ Track settle(int reorder_every) {
   force::VirtualMass vm;
   coupling::Coupler<fluid::Piso, dem::Engine<>, FS, void_fraction::Divided, smoothing::None, coupling::ImplicitCoupling,
                     correction::RegularisedStokeslet>
-      c(fl, eng, cp, FS(SN{}, settling::buoyancy(), {}, vm));
+      c(fl, eng, cp, FS(SN{}, force::Buoyancy{}, {}, vm));
   c.initialize();
   for (int k = 0; k < 40; ++k) c.step();
   Track t;

@@ -277,10 +277,10 @@ TEST_CASE("momentum given to the fluid equals that taken from the particles, to 
   using SN = drag::SchillerNaumann;
   SECTION("implicit coupling, drag and virtual mass (fluid-acceleration part and inertia reaction)") {
     using FS = coupling::ForceSet<SN, force::Buoyancy, force::PressureGradient<false>, force::VirtualMass>;
-    momentum_balance_check<coupling::ImplicitCoupling>(FS(SN{}, settling::buoyancy(), {}, force::VirtualMass{}));
+    momentum_balance_check<coupling::ImplicitCoupling>(FS(SN{}, force::Buoyancy{}, {}, force::VirtualMass{}));
   }
   SECTION("explicit coupling") {
     using FS = coupling::ForceSet<SN, force::Buoyancy, force::PressureGradient<false>>;
-    momentum_balance_check<coupling::ExplicitCoupling>(FS(SN{}, settling::buoyancy(), {}));
+    momentum_balance_check<coupling::ExplicitCoupling>(FS(SN{}, force::Buoyancy{}, {}));
   }
 }

@@ -16,7 +16,10 @@ namespace settling {
 using namespace cfddem;
 
 inline constexpr double d = 1.4e-3, rho_p = 2500.0, rho_f = 1000.0, nu = 1.002e-6, g = 9.81;
-inline const Vec3 gravity(0.0, -g, 0.0);
+/// Every part (engine, fluid::Quiescent, force::Buoyancy, the ODE) keeps its default gravity, the
+/// library's one cfddem::default_gravity() = (0, -g, 0); this is it, for reading directions.
+inline const Vec3 gravity = default_gravity();
+static_assert(g == standard_gravity);
 
 /// Column of n_cross x n_cross cells of edge h and height >= height + 0.02 m, open top.
 inline geometry::Scene column(double h, int n_cross, double height) {
@@ -43,7 +46,6 @@ inline fluid::Piso::Params water(double h, double pressure_tol, double momentum_
 inline dem::Engine<> engine(const geometry::Scene& s, double dt_dem = 1e-5, double skin = 0.35e-3) {
   dem::EngineParams ep;
   ep.dt = dt_dem;
-  ep.gravity = gravity;
   ep.skin = skin;
   return dem::Engine<>(s, dem::MaterialTable({Material{rho_p, 5e6, 0.25}}), ep);
 }
@@ -80,15 +82,8 @@ inline coupling::SettlingSetup ode_setup(double height) {
   s.rho_p = rho_p;
   s.rho_f = rho_f;
   s.nu = nu;
-  s.gravity = gravity;
   s.fall_height = height;
   return s;
-}
-
-inline force::Buoyancy buoyancy() {
-  force::Buoyancy::Params p;
-  p.gravity = gravity;
-  return force::Buoyancy(p);
 }
 
 }  // namespace settling

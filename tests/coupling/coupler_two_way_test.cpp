@@ -38,7 +38,7 @@ TwoWay two_way(double dpdx) {
   cp.override_advice = true;  // V_cell / V_p = 2.6 at d/dx = 0.9 (warned, below CFDEMcoupling's 3)
   coupling::Coupler<fluid::Piso, dem::Engine<>, FS, void_fraction::Divided, smoothing::None, coupling::ImplicitCoupling,
                     Correction>
-      c(fl, eng, cp, FS(SN{}, settling::buoyancy(), {}));
+      c(fl, eng, cp, FS(SN{}, force::Buoyancy{}, {}));
   const double y0 = eng.positions()(1, 0);
   std::vector<double> t{0.0}, dist{0.0}, speed{0.0};
   double wake = 0.0;
@@ -60,7 +60,7 @@ TwoWay two_way(double dpdx) {
 
 TEST_CASE("two-way settling: self-induced error grows with d/dx, the correction removes it",
           "[coupling][coupler][two_way]") {
-  const double ode = coupling::settle_isolated(FS(SN{}, settling::buoyancy(), {}), settling::ode_setup(height)).fall_time;
+  const double ode = coupling::settle_isolated(FS(SN{}, force::Buoyancy{}, {}), settling::ode_setup(height)).fall_time;
   const TwoWay u3 = two_way<correction::None>(0.3), u6 = two_way<correction::None>(0.6),
                u9 = two_way<correction::None>(0.9);
   const TwoWay c3 = two_way<correction::RegularisedStokeslet>(0.3), c6 = two_way<correction::RegularisedStokeslet>(0.6),

@@ -27,8 +27,10 @@ TEST_CASE("quiescent fluid: zero velocity and hydrostatic pressure gradient", "[
   fluid::Quiescent q(unit_box(), fluid::Quiescent::Params{0.001});
   const Vec3 x(0.004, 0.013, 0.002);
   CHECK(q.velocity_at(x).norm() == 0.0);
-  CHECK(q.pressure_gradient_at(x).y() == Approx(-9.80665));
-  CHECK(q.pressure_at(Vec3(0.0, 0.01, 0.0)) == Approx(-0.0980665));
+  // default gravity: the library's one, (0, -9.81, 0) m/s^2; p = g.x = -9.81 * 0.01 at y = 1 cm
+  CHECK(q.gravity() == default_gravity());
+  CHECK(q.pressure_gradient_at(x).y() == Approx(-9.81));
+  CHECK(q.pressure_at(Vec3(0.0, 0.01, 0.0)) == Approx(-0.0981));
   CHECK(q.cells().size() == 10 * 20 * 10);
   q.step(0.1);
   CHECK(q.time() == Approx(0.1));

@@ -40,6 +40,7 @@
 #pragma once
 
 #include <cfddem/core/error.hpp>
+#include <cfddem/core/gravity.hpp>
 #include <cfddem/core/types.hpp>
 #include <cfddem/core/validate.hpp>
 #include <cfddem/coupling/force_set.hpp>
@@ -255,9 +256,12 @@ class Coupler {
   // ---- the loop ----
 
   /// Computes the coupling data for the initial state (steps 2-4 without a fluid step), gathers the
-  /// time-step advice and refuses out-of-bounds settings (unless override_advice). Called by the
+  /// time-step advice and refuses out-of-bounds settings (unless override_advice). Throws
+  /// InvalidArgument, naming both vectors, when the DEM, the fluid and the force models that use
+  /// gravity do not all use the same one (core/gravity.hpp). Called by the
   /// first step() if the user did not. Postcondition: initialized().
   void initialize() {
+    check_gravity_();
     couple_();
     build_advice_();
     if (p_.print_advice) std::fputs(advice_.table().c_str(), stderr);
@@ -616,6 +620,15 @@ class Coupler {
       te.col(p).setZero();
       xa[p] = m_add_[p] / m[p];
     }
+  }
+
+  /// Every part that uses gravity (the DEM, the fluid, each force model) must use the same vector.
+  void check_gravity_() const {
+    GravityCheck g("Coupler");
+    g.add("the DEM engine", dem_).add("the fluid '" + std::string(Fluid::name) + "'", fluid_);
+    forces_.for_each([&](const auto& m) {
+      g.add("the force model '" + std::string(std::remove_cvref_t<decltype(m)>::name) + "'", m);
+    });
   }
 
   void build_advice_() {

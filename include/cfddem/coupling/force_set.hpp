@@ -113,6 +113,12 @@ class ForceSet : private detail::Slots<std::index_sequence_for<Ms...>, Ms...> {
     return static_cast<const detail::Slot<I, M>&>(*this).model;
   }
 
+  /// Calls f(model) for each model, in list order (for checks over the whole set, e.g. gravity).
+  template <class F>
+  void for_each(F&& f) const {
+    [&]<std::size_t... I>(std::index_sequence<I...>) { (f(get<I>()), ...); }(std::index_sequence_for<Ms...>{});
+  }
+
   /// All models for one particle. Fields of `in` that no model needs are not read.
   [[nodiscard]] ParticleForces evaluate(const force::ForceInput& in) const noexcept {
     ParticleForces out;

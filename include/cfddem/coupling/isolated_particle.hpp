@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cfddem/core/constants.hpp>
+#include <cfddem/core/gravity.hpp>
 #include <cfddem/core/types.hpp>
 #include <cfddem/core/validate.hpp>
 #include <cfddem/coupling/force_set.hpp>
@@ -19,6 +20,8 @@
 #include <cmath>
 #include <cstddef>
 #include <optional>
+#include <string>
+#include <type_traits>
 #include <vector>
 
 namespace cfddem::coupling {
@@ -29,7 +32,7 @@ struct SettlingSetup {
   double rho_p = 2500.0;               ///< particle density [kg/m^3]
   double rho_f = 1000.0;               ///< fluid density [kg/m^3]
   double nu = 1.002e-6;                ///< kinematic viscosity [m^2/s]
-  Vec3 gravity{0.0, -9.81, 0.0};       ///< [m/s^2]
+  Vec3 gravity = default_gravity();    ///< [m/s^2]; the force models that use gravity must use the same
   double fall_height = 0.4;            ///< timed fall [m]
   double dt = 1e-5;                    ///< integration step [s]
   double t_max = 60.0;                 ///< give up after this [s]
@@ -97,9 +100,17 @@ struct HydrostaticGradP<ForceSet<Ms...>> {
 /// Integrates the isolated-particle ODE for the models of @p forces (a coupling::ForceSet) with RK4
 /// (the history force, if on, is advanced once per step with the slip at the step start and held over
 /// the step: first order in its own part, the exact window at dt = s.dt). Returns the fall measures.
+/// Throws InvalidArgument when a force model (force::Buoyancy) uses another gravity than @p s.
 template <class Forces>
 [[nodiscard]] FallMeasures settle_isolated(const Forces& forces, const SettlingSetup& s) {
   s.validate();
+  {
+    GravityCheck g("settle_isolated");
+    g.add_vector("SettlingSetup", s.gravity);
+    forces.for_each([&](const auto& m) {
+      g.add("the force model '" + std::string(std::remove_cvref_t<decltype(m)>::name) + "'", m);
+    });
+  }
   const double vol = pi * s.d * s.d * s.d / 6.0;
   const double m = s.rho_p * vol;
   const Vec3 gdir = s.gravity.normalized();

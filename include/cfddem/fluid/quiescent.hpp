@@ -5,6 +5,7 @@
 /// fields are accepted (and kept for output) but change nothing: one-way settling in still fluid.
 #pragma once
 
+#include <cfddem/core/gravity.hpp>
 #include <cfddem/core/types.hpp>
 #include <cfddem/core/validate.hpp>
 #include <cfddem/fluid/concepts.hpp>
@@ -24,11 +25,12 @@ class Quiescent {
     double cell_size = 0.0;                ///< cubic cell edge [m]
     double nu = 1.002e-6;                  ///< kinematic viscosity [m^2/s]
     double rho = 1000.0;                   ///< density [kg/m^3]
-    Vec3 gravity = Vec3(0.0, -9.80665, 0.0);  ///< [m/s^2]; grad p = gravity
+    Vec3 gravity = default_gravity();  ///< [m/s^2]; grad p = gravity (the coupler checks it against the DEM's)
     void validate() const {
       require_positive("Quiescent::Params", "cell_size", cell_size, "m");
       require_positive("Quiescent::Params", "nu", nu, "m^2/s");
       require_positive("Quiescent::Params", "rho", rho, "kg/m^3");
+      require(gravity.allFinite(), "Quiescent::Params", "gravity must be finite");
     }
   };
   Quiescent(const geometry::Scene& scene, const Params& p)
@@ -38,6 +40,8 @@ class Quiescent {
 
   [[nodiscard]] CellGridView cells() const noexcept { return grid_.view(); }
   [[nodiscard]] const Grid& grid() const noexcept { return grid_; }
+  /// The gravity the hydrostatic pressure holds [m/s^2] (core/gravity.hpp: compared with the other parts').
+  [[nodiscard]] Vec3 gravity() const noexcept { return prm_.gravity; }
   [[nodiscard]] Index locate(const Vec3& x) const noexcept { return grid_.locate(x); }
   [[nodiscard]] Vec3 velocity_at(const Vec3&) const noexcept { return Vec3::Zero(); }
   [[nodiscard]] Vec3 pressure_gradient_at(const Vec3&) const noexcept { return prm_.gravity; }

@@ -55,9 +55,14 @@ TEST_CASE("virtual mass: fluid-acceleration force and the DEM's added mass", "[m
 
 TEST_CASE("buoyancy equals the hydrostatic pressure-gradient force", "[models][force][buoyancy]") {
   ForceInput in;
-  CHECK_THAT(Buoyancy{}.force(in).z(), WithinRel(5.136504e-6, 1e-6));
+  const Buoyancy down_z(Buoyancy::Params{Vec3(0, 0, -9.81)});
+  CHECK_THAT(down_z.force(in).z(), WithinRel(5.136504e-6, 1e-6));
   in.grad_p = Vec3(0, 0, -9.81 * 1000.0);  // hydrostatic: grad p = rho g
-  CHECK_THAT(Buoyancy{}.force(in).z(), WithinRel(PressureGradient<>{}.force(in).z(), 1e-15));
+  CHECK_THAT(down_z.force(in).z(), WithinRel(PressureGradient<>{}.force(in).z(), 1e-15));
+  // the default is the library's one gravity, (0, -9.81, 0): the same force along +y
+  CHECK(Buoyancy{}.params().gravity == cfddem::default_gravity());
+  CHECK_THAT(Buoyancy{}.force(in).y(), WithinRel(5.136504e-6, 1e-6));
+  CHECK(Buoyancy{}.force(in).z() == 0.0);
   const Buoyancy b(Buoyancy::Params{Vec3(0, -1.62, 0)});  // Moon, y up
   CHECK_THAT(b.force(in).y(), WithinRel(1000.0 * 5.235988e-10 * 1.62, 1e-6));
   REQUIRE_THROWS_WITH(Buoyancy(Buoyancy::Params{Vec3(0, 0, NAN)}), Catch::Contains("gravity must be finite"));

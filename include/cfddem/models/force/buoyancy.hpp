@@ -2,7 +2,7 @@
 /// @file buoyancy.hpp  Archimedes buoyancy F = -rho_f V_p g.
 #pragma once
 
-#include <cfddem/core/constants.hpp>
+#include <cfddem/core/gravity.hpp>
 #include <cfddem/core/validate.hpp>
 #include <cfddem/models/force/concepts.hpp>
 
@@ -11,11 +11,13 @@ namespace cfddem::force {
 /// Archimedes: F = -rho_f V_p g (CFDEMcoupling Archimedes without its scaleDrag quirk).
 /// Use it when the fluid pressure is dynamic (no hydrostatic head). A ForceSet listing it together
 /// with PressureGradient<true> (hydrostatic pressure) does not compile: buoyancy would count twice.
+/// Its gravity defaults to cfddem::default_gravity(); the coupler refuses one that differs from the
+/// DEM's or the fluid's (core/gravity.hpp).
 struct Buoyancy {
   static constexpr std::string_view name = "buoyancy";
   static constexpr bool provides_buoyancy = true;
   struct Params {
-    Vec3 gravity{0.0, 0.0, -standard_gravity};  ///< gravitational acceleration [m/s^2]
+    Vec3 gravity = default_gravity();  ///< gravitational acceleration [m/s^2]
     void validate() const {
       require(gravity.allFinite(), "Buoyancy::Params", "gravity must be finite");
     }
