@@ -19,9 +19,9 @@ using namespace cfddem;
 
 /// The study's force models (CFDEMcoupling names): KochHillDrag (implicit), gradPForce, viscForce,
 /// MeiLift with second-order terms, virtualMassForce. The fluid carries no gravity, so its pressure
-/// is the dynamic one: PressureGradient<false> plus Buoyancy for the hydrostatic part.
-using Forces = coupling::ForceSet<drag::KochHillLadd, force::PressureGradient<false>, force::Buoyancy, force::Viscous,
-                                  lift::LothDorganSecondOrder, force::VirtualMass>;
+/// is the dynamic one: PressureGradient<false> plus Buoyancy for the hydrostatic part (the coupler
+/// checks both at compile time against the fluid's pressure_includes_hydrostatic).
+using Forces = coupling::DuctCavityForces;
 using Smoothing = smoothing::ConstantDiffusion;
 template <class Fluid, class Engine>
 using Coupled = coupling::Coupler<Fluid, Engine, Forces, void_fraction::Divided, Smoothing>;
@@ -111,11 +111,12 @@ void configure(Sim& sim, const Configuration& c) {
                                         : coupling::ParticleVelocityAverage::drag_weighted;
 }
 
+/// The force models; only the buoyancy has a parameter here, its gravity (the engine's, from the same
+/// configuration value: the coupler refuses the two if they differ).
 inline Forces forces(const Configuration& c) {
   force::Buoyancy::Params bp;
   bp.gravity = Vec3(0.0, -c.num("gravity"), 0.0);
-  return Forces(drag::KochHillLadd{}, force::PressureGradient<false>{}, force::Buoyancy(bp), force::Viscous{},
-                lift::LothDorganSecondOrder{}, force::VirtualMass{});
+  return Forces(force::Buoyancy(bp));
 }
 
 inline Smoothing::Params smoothing_params(const Configuration& c) {

@@ -2,6 +2,7 @@
 /// @file core.hpp  Umbrella header of the core layer.
 #pragma once
 
+#include <cfddem/core/arithmetic.hpp>
 #include <cfddem/core/constants.hpp>
 #include <cfddem/core/error.hpp>
 #include <cfddem/core/gravity.hpp>

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
-// Must NOT compile: ForceSet only takes drag laws and force laws; anything else is rejected with a
-// sentence naming both concepts. The control (-DCFDDEM_COMPILE_FAIL_CONTROL) lists a force law.
+// Must NOT compile: ForceSet only takes drag laws and force laws; a type with neither beta() nor
+// force() is rejected with a sentence naming both concepts. The control
+// (-DCFDDEM_COMPILE_FAIL_CONTROL) lists a force law.
 #include <cfddem/coupling/force_set.hpp>
 #include <cfddem/models/force/concepts.hpp>
 
@@ -8,7 +9,7 @@
 using Model = cfddem::force::NoOp;
 #else
 struct Model {
-  double force(double) const { return 0.0; }
+  double value() const { return 0.0; }
 };
 #endif
 

@@ -3,6 +3,8 @@
 // when the DEM, the fluid and the force models disagree, accepted when they agree).
 #include "coupler_settling.hpp"
 
+#include <cfddem/fluid/cartesian/collocated_piso.hpp>
+
 #include <catch2/catch.hpp>
 
 #include <string>
@@ -128,4 +130,20 @@ TEST_CASE("GravityCheck: equal to round-off passes, anything else names both par
   GravityCheck none("Owner");
   none.add("a drag law", SN{});
   CHECK_FALSE(none.common().has_value());
+}
+
+TEST_CASE("each fluid declares what its pressure holds; the force sets that fit it compose", "[coupling][pressure]") {
+  STATIC_REQUIRE_FALSE(fluid::Piso::pressure_includes_hydrostatic);  // no gravity in the PISO fluids
+  STATIC_REQUIRE_FALSE(fluid::CollocatedPiso::pressure_includes_hydrostatic);
+  STATIC_REQUIRE(fluid::Quiescent::pressure_includes_hydrostatic);  // grad p = g
+  using coupling::detail::CompositionCheck;
+  // the duct-cavity set (dynamic pressure plus Archimedes) over both PISO solvers
+  STATIC_REQUIRE(CompositionCheck<fluid::Piso, coupling::DuctCavityForces>::value);
+  STATIC_REQUIRE(CompositionCheck<fluid::CollocatedPiso, coupling::DuctCavityForces>::value);
+  // the hydrostatic pressure gradient alone over the quiescent fluid; the settling set over either
+  STATIC_REQUIRE(CompositionCheck<fluid::Quiescent, coupling::ForceSet<SN, force::PressureGradient<true>>>::value);
+  STATIC_REQUIRE(CompositionCheck<fluid::Quiescent, coupling::SettlingForces<>>::value);
+  STATIC_REQUIRE(CompositionCheck<fluid::Piso, coupling::SettlingForces<>>::value);
+  // the wrong pairings (PressureGradient<true> over Piso, <false> over Quiescent, a field that does
+  // not say) do not compile: tests/compile_fail/pressure_gradient_*.cpp
 }

@@ -26,6 +26,7 @@ using Catch::Matchers::WithinRel;
 namespace {
 constexpr double a = 2.0, b = 3.0, tc = 1e-3;
 struct Ramp {
+  static constexpr bool pressure_includes_hydrostatic = false;  // no gravity here: a dynamic pressure
   Vec3 velocity(const Vec3&, double t) const { return Vec3(0.0, 0.0, a * t); }
   Vec3 pressure_gradient(const Vec3&, double t) const { return Vec3(0.0, 0.0, b * t); }
 };

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // ForceSet<Models...>: sums, compile-time input flags, only the needed inputs gathered, empty models
-// cost no storage, no-op models skipped, the buoyancy double count rejected (compile_fail/).
+// cost no storage, no-op models skipped, models set by type, drag::Sum, a user's float-returning
+// drag law; the refusals (buoyancy twice, two drag laws, a model missing a requirement) are
+// compile-fail tests (tests/compile_fail/).
 #include <cfddem/coupling/force_set.hpp>
 #include <cfddem/models.hpp>
 
@@ -14,6 +16,15 @@ using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
 namespace {
+/// A user's drag law returning float (any arithmetic type is accepted): Stokes, 3 pi rho nu d.
+struct FloatStokes {
+  static constexpr std::string_view name = "float_stokes";
+  [[nodiscard]] float beta(const drag::DragInput& in) const noexcept {
+    return static_cast<float>(3.0 * pi * in.rho_f * in.nu * in.d);
+  }
+};
+static_assert(drag::DragLaw<FloatStokes>);
+
 using Study = ForceSet<drag::KochHillLadd, lift::LothDorgan, force::PressureGradient<>, force::Viscous, force::VirtualMass>;
 
 force::ForceInput sample_input() {
@@ -139,9 +150,53 @@ TEST_CASE("ForceSet keeps model parameters", "[coupling][force_set]") {
 TEST_CASE("named force sets list the models they say", "[coupling][force_set]") {
   using cfddem::coupling::DuctCavityForces;
   using cfddem::coupling::SettlingForces;
-  STATIC_REQUIRE(DuctCavityForces::size == 4);
+  STATIC_REQUIRE(DuctCavityForces::size == 6);
   STATIC_REQUIRE(DuctCavityForces::needs_vorticity);          // Mei lift
   STATIC_REQUIRE(DuctCavityForces::needs_pressure_gradient);  // model A pressure force
+  STATIC_REQUIRE(DuctCavityForces::needs_viscous_stress);     // the study's viscForce
+  // a fluid without gravity: the dynamic-pressure gradient plus Archimedes
+  STATIC_REQUIRE(DuctCavityForces::contains<force::PressureGradient<false>>);
+  STATIC_REQUIRE(DuctCavityForces::contains<force::Buoyancy>);
+  STATIC_REQUIRE_FALSE(DuctCavityForces::contains<force::PressureGradient<true>>);
   STATIC_REQUIRE(SettlingForces<>::size == 3);
   STATIC_REQUIRE_FALSE(SettlingForces<>::needs_vorticity);    // nothing gathers vorticity for it
+}
+
+TEST_CASE("ForceSet: one model's parameters by type, the others default", "[coupling][force_set]") {
+  using Set = ForceSet<drag::Gidaspow, force::Buoyancy, force::PressureGradient<false>>;
+  const force::Buoyancy moon(force::Buoyancy::Params{Vec3(0, -1.62, 0)});
+  const Set only_buoyancy(moon);
+  CHECK(only_buoyancy.get<force::Buoyancy>().params().gravity == Vec3(0, -1.62, 0));
+  CHECK(only_buoyancy.get<drag::Gidaspow>().params().cd_cap == drag::Gidaspow::Params{}.cd_cap);
+  CHECK(&only_buoyancy.get<force::Buoyancy>() == &only_buoyancy.get<1>());  // by type or by index: one object
+  const Set any_order(moon, drag::Gidaspow(drag::Gidaspow::Params{0.8, 1.0, false, 0.1}));
+  CHECK_FALSE(any_order.get<drag::Gidaspow>().params().cd_cap);
+  CHECK(any_order.get<force::Buoyancy>().params().gravity.y() == -1.62);
+  Set assigned;
+  assigned.get<force::Buoyancy>() = moon;
+  // rho_f V_p g with V_p = pi (1 mm)^3 / 6 = 5.235988e-10 m^3: 1000 * 5.235988e-10 * 1.62 = 8.482300e-7 N
+  CHECK_THAT(assigned.evaluate(force::ForceInput{}).force.y(), WithinRel(8.482300e-7, 1e-6));
+  STATIC_REQUIRE(Set::contains<force::Buoyancy>);
+  STATIC_REQUIRE_FALSE(Set::contains<drag::Stokes>);
+}
+
+TEST_CASE("drag::Sum: more than one drag law only when the sum is asked for", "[coupling][force_set][drag]") {
+  const force::ForceInput in = sample_input();
+  // Stokes: 3 pi rho nu d = 3 pi 1000 1e-6 1e-3 = 9.424778e-6 kg/s
+  const auto twice = ForceSet<drag::Sum<drag::Stokes, drag::Stokes>>{}.evaluate(in);
+  CHECK_THAT(twice.beta, WithinRel(2.0 * 9.424778e-6, 1e-6));
+  const double sn = drag::SchillerNaumann{}.beta(drag_input(in));
+  const auto mixed = ForceSet<drag::Sum<drag::Stokes, drag::SchillerNaumann>, force::NoOp>{}.evaluate(in);
+  CHECK_THAT(mixed.beta, WithinRel(9.424778e-6 + sn, 1e-6));
+  STATIC_REQUIRE(drag::DragLaw<drag::Sum<drag::Stokes, drag::Gidaspow, drag::DiFelice>>);
+  // each law keeps its parameters
+  const drag::Sum<drag::Stokes, drag::Gidaspow> s(drag::Stokes{}, drag::Gidaspow(drag::Gidaspow::Params{0.8, 1.0, false, 0.1}));
+  CHECK_FALSE(s.get<1>().params().cd_cap);
+}
+
+TEST_CASE("a user's drag law may return float", "[coupling][force_set][drag]") {
+  const force::ForceInput in = sample_input();
+  const auto r = ForceSet<FloatStokes>{}.evaluate(in);
+  CHECK_THAT(r.beta, WithinRel(9.424778e-6, 1e-6));  // float precision, 3 pi rho nu d as above
+  CHECK_THAT(drag::force(FloatStokes{}, drag_input(in)).x(), WithinRel(9.424778e-6 * 0.01, 1e-6));
 }

@@ -43,6 +43,7 @@
 #include <cfddem/core/gravity.hpp>
 #include <cfddem/core/types.hpp>
 #include <cfddem/core/validate.hpp>
+#include <cfddem/coupling/composition_checks.hpp>
 #include <cfddem/coupling/force_set.hpp>
 #include <cfddem/coupling/momentum.hpp>
 #include <cfddem/coupling/particle_remap.hpp>
@@ -205,9 +206,8 @@ template <fluid::FluidSolver Fluid, dem::DemEngine Dem, class Forces,
           correction::UndisturbedVelocityCorrection Correction = correction::None>
 class Coupler {
   using Models = detail::ForceSetModels<Forces>;
-  static_assert(!Forces::needs_viscous_stress || fluid::ViscousStressQuery<Fluid>,
-                "Coupler: a force law of the ForceSet reads the viscous stress (force::Viscous) but the fluid "
-                "solver has no viscous_stress_divergence_at(x) (fluid::ViscousStressQuery)");
+  // the fluid's optional queries and pressure meaning against the force models (composition_checks.hpp)
+  static_assert(detail::CompositionCheck<Fluid, Forces>::value);
   static_assert(detail::is_implicit_coupling_v<MomentumCoupling> || detail::is_explicit_coupling_v<MomentumCoupling>,
                 "Coupler: MomentumCoupling must be coupling::ImplicitCoupling or coupling::ExplicitCoupling (or "
                 "provide the same assemble())");
@@ -395,12 +395,12 @@ class Coupler {
     if constexpr (force::is_noop_v<M>) {
       (void)m;
     } else if constexpr (drag::DragLaw<M>) {
-      out.beta += m.beta(drag_input(in));
+      out.beta += static_cast<double>(m.beta(drag_input(in)));
     } else {
       const Vec3 f = m.force(in);
       out.force += f;
       if constexpr (detail::reacts_on_fluid_v<M>) out.reacted += f;
-      if constexpr (force::has_added_mass_v<M>) out.added_mass += m.added_mass(in);
+      if constexpr (force::has_added_mass_v<M>) out.added_mass += static_cast<double>(m.added_mass(in));
     }
   }
   /// The added mass the DEM integrates with (CouplerParams::dem_added_mass_ratio).

@@ -72,20 +72,68 @@ struct Slots<std::index_sequence<I...>, Ms...> : Slot<I, Ms>... {
   Slots() = default;
   explicit Slots(const Ms&... ms) : Slot<I, Ms>{ms}... {}
 };
+
+/// How many of Ts are M.
+template <class M, class... Ts>
+inline constexpr std::size_t count_of_v = (std::size_t{0} + ... + (std::is_same_v<M, Ts> ? 1 : 0));
+
+/// The argument of type M among @p given, or a default M.
+template <class M, class... Given>
+[[nodiscard]] M model_or_default(const Given&... given) {
+  if constexpr (count_of_v<M, Given...> == 1) return std::get<const M&>(std::forward_as_tuple(given...));
+  else return M{};
+}
+
+/// What a model looks like it is meant to be, before checking it against that concept.
 template <class M>
-inline constexpr bool is_force_model_v = drag::DragLaw<M> || force::ForceLaw<M>;
+concept HasBetaMember = requires { &M::beta; } || requires(const M& m, const drag::DragInput& in) { m.beta(in); };
+template <class M>
+concept HasForceMember = requires { &M::force; } || requires(const M& m, const force::ForceInput& in) { m.force(in); };
+
+// A model is checked against the concept it looks like (a beta() member: DragLaw, a force() member:
+// ForceLaw) by calling a function constrained on that concept: the compiler then names the
+// requirement the model misses (a missing noexcept, the return type, the name), as it does for
+// Coupler's FluidSolver and DemEngine parameters.
+template <drag::DragLaw M>
+constexpr bool model_satisfies_DragLaw() { return true; }
+template <force::ForceLaw M>
+constexpr bool model_satisfies_ForceLaw() { return true; }
+template <class>
+inline constexpr bool always_false_v = false;
+
+template <class M>
+constexpr bool check_model() {
+  if constexpr (HasBetaMember<M>) {
+    return model_satisfies_DragLaw<M>();
+  } else if constexpr (HasForceMember<M>) {
+    return model_satisfies_ForceLaw<M>();
+  } else {
+    static_assert(always_false_v<M>,
+                  "ForceSet: every model must satisfy cfddem::drag::DragLaw (a beta(const drag::DragInput&)) or "
+                  "cfddem::force::ForceLaw (a force(const force::ForceInput&); lift laws are ForceLaws): this model "
+                  "has neither beta() nor force()");
+    return false;
+  }
+}
 }  // namespace detail
 
 /// A compile-time list of force models. Each model is a drag::DragLaw (adds to beta) or a
-/// force::ForceLaw (lift laws included; adds to the explicit force). A model left out costs nothing:
-/// no storage (empty models occupy no bytes, [[no_unique_address]]), no branch, no input gathered;
-/// models declaring is_noop are skipped at compile time. Loops over the models are fold expressions.
-/// Basset history is not listed here (it has per-particle state): see force::BassetHistory.
+/// force::ForceLaw (lift laws included; adds to the explicit force); a model that fails its concept
+/// is reported with the requirement it misses. At most one drag law (drag::Sum<A, B> for a sum). A
+/// model left out costs nothing: no storage (empty models occupy no bytes, [[no_unique_address]]),
+/// no branch, no input gathered; models declaring is_noop are skipped at compile time. Loops over
+/// the models are fold expressions. Basset history is not listed here (it has per-particle state):
+/// see force::BassetHistory.
+///
+/// Construction: ForceSet() (every model default), ForceSet(m1, m2, ...) (every model, in list
+/// order), or ForceSet(some models, any order, by type), the others default:
+///   DuctCavityForces f(drag::KochHillLadd(p));   f.get<force::VirtualMass>() = force::VirtualMass(q);
 template <class... Ms>
 class ForceSet : private detail::Slots<std::index_sequence_for<Ms...>, Ms...> {
-  static_assert((detail::is_force_model_v<Ms> && ...),
-                "ForceSet: every model must satisfy cfddem::drag::DragLaw or cfddem::force::ForceLaw "
-                "(lift laws are ForceLaws)");
+  static_assert((detail::check_model<Ms>() && ...));
+  static_assert(((drag::DragLaw<Ms> ? 1 : 0) + ... + 0) <= 1,
+                "ForceSet: more than one drag law: their coefficients would be summed, and each already is the "
+                "whole drag. List one drag law, or wrap the laws in drag::Sum<A, B> if a sum is really meant");
   static_assert(((force::provides_buoyancy_v<Ms> ? 1 : 0) + ... + 0) <= 1,
                 "ForceSet: buoyancy counted twice: force::Buoyancy together with force::PressureGradient<true> "
                 "(a pressure that includes the hydrostatic head). Use PressureGradient<false> with Buoyancy, or drop "
@@ -103,8 +151,13 @@ class ForceSet : private detail::Slots<std::index_sequence_for<Ms...>, Ms...> {
   static constexpr bool has_drag = (drag::DragLaw<Ms> || ...);
 
   ForceSet() = default;
-  /// Models with parameters, in list order.
+  /// Every model, in list order.
   explicit ForceSet(const Ms&... ms) : Base(ms...) {}
+  /// Some models, in any order, each given once by its type; the others are default-constructed.
+  template <class... Given>
+    requires(sizeof...(Given) > 0 && sizeof...(Given) <= sizeof...(Ms) &&
+             ((detail::count_of_v<Given, Ms...> == 1) && ...) && ((detail::count_of_v<Given, Given...> == 1) && ...))
+  explicit ForceSet(const Given&... given) : Base(detail::model_or_default<Ms>(given...)...) {}
 
   /// The I-th model.
   template <std::size_t I>
@@ -112,6 +165,29 @@ class ForceSet : private detail::Slots<std::index_sequence_for<Ms...>, Ms...> {
     using M = std::tuple_element_t<I, std::tuple<Ms...>>;
     return static_cast<const detail::Slot<I, M>&>(*this).model;
   }
+  template <std::size_t I>
+  [[nodiscard]] auto& get() noexcept {
+    using M = std::tuple_element_t<I, std::tuple<Ms...>>;
+    return static_cast<detail::Slot<I, M>&>(*this).model;
+  }
+  /// The model of type M (listed once): forces.get<drag::KochHillLadd>().params(), or assign a new
+  /// model to change its parameters, forces.get<drag::KochHillLadd>() = drag::KochHillLadd(p) (the
+  /// constructor validates them and computes the derived constants).
+  template <class M>
+    requires(detail::count_of_v<M, Ms...> >= 1)
+  [[nodiscard]] const M& get() const noexcept {
+    static_assert(detail::count_of_v<M, Ms...> == 1, "ForceSet::get<M>(): M is listed more than once; use get<I>()");
+    return get<index_of<M>()>();
+  }
+  template <class M>
+    requires(detail::count_of_v<M, Ms...> >= 1)
+  [[nodiscard]] M& get() noexcept {
+    static_assert(detail::count_of_v<M, Ms...> == 1, "ForceSet::get<M>(): M is listed more than once; use get<I>()");
+    return get<index_of<M>()>();
+  }
+  /// Whether the set lists M.
+  template <class M>
+  static constexpr bool contains = detail::count_of_v<M, Ms...> > 0;
 
   /// Calls f(model) for each model, in list order (for checks over the whole set, e.g. gravity).
   template <class F>
@@ -198,11 +274,18 @@ class ForceSet : private detail::Slots<std::index_sequence_for<Ms...>, Ms...> {
     if constexpr (force::is_noop_v<M>) {
       (void)m;
     } else if constexpr (drag::DragLaw<M>) {
-      out.beta += m.beta(drag_input(in));
+      out.beta += static_cast<double>(m.beta(drag_input(in)));
     } else {
       out.force += m.force(in);
-      if constexpr (force::has_added_mass_v<M>) out.added_mass += m.added_mass(in);
+      if constexpr (force::has_added_mass_v<M>) out.added_mass += static_cast<double>(m.added_mass(in));
     }
+  }
+  template <class M>
+  static constexpr std::size_t index_of() {
+    constexpr bool match[] = {std::is_same_v<M, Ms>...};
+    std::size_t i = 0;
+    while (!match[i]) ++i;
+    return i;
   }
 };
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-/// @file force_sets.hpp  Named force sets for common scenes (STYLE.md: "offer named aliases").
+/// @file force_sets.hpp  Named force sets for common scenes.
 #pragma once
 
 #include <cfddem/coupling/force_set.hpp>
@@ -7,24 +7,31 @@
 #include <cfddem/models/drag/schiller_naumann.hpp>
 #include <cfddem/models/force/buoyancy.hpp>
 #include <cfddem/models/force/pressure_gradient.hpp>
+#include <cfddem/models/force/viscous.hpp>
 #include <cfddem/models/force/virtual_mass.hpp>
 #include <cfddem/models/lift/mei.hpp>
 
 namespace cfddem::coupling {
 
-/// Drag only: the cheapest two-way coupled set.
+/// Drag only: the cheapest two-way coupled set (no buoyancy: for a gas, or a fluid whose pressure
+/// the particles do not feel).
 template <class Drag>
 using DragOnly = ForceSet<Drag>;
 
-/// The duct-cavity study's models (shared/scenes/duct-cavity.md, "Coupling models"), model A with a
-/// pressure that carries the hydrostatic head: Koch-Hill-Ladd drag, Mei (Loth-Dorgan) lift with the
-/// second-order terms, pressure gradient, virtual mass. The study's viscous force is not listed: the
-/// FluidSolver concept has no viscous-stress query yet, and the Coupler rejects force::Viscous.
-using DuctCavityForces =
-    ForceSet<drag::KochHillLadd, lift::LothDorganSecondOrder, force::PressureGradient<true>, force::VirtualMass>;
+/// The duct-cavity study's models (docs/validation.md, "The study's set-up"; CFDEMcoupling names
+/// KochHillDrag, gradPForce, viscForce, MeiLift with the second-order terms, virtualMassForce), for
+/// a fluid that carries no gravity (fluid::Piso, fluid::CollocatedPiso: the pressure is dynamic):
+/// PressureGradient<false> plus Buoyancy for the hydrostatic part. force::Viscous reads the fluid's
+/// viscous_stress_divergence_at(x) (fluid::ViscousStressQuery; both PISO solvers have it). The
+/// coupler does not compile this set over a fluid whose pressure includes the hydrostatic head.
+/// examples/duct_cavity uses it: DuctCavityForces(force::Buoyancy(p)) sets the one model with
+/// parameters (its gravity), the others default.
+using DuctCavityForces = ForceSet<drag::KochHillLadd, force::PressureGradient<false>, force::Buoyancy, force::Viscous,
+                                  lift::LothDorganSecondOrder, force::VirtualMass>;
 
-/// A sphere settling in still fluid whose pressure has no hydrostatic head (fluid::Quiescent):
-/// drag, Archimedes buoyancy, virtual mass.
+/// A sphere settling in still fluid: drag, Archimedes buoyancy, virtual mass. No pressure-gradient
+/// force, so it suits a fluid with a dynamic pressure (fluid::Piso) and one with the hydrostatic
+/// head (fluid::Quiescent) alike: Buoyancy gives the hydrostatic part in both.
 template <class Drag = drag::SchillerNaumann>
 using SettlingForces = ForceSet<Drag, force::Buoyancy, force::VirtualMass>;
 

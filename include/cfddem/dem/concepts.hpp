@@ -28,7 +28,9 @@ struct TimeStepLimits {
 /// A DEM engine the coupler can drive. All fields are structure of arrays, one column/entry per
 /// particle index i in [0, particle_count()); indices may change between calls of step() (removal,
 /// reordering), so the coupler re-reads the views after each step() call and follows its
-/// per-particle state (history force, correction memory) by the stable ids.
+/// per-particle state (history force, correction memory) by the stable ids. An engine that applies
+/// gravity says which with `Vec3 gravity() const` or `params().gravity` (dem::Engine): the coupler
+/// checks it against the fluid's and the force models' (core/gravity.hpp).
 template <class E>
 concept DemEngine = requires(E e, const E ce, int n) {
   { ce.particle_count() } -> std::convertible_to<Index>;              // number of particles now

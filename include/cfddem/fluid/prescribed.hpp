@@ -7,7 +7,9 @@
 ///   Vec3 pressure_gradient(const Vec3& x, double t) const;  // kinematic grad p [m/s^2]
 /// The vorticity and DU/Dt = dU/dt + (U.grad)U are formed by central differences of velocity()
 /// with step delta (exact for fields quadratic in space and time). The field is a template
-/// parameter, so queries inline (nothing virtual per particle).
+/// parameter, so queries inline (nothing virtual per particle). A field used with a force model
+/// that reads the pressure gradient also declares what its pressure holds (fluid::PressureMeaning):
+///   static constexpr bool pressure_includes_hydrostatic = false;  // dynamic pressure, no gravity
 #pragma once
 
 #include <cfddem/core/types.hpp>
@@ -22,8 +24,18 @@
 
 namespace cfddem::fluid {
 
+namespace detail {
+/// Prescribed<Field> declares pressure_includes_hydrostatic exactly when Field does.
 template <class Field>
-class Prescribed {
+struct PrescribedPressureMeaning {};
+template <PressureMeaning Field>
+struct PrescribedPressureMeaning<Field> {
+  static constexpr bool pressure_includes_hydrostatic = Field::pressure_includes_hydrostatic;
+};
+}  // namespace detail
+
+template <class Field>
+class Prescribed : public detail::PrescribedPressureMeaning<Field> {
  public:
   static constexpr std::string_view name = "prescribed";
   struct Params {
@@ -108,8 +120,16 @@ struct PlaceholderField {
   Vec3 velocity(const Vec3&, double) const { return Vec3::Zero(); }
   Vec3 pressure_gradient(const Vec3&, double) const { return Vec3::Zero(); }
 };
+struct PlaceholderDynamicField : PlaceholderField {
+  static constexpr bool pressure_includes_hydrostatic = false;
+};
+using PlaceholderPrescribed = Prescribed<PlaceholderField>;
+using PlaceholderDynamicPrescribed = Prescribed<PlaceholderDynamicField>;
+static_assert(FluidSolver<PlaceholderPrescribed> && PressureGradientQuery<PlaceholderPrescribed> &&
+              VorticityQuery<PlaceholderPrescribed> && AccelerationQuery<PlaceholderPrescribed> &&
+              ViscousStressQuery<PlaceholderPrescribed>);
+static_assert(!PressureMeaning<PlaceholderPrescribed>);  // the field did not say
+static_assert(PressureMeaning<PlaceholderDynamicPrescribed> && !PlaceholderDynamicPrescribed::pressure_includes_hydrostatic);
 }  // namespace detail
-static_assert(FluidSolver<Prescribed<detail::PlaceholderField>>);
-static_assert(ViscousStressQuery<Prescribed<detail::PlaceholderField>>);
 
 }  // namespace cfddem::fluid

@@ -21,6 +21,9 @@ namespace cfddem::fluid {
 class Quiescent {
  public:
   static constexpr std::string_view name = "quiescent";
+  /// The pressure is the hydrostatic one (grad p = g): pair with force::PressureGradient<true>, or
+  /// with force::Buoyancy and no pressure-gradient force (fluid::PressureMeaning).
+  static constexpr bool pressure_includes_hydrostatic = true;
   struct Params {
     double cell_size = 0.0;                ///< cubic cell edge [m]
     double nu = 1.002e-6;                  ///< kinematic viscosity [m^2/s]
@@ -72,7 +75,7 @@ class Quiescent {
   double t_ = 0.0;
 };
 
-static_assert(FluidSolver<Quiescent>);
-static_assert(ViscousStressQuery<Quiescent>);
+static_assert(FluidSolver<Quiescent> && PressureGradientQuery<Quiescent> && VorticityQuery<Quiescent> &&
+              AccelerationQuery<Quiescent> && ViscousStressQuery<Quiescent> && PressureMeaning<Quiescent>);
 
 }  // namespace cfddem::fluid

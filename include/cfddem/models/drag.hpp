@@ -9,6 +9,7 @@
 #include <cfddem/models/drag/koch_hill_ladd.hpp>
 #include <cfddem/models/drag/schiller_naumann.hpp>
 #include <cfddem/models/drag/stokes.hpp>
+#include <cfddem/models/drag/sum.hpp>
 
 #include <cfddem/core/type_list.hpp>
 

@@ -92,6 +92,7 @@ namespace cfddem::fluid {
 class CollocatedPiso {
  public:
   static constexpr std::string_view name = "collocated_piso";
+  static constexpr bool pressure_includes_hydrostatic = false;  ///< p is dynamic: the fluid carries no gravity
   /// The cell and face loops of step() outside the pressure solver run with OpenMP from this many
   /// fluid cells on (each loop is a few microseconds of work per thousand cells, so two threads
   /// pay from a few thousand cells on). The results do not depend on the thread count: every cell
@@ -1235,7 +1236,6 @@ class CollocatedPiso {
   GhostLayer ghosts_;
 };
 
-static_assert(FluidSolver<CollocatedPiso>);
-static_assert(ViscousStressQuery<CollocatedPiso>);
+static_assert(FluidSolver<CollocatedPiso> && PressureGradientQuery<CollocatedPiso> && ViscousStressQuery<CollocatedPiso> && PressureMeaning<CollocatedPiso>);
 
 }  // namespace cfddem::fluid

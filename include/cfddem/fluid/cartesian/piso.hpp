@@ -80,7 +80,7 @@ enum class WallClosure {
 class Piso {
  public:
   static constexpr std::string_view name = "piso";
-
+  static constexpr bool pressure_includes_hydrostatic = false;  ///< p is dynamic: the fluid carries no gravity
   struct Params {
     double cell_size = 0.0;        ///< cubic cell edge h [m]; every domain extent must be a multiple of it
     double nu = 1.002e-6;          ///< kinematic viscosity [m^2/s]
@@ -1042,7 +1042,6 @@ class Piso {
   GhostLayer ghosts_;
 };
 
-static_assert(FluidSolver<Piso>);
-static_assert(ViscousStressQuery<Piso>);
+static_assert(FluidSolver<Piso> && PressureGradientQuery<Piso> && ViscousStressQuery<Piso> && PressureMeaning<Piso>);
 
 }  // namespace cfddem::fluid

@@ -3,6 +3,7 @@
 /// beta of one particle, with F = beta (u_f - u_p).
 #pragma once
 
+#include <cfddem/core/arithmetic.hpp>
 #include <cfddem/core/constants.hpp>
 #include <cfddem/core/types.hpp>
 
@@ -23,20 +24,22 @@ struct DragInput {
   double nu = 1e-6;                ///< fluid kinematic viscosity [m^2/s]
 };
 
-/// A drag law: a plain struct with a static name and a const noexcept beta().
+/// A drag law: a plain struct with a static name and a const noexcept beta(). A ForceSet lists at
+/// most one (two would be summed, each already being the whole drag): drag::Sum<A, B> says a sum is
+/// meant. A ForceSet reports which requirement a candidate misses.
 ///
 /// Requirements (one per line):
 template <class M>
 concept DragLaw = requires(const M m, const DragInput& in) {
   { M::name } -> std::convertible_to<std::string_view>;  // for logs and output headers
-  { m.beta(in) } noexcept -> std::same_as<double>;        // F = beta (u_f - u_p), beta >= 0 [kg/s]
+  { m.beta(in) } noexcept -> Arithmetic;                  // F = beta (u_f - u_p), beta >= 0 [kg/s]; noexcept: called in OpenMP loops
 };
 
 /// The force of a drag law on the particle, F = beta (u_f - u_p) [N]. Constrained on DragLaw so that
 /// passing a type that is not a drag law fails with the concept's name in the diagnostic.
 template <DragLaw D>
 [[nodiscard]] inline Vec3 force(const D& law, const DragInput& in) noexcept {
-  return law.beta(in) * in.u_r;
+  return static_cast<double>(law.beta(in)) * in.u_r;
 }
 
 /// Stokes drag of an isolated sphere, 3 pi mu d [kg/s]: the Re -> 0, eps_f -> 1 limit of every law.

@@ -2,6 +2,7 @@
 /// @file concepts.hpp  The ForceLaw concept (explicit fluid forces on a particle) and its input.
 #pragma once
 
+#include <cfddem/core/arithmetic.hpp>
 #include <cfddem/core/constants.hpp>
 #include <cfddem/core/types.hpp>
 
@@ -33,14 +34,19 @@ struct ForceInput {
   }
 };
 
-/// An explicit force law.
+/// An explicit force law. A model that reads the pressure gradient (needs_pressure_gradient) also
+/// declares `static constexpr bool expects_hydrostatic_pressure`: whether the pressure it is given
+/// must include the hydrostatic head; the coupler compares it with what the fluid's pressure holds
+/// (fluid::PressureMeaning) at compile time. A ForceSet reports which requirement a candidate misses.
 ///
 /// Requirements (one per line):
 template <class M>
 concept ForceLaw = requires(const M m, const ForceInput& in) {
   { M::name } -> std::convertible_to<std::string_view>;  // for logs and output headers
-  { m.force(in) } noexcept -> std::same_as<Vec3>;         // force on the particle [N]
-};
+  { m.force(in) } noexcept -> std::same_as<Vec3>;         // force on the particle [N] (a Vec3, not an Eigen expression)
+} && (!requires { requires M::needs_pressure_gradient; } || requires {
+  { M::expects_hydrostatic_pressure } -> std::convertible_to<bool>;  // a grad p reader says which pressure it assumes
+});
 
 // Input flags. A model declares `static constexpr bool needs_vorticity = true;` (etc.) for each
 // input it reads; a missing flag means false. The traits below read them for the ForceSet.
@@ -56,8 +62,10 @@ template <class M> inline constexpr bool is_noop_v = requires { requires M::is_n
 /// The model adds a particle-inertia (added-mass) coefficient the DEM integrates as extra mass.
 template <class M>
 inline constexpr bool has_added_mass_v = requires(const M m, const ForceInput& in) {
-  { m.added_mass(in) } noexcept -> std::same_as<double>;
+  { m.added_mass(in) } noexcept -> Arithmetic;
 };
+/// The pressure a grad p reader assumes (see ForceLaw): true = with the hydrostatic head.
+template <class M> inline constexpr bool expects_hydrostatic_pressure_v = requires { requires M::expects_hydrostatic_pressure; };
 
 /// The do-nothing force model.
 struct NoOp {
