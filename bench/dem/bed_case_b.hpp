@@ -36,7 +36,7 @@ inline dem::EngineParams case_b_params() {
   dem::EngineParams p;
   p.dt = 4.3e-6;
   p.skin = 7e-4;
-  p.gravity = Vec3(0.0, -9.81, 0.0);
+  p.gravity = cfddem::default_gravity();  // (0, -9.81, 0) m/s^2
   p.expected_impact_speed = 1.0;
   p.max_dt_fraction = 0.6;  // case B runs at 0.57 of the Rayleigh time
   p.wall_type = 1;

@@ -158,7 +158,7 @@ int main(int argc, char** argv) {
     dem::EngineParams ep;
     ep.dt = 4.3e-6;  // the study's DEM step
     ep.skin = r;     // as the LIGGGHTS anchor (neighbor 7e-4 bin)
-    ep.gravity = Vec3(0.0, -9.81, 0.0);
+    ep.gravity = default_gravity();  // (0, -9.81, 0) m/s^2, the study's
     ep.expected_impact_speed = 1.0;  // a 3 cm fall gives 0.77 m/s
     ep.max_dt_fraction = 0.6;        // 4.3e-6 s is 0.57 of the Rayleigh time
     ep.wall_type = 1;

@@ -40,7 +40,7 @@ BedRun pour(const HM::Params& cp, double e, double drop, double duration, std::u
   s.domain = geometry::Box{Vec3(-5e-3, -5e-3, -5e-3), Vec3(5e-3, 65e-3, 5e-3)};
   const MaterialTable mt({glass, wall_mat}, Interaction{e, 0.4, 0.3, 0.3});
   EngineParams p = params(1e-9, 1.0);  // expected impact speed 1 m/s (a 5 cm fall: 0.99 m/s)
-  p.gravity = Vec3(0, -9.81, 0);
+  p.gravity = cfddem::default_gravity();  // (0, -9.81, 0) m/s^2
   p.skin = 3e-4;
   p.reorder_every = 1000;
   {

@@ -83,7 +83,7 @@ TEST_CASE("oblique impact on a wall: |F_t| <= mu F_n at every step", "[dem][cont
 
 TEST_CASE("a sphere sliding on a wall reaches rolling without slipping at 5/7 v0", "[dem][contact][walls]") {
   EngineParams p = params(1e-6);
-  p.gravity = Vec3(0, -9.81, 0);
+  p.gravity = cfddem::default_gravity();  // (0, -9.81, 0) m/s^2
   Engine<> eng(box_scene(), table(Interaction{0.69, 0.4, 0.0, 0.0}), p, {});
   // Resting overlap m g = 4/3 Y*pw sqrt(r) delta^1.5 -> delta = 1.33e-7 m; start there and settle.
   const double y_pw = effective_youngs_modulus(glass, wall_mat);

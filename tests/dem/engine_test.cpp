@@ -92,7 +92,7 @@ TEST_CASE("bitwise reproducible run to run on 2 threads", "[dem][engine]") {
   omp_set_num_threads(2);
 #endif
   EngineParams p = params(1e-6);
-  p.gravity = Vec3(0, -9.81, 0);
+  p.gravity = cfddem::default_gravity();  // (0, -9.81, 0) m/s^2
   p.reorder_every = 100;
   p.particles_per_thread = 100;  // thread 800 particles
   auto run = [&] {
@@ -187,7 +187,7 @@ TEST_CASE("an uncoupled run skips the coupling arrays and gives the same bits as
   // Until a coupling hook is handed out the engine starts the force sums with m g alone; with the
   // hooks handed out but left zero it evaluates m g + 0 (0 - v) + 0 = m g: the same trajectory.
   EngineParams p = params(1e-6);
-  p.gravity = Vec3(0, -9.81, 0);
+  p.gravity = cfddem::default_gravity();  // (0, -9.81, 0) m/s^2
   auto run = [&](bool hooks) {
     Engine<contact::HertzMindlin, rolling::Cdt> eng(box_scene(), table(Interaction{0.69, 0.4, 0.3, 0.0}), p);
     fill(eng, 300);
@@ -208,7 +208,7 @@ TEST_CASE("an uncoupled run skips the coupling arrays and gives the same bits as
 
 TEST_CASE("free fall is exact under velocity Verlet", "[dem][integrate]") {
   EngineParams p = params(5e-6);
-  p.gravity = Vec3(0, -9.81, 0);
+  p.gravity = cfddem::default_gravity();  // (0, -9.81, 0) m/s^2
   Engine<> eng(box_scene(0.1), table(Interaction{0.69, 0.4, 0.0, 0.0}), p);
   eng.add_particle(0, r, Vec3::Zero(), Vec3(0.1, 0, 0));
   eng.step(2000);  // t = 0.01 s: y = -g t^2 / 2 = -4.905e-4 m, v_y = -0.0981 m/s, x = 1e-3 m

@@ -261,7 +261,7 @@ Engine<contact::HertzMindlin, Rolling> dense_run(bool simd, const contact::Hertz
   (void)threads;
 #endif
   EngineParams p = params(1e-6);
-  p.gravity = Vec3(0, -9.81, 0);
+  p.gravity = cfddem::default_gravity();  // (0, -9.81, 0) m/s^2
   p.reorder_every = 100;
   p.particles_per_thread = 100;
   p.simd = simd;
@@ -320,7 +320,7 @@ TEST_CASE("engine: step(n) is bitwise n x step(1) (fused half kicks inside step(
     omp_set_num_threads(threads);
 #endif
     EngineParams p = params(1e-6);
-    p.gravity = Vec3(0, -9.81, 0);
+    p.gravity = cfddem::default_gravity();  // (0, -9.81, 0) m/s^2
     p.reorder_every = 40;
     p.particles_per_thread = 100;
     auto make_engine = [&] {

@@ -31,7 +31,7 @@ namespace {
 template <class Rolling>
 Engine<contact::HertzMindlin, Rolling> resting_sphere(const Interaction& pw, double dt = 1e-6) {
   EngineParams p = params(dt);
-  p.gravity = Vec3(0, -9.81, 0);
+  p.gravity = cfddem::default_gravity();  // (0, -9.81, 0) m/s^2
   MaterialTable mt({glass, wall_mat}, Interaction{0.69, 0.4, 0.0, 0.0});
   mt.set_interaction(0, 1, pw);
   Engine<contact::HertzMindlin, Rolling> eng(box_scene(), mt, p, {});
