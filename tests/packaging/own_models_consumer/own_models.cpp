@@ -27,7 +27,7 @@
 #include <string_view>
 #include <vector>
 
-namespace {
+namespace user {
 
 /// The user's drag law: Stokes drag, beta = 3 pi rho_f nu d [kg/s].
 struct MyStokes {
@@ -70,7 +70,7 @@ class UniformFlow {
 };
 static_assert(cfddem::fluid::FluidSolver<UniformFlow>);
 
-}  // namespace
+}  // namespace user
 
 int main() {
   using namespace cfddem;
@@ -78,7 +78,7 @@ int main() {
   geometry::Scene box;  // closed 4 x 8 x 4 mm box
   box.domain = geometry::Box{Vec3::Zero(), Vec3(4e-3, 8e-3, 4e-3)};
 
-  UniformFlow fluid(box, 1e-3, Vec3(0.0, u_up, 0.0), rho_f, nu);
+  user::UniformFlow fluid(box, 1e-3, Vec3(0.0, u_up, 0.0), rho_f, nu);
   // A soft glass (Young's modulus 5 MPa) lets the DEM step be 2 us; no contacts happen anyway.
   dem::EngineParams ep;
   ep.dt = 2e-6;
@@ -89,11 +89,11 @@ int main() {
     for (int j = 0; j < 8; ++j)
       for (int k = 0; k < 5; ++k) engine.add_particle(0, 0.5 * d, Vec3(0.8e-3 + 0.6e-3 * i, 3.0e-3 + 0.6e-3 * j, 0.8e-3 + 0.6e-3 * k));
 
-  using Forces = coupling::ForceSet<MyStokes, force::Buoyancy>;
+  using Forces = coupling::ForceSet<user::MyStokes, force::Buoyancy>;
   coupling::CouplerParams cp;
   cp.dt_fluid = 1e-4;  // 50 DEM steps, tau / 8.9
   cp.print_advice = false;
-  coupling::Coupler<UniformFlow, dem::Engine<>, Forces> sim(fluid, engine, cp);
+  coupling::Coupler<user::UniformFlow, dem::Engine<>, Forces> sim(fluid, engine, cp);
   sim.initialize();
   while (sim.time() < 10e-3 - 1e-12) sim.step();
 
