@@ -22,7 +22,8 @@ namespace cfddem::fluid {
 /// Requirements of a fluid solver seen by the coupler in every step. Fields are interstitial velocity
 /// U [m/s], kinematic pressure p [m^2/s^2]; coupling inputs are per cell (flat index i + nx (j + ny k)).
 /// A fluid that carries gravity in its pressure says so with `Vec3 gravity() const` (core/gravity.hpp):
-/// the coupler then checks it against the DEM's.
+/// the coupler then checks it against the DEM's. A fluid whose pressure gradient a force model reads
+/// also has PressureGradientQuery and declares what its pressure holds (PressureMeaning, below).
 template <class F>
 concept FluidSolver = requires(F f, const F cf, const Vec3& x, double dt) {
   { F::name } -> std::convertible_to<std::string_view>;       // for logs and output headers
