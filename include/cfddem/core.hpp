@@ -2,8 +2,10 @@
 /// @file core.hpp  Umbrella header of the core layer.
 #pragma once
 
+#include <cfddem/core/arithmetic.hpp>
 #include <cfddem/core/constants.hpp>
 #include <cfddem/core/error.hpp>
+#include <cfddem/core/gravity.hpp>
 #include <cfddem/core/material.hpp>
 #include <cfddem/core/time_step.hpp>
 #include <cfddem/core/type_list.hpp>

@@ -48,7 +48,7 @@ TEST_CASE("FrozenBed stays put and reports the fluid's force", "[dem][frozen_bed
   CHECK_THAT(bed.time(), WithinRel(c.time(), 1e-12));
   // Schiller-Naumann at Re = d u / nu = 1e-3 * 0.01 / 1e-6 = 10: C_D = 2.4 (1 + 0.15 * 10^0.687)
   // = 2.4 * (1 + 0.15 * 4.8641) = 4.15107; F = C_D rho pi d^2 u^2 / 8 = 4.15107 * 1000 * pi * 1e-6 * 1e-4 / 8
-  // = 1.63012e-7 N per bead (as MODEL.md's example); pressure-gradient force -V_p rho grad p =
+  // = 1.63012e-7 N per bead (docs/reference.md 2.2); pressure-gradient force -V_p rho grad p =
   // 5.23599e-10 * 1000 * 2 = 1.047198e-6 N per bead, both upward.
   const Vec3 f = bed.total_fluid_force();
   CHECK_THAT(f.y(), WithinRel(2.0 * (1.63012e-7 + 1.047198e-6), 1e-5));

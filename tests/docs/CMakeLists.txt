@@ -23,3 +23,12 @@ add_test(NAME docs_snippets_compile
 # The error messages the docs quote are the ones the library throws.
 cfddem_add_test(docs_quoted_messages_test quoted_messages_test.cpp)
 target_compile_definitions(docs_quoted_messages_test PRIVATE CFDDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# docs/ARCHITECTURE.md's composition snippet is compiled and run here, and its quoted error
+# messages are the ones the program gets.
+add_executable(docs_architecture_snippet architecture_snippet.cpp)
+cfddem_target(docs_architecture_snippet)
+add_test(NAME docs_architecture_snippet
+         COMMAND ${CMAKE_COMMAND} -DDOC=${PROJECT_SOURCE_DIR}/docs/ARCHITECTURE.md
+                 -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/architecture_snippet.cpp
+                 -DPROGRAM=$<TARGET_FILE:docs_architecture_snippet>
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture_snippet_check.cmake)

@@ -40,8 +40,10 @@
 #pragma once
 
 #include <cfddem/core/error.hpp>
+#include <cfddem/core/gravity.hpp>
 #include <cfddem/core/types.hpp>
 #include <cfddem/core/validate.hpp>
+#include <cfddem/coupling/composition_checks.hpp>
 #include <cfddem/coupling/force_set.hpp>
 #include <cfddem/coupling/momentum.hpp>
 #include <cfddem/coupling/particle_remap.hpp>
@@ -231,9 +233,8 @@ template <fluid::FluidSolver Fluid, dem::DemEngine Dem, class Forces,
           correction::UndisturbedVelocityCorrection Correction = correction::None>
 class Coupler {
   using Models = detail::ForceSetModels<Forces>;
-  static_assert(!Forces::needs_viscous_stress || fluid::ViscousStressQuery<Fluid>,
-                "Coupler: a force law of the ForceSet reads the viscous stress (force::Viscous) but the fluid "
-                "solver has no viscous_stress_divergence_at(x) (fluid::ViscousStressQuery)");
+  // the fluid's optional queries and pressure meaning against the force models (composition_checks.hpp)
+  static_assert(detail::CompositionCheck<Fluid, Forces>::value);
   static_assert(detail::is_implicit_coupling_v<MomentumCoupling> || detail::is_explicit_coupling_v<MomentumCoupling>,
                 "Coupler: MomentumCoupling must be coupling::ImplicitCoupling or coupling::ExplicitCoupling (or "
                 "provide the same assemble())");
@@ -297,12 +298,14 @@ class Coupler {
 
   /// Brings the parts to one consistent start and computes the coupling data for it (steps 2-4
   /// without a fluid step), gathers the time-step advice and refuses out-of-bounds settings (unless
-  /// override_advice). Refuses (InvalidArgument, coupling/start_checks.hpp) DEM and fluid clocks that
+  /// override_advice). Refuses (InvalidArgument) a composition whose DEM, fluid and force models do
+  /// not all use the same gravity (core/gravity.hpp, naming both vectors), DEM and fluid clocks that
   /// differ, a DEM domain (when the engine has a scene()) reaching outside the fluid grid, and
-  /// particles in no fluid cell. Hands the first eps_f to the fluid as its start state
-  /// (fluid::VoidFractionStart: no d eps/dt over the first fluid step), so the user need not.
-  /// Called by the first step() if the user did not. Postcondition: initialized().
+  /// particles in no fluid cell (coupling/start_checks.hpp). Hands the first eps_f to the fluid as
+  /// its start state (fluid::VoidFractionStart: no d eps/dt over the first fluid step), so the user
+  /// need not. Called by the first step() if the user did not. Postcondition: initialized().
   void initialize() {
+    check_gravity_();
     check_start_clocks(static_cast<double>(fluid_.time()), static_cast<double>(dem_.time()), static_cast<double>(dem_.dt()));
     if constexpr (requires { dem_.scene().domain; }) check_fluid_covers_dem_domain(dem_.scene().domain, fluid_.cells());
     couple_();
@@ -483,12 +486,12 @@ class Coupler {
     if constexpr (force::is_noop_v<M>) {
       (void)m;
     } else if constexpr (drag::DragLaw<M>) {
-      out.beta += m.beta(drag_input(in));
+      out.beta += static_cast<double>(m.beta(drag_input(in)));
     } else {
       const Vec3 f = m.force(in);
       out.force += f;
       if constexpr (detail::reacts_on_fluid_v<M>) out.reacted += f;
-      if constexpr (force::has_added_mass_v<M>) out.added_mass += m.added_mass(in);
+      if constexpr (force::has_added_mass_v<M>) out.added_mass += static_cast<double>(m.added_mass(in));
     }
   }
   /// The added mass the DEM integrates with (CouplerParams::dem_added_mass_ratio).
@@ -717,6 +720,15 @@ class Coupler {
       te.col(p).setZero();
       xa[p] = m_add_[p] / m[p];
     }
+  }
+
+  /// Every part that uses gravity (the DEM, the fluid, each force model) must use the same vector.
+  void check_gravity_() const {
+    GravityCheck g("Coupler");
+    g.add("the DEM engine", dem_).add("the fluid '" + std::string(Fluid::name) + "'", fluid_);
+    forces_.for_each([&](const auto& m) {
+      g.add("the force model '" + std::string(std::remove_cvref_t<decltype(m)>::name) + "'", m);
+    });
   }
 
   void build_advice_() {

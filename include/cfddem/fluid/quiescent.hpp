@@ -5,6 +5,7 @@
 /// fields are accepted (and kept for output) but change nothing: one-way settling in still fluid.
 #pragma once
 
+#include <cfddem/core/gravity.hpp>
 #include <cfddem/core/types.hpp>
 #include <cfddem/core/validate.hpp>
 #include <cfddem/fluid/concepts.hpp>
@@ -20,15 +21,19 @@ namespace cfddem::fluid {
 class Quiescent {
  public:
   static constexpr std::string_view name = "quiescent";
+  /// The pressure is the hydrostatic one (grad p = g): pair with force::PressureGradient<true>, or
+  /// with force::Buoyancy and no pressure-gradient force (fluid::PressureMeaning).
+  static constexpr bool pressure_includes_hydrostatic = true;
   struct Params {
     double cell_size = 0.0;                ///< cubic cell edge [m]
     double nu = 1.002e-6;                  ///< kinematic viscosity [m^2/s]
     double rho = 1000.0;                   ///< density [kg/m^3]
-    Vec3 gravity = Vec3(0.0, -9.80665, 0.0);  ///< [m/s^2]; grad p = gravity
+    Vec3 gravity = default_gravity();  ///< [m/s^2]; grad p = gravity (the coupler checks it against the DEM's)
     void validate() const {
       require_positive("Quiescent::Params", "cell_size", cell_size, "m");
       require_positive("Quiescent::Params", "nu", nu, "m^2/s");
       require_positive("Quiescent::Params", "rho", rho, "kg/m^3");
+      require(gravity.allFinite(), "Quiescent::Params", "gravity must be finite");
     }
   };
   Quiescent(const geometry::Scene& scene, const Params& p)
@@ -38,6 +43,8 @@ class Quiescent {
 
   [[nodiscard]] CellGridView cells() const noexcept { return grid_.view(); }
   [[nodiscard]] const Grid& grid() const noexcept { return grid_; }
+  /// The gravity the hydrostatic pressure holds [m/s^2] (core/gravity.hpp: compared with the other parts').
+  [[nodiscard]] Vec3 gravity() const noexcept { return prm_.gravity; }
   [[nodiscard]] Index locate(const Vec3& x) const noexcept { return grid_.locate(x); }
   [[nodiscard]] Vec3 velocity_at(const Vec3&) const noexcept { return Vec3::Zero(); }
   [[nodiscard]] Vec3 pressure_gradient_at(const Vec3&) const noexcept { return prm_.gravity; }
@@ -68,7 +75,7 @@ class Quiescent {
   double t_ = 0.0;
 };
 
-static_assert(FluidSolver<Quiescent>);
-static_assert(ViscousStressQuery<Quiescent>);
+static_assert(FluidSolver<Quiescent> && PressureGradientQuery<Quiescent> && VorticityQuery<Quiescent> &&
+              AccelerationQuery<Quiescent> && ViscousStressQuery<Quiescent> && PressureMeaning<Quiescent>);
 
 }  // namespace cfddem::fluid
