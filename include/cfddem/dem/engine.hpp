@@ -32,6 +32,7 @@
 #include <cfddem/dem/rolling/cdt.hpp>
 #include <cfddem/dem/rolling/epsd.hpp>
 #include <cfddem/dem/rolling/none.hpp>
+#include <cfddem/dem/state_checks.hpp>
 #include <cfddem/dem/time_step_limits.hpp>
 #include <cfddem/dem/walls/wall_set.hpp>
 #include <cfddem/geometry/scene.hpp>
@@ -79,6 +80,12 @@ struct EngineParams {
   /// the CPU has AVX2 and the laws allow it (HertzMindlin with rolling::None or rolling::Cdt);
   /// false: one contact at a time. Both give bitwise identical results.
   bool simd = true;
+  /// Largest overlap a new bead may have with a wall or another bead, as a fraction of the smaller
+  /// radius (state_checks.hpp; beyond it the contact would start with a force far above any impact's).
+  double max_placement_overlap = 0.05;
+  /// A contact deeper than this fraction of the smaller radius is a breakdown (NumericalError); a
+  /// Hertz contact at the accepted step stays below 0.01 at the expected impact speed (docs/stability.md).
+  double max_contact_overlap = 0.25;
 
   void validate() const {
     constexpr std::string_view o = "EngineParams";
@@ -90,6 +97,9 @@ struct EngineParams {
     require_in_range(o, "reorder_every", reorder_every, "steps", 0.0, Bound::closed, INFINITY, Bound::open);
     require_non_negative(o, "reference_radius", reference_radius, "m");
     require_in_range(o, "particles_per_thread", particles_per_thread, "", 1.0, Bound::closed, INFINITY, Bound::open);
+    require_in_range(o, "max_placement_overlap", max_placement_overlap, "", 0.0, Bound::closed, 1.0, Bound::open);
+    require_in_range(o, "max_contact_overlap", max_contact_overlap, "", max_placement_overlap, Bound::open, 2.0,
+                     Bound::closed, "above max_placement_overlap; 0.25 by default");
   }
 };
 
@@ -149,19 +159,15 @@ class Engine {
   // ---- particles ----
 
   /// Adds a sphere of material @p type (density from the table) and returns its id. Throws
-  /// InvalidArgument on a bad type, radius, position, or when its radius makes dt exceed the limit.
+  /// InvalidArgument on a bad type, radius, position, on a placement check_placement refuses
+  /// (state_checks.hpp), or when its radius makes dt exceed the limit.
   std::int64_t add_particle(int type, double radius, const Vec3& x, const Vec3& v = Vec3::Zero(),
                             const Vec3& omega = Vec3::Zero()) {
     materials_.check_type(type, "Engine::add_particle");
     require_positive("Engine::add_particle", "radius", radius, "m");
-    if (radius < min_radius_[static_cast<std::size_t>(type)]) {
-      std::vector<double> r = min_radius_;
-      r[static_cast<std::size_t>(type)] = radius;
-      const TimeStepLimits lim = compute_limits_(r);
-      check_dt_(lim);
-      min_radius_ = std::move(r);
-      limits_ = lim;
-    }
+    check_placement(scene_, walls_, p_, ScalarField::Constant(1, radius), x, v, omega, params_.max_placement_overlap,
+                    p_.next_id(), "Engine::add_particle");
+    admit_radius_(type, radius);
     const std::int64_t pid = p_.add(type, radius, materials_.material(type).density, x, v, omega);
     const Index i = p_.size() - 1;
     p_.force.col(i) = p_.mass[i] * params_.gravity;
@@ -179,14 +185,9 @@ class Engine {
     if (radius.size() == 0) return p_.next_id();
     const double r_min = radius.minCoeff();
     require_positive("Engine::add_particles", "radius", r_min, "m");
-    if (r_min < min_radius_[static_cast<std::size_t>(type)]) {
-      std::vector<double> r = min_radius_;
-      r[static_cast<std::size_t>(type)] = r_min;
-      const TimeStepLimits lim = compute_limits_(r);
-      check_dt_(lim);
-      min_radius_ = std::move(r);
-      limits_ = lim;
-    }
+    check_placement(scene_, walls_, p_, radius, x, v, omega, params_.max_placement_overlap, p_.next_id(),
+                    "Engine::add_particles");
+    admit_radius_(type, r_min);
     const Index n0 = p_.size();
     const std::int64_t first = p_.add_many(type, radius, materials_.material(type).density, x, v, omega);
     for (Index i = n0; i < p_.size(); ++i) p_.force.col(i) = p_.mass[i] * params_.gravity;
@@ -373,6 +374,7 @@ class Engine {
     std::size_t wstride = 0;
   };
   std::vector<LaneScratch> lane_;                 // per thread (lane path only)
+  std::vector<double> excess_;                    // per thread: the force loop's overlap excess (check_contacts_)
   bool lanes_ = false;
   std::int64_t eval_ = 0;                         // force evaluations so far (history stamps)
   std::int64_t steps_ = 0, deleted_ = 0, rebuilds_ = 0, reorders_ = 0;
@@ -395,6 +397,16 @@ class Engine {
   }
   void check_dt_(const TimeStepLimits& L) const {
     check_time_step(params_.dt, params_.max_dt_fraction, L, damping_form_(), params_.expected_impact_speed);
+  }
+  /// Checks dt against the limits with a new particle of radius @p r of @p type (throws before changing anything).
+  void admit_radius_(int type, double r) {
+    if (r >= min_radius_[static_cast<std::size_t>(type)]) return;
+    std::vector<double> mr = min_radius_;
+    mr[static_cast<std::size_t>(type)] = r;
+    const TimeStepLimits lim = compute_limits_(mr);
+    check_dt_(lim);
+    min_radius_ = std::move(mr);
+    limits_ = lim;
   }
 
   // ---- step ----
@@ -439,6 +451,7 @@ class Engine {
 
   /// The serial part between drift and forces: outlet deletion, list rebuild (with the sort when due).
   void between_(double maxd2) {
+    if (maxd2 == INFINITY) throw_non_finite(p_, steps_, time_);  // (max_displacement2 maps NaN to inf)
     if (!walls_.outlets().empty()) {
       Index k = 0;
       for (Index i = p_.size() - 1; i >= 0; --i)
@@ -455,6 +468,7 @@ class Engine {
   /// Grows the per-thread force/torque buffers and row scratch for @p nt threads and the current count.
   void prepare_buffers_(int nt) {
     const Index n = p_.size();
+    if (excess_.size() < static_cast<std::size_t>(nt)) excess_.resize(static_cast<std::size_t>(nt));
     if (static_cast<int>(fbuf_.size()) < nt - 1) {
       fbuf_.resize(static_cast<std::size_t>(nt - 1));
       tbuf_.resize(static_cast<std::size_t>(nt - 1));
@@ -558,7 +572,7 @@ class Engine {
   /// threads; contains one barrier, two without @p initialised): the contacts of its rows
   /// (row_split_), then the buffer sums and (with @p kick) the second half kick of its particle
   /// block. With @p initialised, the caller has already run forces_init_(t, nt) and a barrier since.
-  void forces_block_(int t, int nt, bool kick, bool initialised = false) {
+  double forces_block_(int t, int nt, bool kick, bool initialised = false) {
     const Index n = p_.size();
     const Index i0 = n * t / nt, i1 = n * (t + 1) / nt;
     const Index r0 = row_split_[static_cast<std::size_t>(t)], r1 = row_split_[static_cast<std::size_t>(t) + 1];
@@ -568,23 +582,13 @@ class Engine {
 #pragma omp barrier
 #endif
     }
-    Index* touch = touch_.data() + static_cast<std::size_t>(t) * row_cap_;
-    PairGeometry* geo = geo_.data() + static_cast<std::size_t>(t) * row_cap_;
-    {
-      Vec3Field& Fo = t == 0 ? p_.force : fbuf_[static_cast<std::size_t>(t - 1)];
-      Vec3Field& To = t == 0 ? p_.torque : tbuf_[static_cast<std::size_t>(t - 1)];
-      if constexpr (lanes_supported_) {
-        if (lanes_)
-          contacts_rows_lanes_(r0, r1, Fo, To, lane_[static_cast<std::size_t>(t)]);
-        else
-          contacts_rows_(r0, r1, Fo, To, touch, geo);
-      } else {
-        contacts_rows_(r0, r1, Fo, To, touch, geo);
-      }
-    }
+    excess_[static_cast<std::size_t>(t)] = contacts_(r0, r1, t == 0 ? p_.force : fbuf_[static_cast<std::size_t>(t - 1)],
+                                                     t == 0 ? p_.torque : tbuf_[static_cast<std::size_t>(t - 1)], t);
 #ifdef _OPENMP
 #pragma omp barrier
 #endif
+    // Every thread reads all excesses here; they are rewritten only after the next step's first barrier.
+    const double excess = *std::max_element(excess_.begin(), excess_.begin() + nt);
     double* F = p_.force.data();
     double* T = p_.torque.data();
     for (int s = 0; s < nt - 1; ++s) {  // buffer s is thread s + 1's, written from its first row on
@@ -598,6 +602,7 @@ class Engine {
       }
     }
     if (kick) integrate::half_kick(p_, params_.dt, i0, i1);
+    return excess;
   }
 
   /// Whether between_() has work to do (it then runs outside the parallel region: the neighbour
@@ -627,7 +632,7 @@ class Engine {
       prepare_buffers_(nt);
       int completed = 0;
       bool paused = false;
-      double paused_maxd2 = 0.0;
+      double paused_maxd2 = 0.0, excess = 0.0;
 #pragma omp parallel num_threads(nt)
       {
         const int t = omp_get_thread_num();
@@ -658,16 +663,19 @@ class Engine {
             }
             break;
           }
-          forces_block_(t, nt, s + 1 == nsteps, true);  // the last step's half kick is not deferred
+          const double e = forces_block_(t, nt, s + 1 == nsteps, true);  // the last step's half kick is not deferred
 #pragma omp master
           {
             time_ += dt;
             ++steps_;
             ++completed;
+            excess = e;
           }
+          if (e > 0.0) break;  // (every thread read the same excesses)
         }
       }
       done += completed;
+      check_contacts_(excess);
       if (paused) {  // finish the drifted step serially, then continue in a new region
         --eval_;     // forces_ stamps this evaluation itself
         between_(paused_maxd2);
@@ -701,6 +709,7 @@ class Engine {
       last_reorder_ = steps_;
       ++reorders_;
     }
+    check_positions(p_, scene_.domain, steps_, time_);
     const std::span<const std::int64_t> ids(p_.id.data(), p_.id.size());
     list_.build(p_.x, p_.radius, ids);
     pair_hist_.update(list_);
@@ -754,26 +763,34 @@ class Engine {
     prepare_buffers_(nt);
     if (nt == 1) {
       body_forces_(0, n);
-      if constexpr (lanes_supported_) {
-        if (lanes_)
-          contacts_rows_lanes_(0, n, p_.force, p_.torque, lane_[0]);
-        else
-          contacts_rows_(0, n, p_.force, p_.torque, touch_.data(), geo_.data());
-      } else {
-        contacts_rows_(0, n, p_.force, p_.torque, touch_.data(), geo_.data());
-      }
+      check_contacts_(contacts_(0, n, p_.force, p_.torque, 0));
       if (kick) integrate::half_kick(p_, params_.dt, 0, n);
       return;
     }
 #ifdef _OPENMP
+    double excess = 0.0;
 #pragma omp parallel num_threads(nt)
-    forces_block_(omp_get_thread_num(), nt, kick);
+    {
+      const double e = forces_block_(omp_get_thread_num(), nt, kick);
+#pragma omp master
+      excess = e;
+    }
+    check_contacts_(excess);
 #endif
+  }
+
+  /// The pair and wall contacts of rows [r0, r1) by thread @p t (lane or scalar path); returns the
+  /// deepest overlap's excess over max_contact_overlap (> 0: breakdown, see check_contacts_).
+  double contacts_(Index r0, Index r1, Vec3Field& Fo, Vec3Field& To, int t) {
+    if constexpr (lanes_supported_)
+      if (lanes_) return contacts_rows_lanes_(r0, r1, Fo, To, lane_[static_cast<std::size_t>(t)]);
+    return contacts_rows_(r0, r1, Fo, To, touch_.data() + static_cast<std::size_t>(t) * row_cap_,
+                          geo_.data() + static_cast<std::size_t>(t) * row_cap_);
   }
 
   /// Pair and wall contacts of rows [i0, i1): forces into F, torques into T (both bodies).
   /// Raw pointers and V3 keep the kernel in registers (see contact/v3.hpp).
-  CFDDEM_DEM_HOT void contacts_rows_(Index i0, Index i1, Vec3Field& F, Vec3Field& T, Index* touch, PairGeometry* geo) {
+  CFDDEM_DEM_HOT double contacts_rows_(Index i0, Index i1, Vec3Field& F, Vec3Field& T, Index* touch, PairGeometry* geo) {
     const Index* off = list_.offsets().data();
     const Index* nb = list_.neighbors().data();
     const int ntypes = materials_.type_count();
@@ -787,6 +804,8 @@ class Engine {
     const int* type = p_.type.data();
     double* Fp = F.data();
     double* Tp = T.data();
+    const double frac = params_.max_contact_overlap;
+    double excess = -INFINITY;
     for (Index i = i0; i < i1; ++i) {
       const V3 xi = V3::load(X + 3 * i);
       const double ri = R[i], mi = M[i];
@@ -810,6 +829,7 @@ class Engine {
         const double rs = ri + rj;
         const double dist = std::sqrt(norm2(d));
         const double delta = rs - dist;
+        excess = std::max(excess, delta - frac * std::min(ri, rj));
         const double mj = M[j], ms = mi + mj;
         // One division for 1/dist, R* = r_i r_j / (r_i + r_j) and m* = m_i m_j / (m_i + m_j).
         const double inv = 1.0 / (dist * rs * ms);
@@ -852,12 +872,13 @@ class Engine {
           tr.add_to(Tp + 3 * j);
         }
       }
-      walls_row_(i, Fp, Tp);
+      walls_row_(i, Fp, Tp, excess);
     }
+    return excess;
   }
 
   /// Wall contacts of particle @p i, added to its force and torque after its pair contacts.
-  CFDDEM_DEM_INLINE void walls_row_(Index i, double* Fp, double* Tp) {
+  CFDDEM_DEM_INLINE void walls_row_(Index i, double* Fp, double* Tp, double& excess) {
     const Index* woff = wall_list_.offsets().data();
     const Index w0 = woff[i], w1 = woff[i + 1];
     if (w0 == w1) return;
@@ -875,6 +896,7 @@ class Engine {
       const WallContact wc = walls_.contact(wl[k], xi.eigen());
       const double delta = ri - wc.gap;
       if (delta <= 0.0) continue;
+      excess = std::max(excess, delta - params_.max_contact_overlap * ri);
       History& h = wall_hist_[k];
       if (h.touched != eval_ - 1) h = zero;
       h.touched = eval_;
@@ -900,7 +922,7 @@ class Engine {
   /// order; then the rows' wall contacts. A row's force is complete once its own pairs are added (later
   /// rows only touch particles j > row), so deferring its walls to the end of the chunk keeps the
   /// order of every particle's additions.
-  void contacts_rows_lanes_(Index i0, Index i1, Vec3Field& F, Vec3Field& T, LaneScratch& s) {
+  double contacts_rows_lanes_(Index i0, Index i1, Vec3Field& F, Vec3Field& T, LaneScratch& s) {
     const Index* off = list_.offsets().data();
     const Index* nb = list_.neighbors().data();
     const int ntypes = materials_.type_count();
@@ -924,6 +946,9 @@ class Engine {
     b.c = s.c.data();
     b.xi = s.xi.data();
     b.dt = params_.dt;
+    double excess = -INFINITY;
+    b.excess = &excess;
+    b.overlap_fraction = params_.max_contact_overlap;
     for (Index i = i0; i < i1;) {
       // Compact the touching pairs of rows [row0, i) (branch-free, as contacts_rows_' pass 1).
       const Index row0 = i;
@@ -971,15 +996,16 @@ class Engine {
           }
       }
 #endif
-      walls_rows_lanes_(row0, i, Fp, Tp, s);
+      walls_rows_lanes_(row0, i, Fp, Tp, s, excess);
     }
+    return excess;
   }
 
   /// The lane path of walls_row_ for rows [r0, r1): the touching wall contacts are compacted in row
   /// order, evaluated four at a time by contact::wall_forces_avx2, and each row's contributions are
   /// summed in order into a zero V3 that is then added to the row, as walls_row_ does (so the sums
   /// are bitwise the same).
-  void walls_rows_lanes_(Index r0, Index r1, double* Fp, double* Tp, LaneScratch& s) {
+  void walls_rows_lanes_(Index r0, Index r1, double* Fp, double* Tp, LaneScratch& s, double& excess) {
     const Index* woff = wall_list_.offsets().data();
     if (woff[r0] == woff[r1]) return;
     const int* wl = wall_list_.walls().data();
@@ -998,6 +1024,7 @@ class Engine {
         const WallContact wc = walls_.contact(wl[k], V3::load(X + 3 * r).eigen());
         const double delta = R[r] - wc.gap;
         if (delta <= 0.0) continue;
+        excess = std::max(excess, delta - params_.max_contact_overlap * R[r]);
         History& h = wall_hist_[k];
         if (h.touched != eval_ - 1) h = zero;
         h.touched = eval_;
@@ -1054,29 +1081,16 @@ class Engine {
   /// current lists (or brute force when the lists are stale).
   template <class Fn>
   void for_each_touching_(Fn&& f) const {
-    const Index n = p_.size();
-    const bool fresh = list_valid_ && list_.size() == n && !list_.needs_rebuild(p_.x);
-    if (fresh) {
-      const auto& off = list_.offsets();
-      const auto& nb = list_.neighbors();
-      for (Index i = 0; i < n; ++i)
-        for (Index k = off[static_cast<std::size_t>(i)]; k < off[static_cast<std::size_t>(i) + 1]; ++k) {
-          const Index j = nb[static_cast<std::size_t>(k)];
-          const double delta = p_.radius[i] + p_.radius[j] - (p_.x.col(i) - p_.x.col(j)).norm();
-          if (delta > 0.0) f(i, j, delta);
-        }
-    } else {
-      for (Index i = 0; i < n; ++i)
-        for (Index j = i + 1; j < n; ++j) {
-          const double delta = p_.radius[i] + p_.radius[j] - (p_.x.col(i) - p_.x.col(j)).norm();
-          if (delta > 0.0) f(i, j, delta);
-        }
-    }
-    for (Index i = 0; i < n; ++i)
-      for (int w = 0; w < walls_.size(); ++w) {
-        const double delta = p_.radius[i] - walls_.gap(w, p_.x.col(i));
-        if (delta > 0.0) f(i, Index{-1}, delta);
-      }
+    for_each_touching(p_, walls_, list_fresh_(), list_.offsets(), list_.neighbors(), f);
+  }
+  [[nodiscard]] bool list_fresh_() const {
+    return list_valid_ && list_.size() == p_.size() && !list_.needs_rebuild(p_.x);
+  }
+  /// The force loop's deepest overlap beyond max_contact_overlap (> 0) is a breakdown.
+  void check_contacts_(double excess) const {
+    if (excess > 0.0)
+      throw_deep_contact(p_, walls_, list_fresh_(), list_.offsets(), list_.neighbors(), params_.max_contact_overlap,
+                         steps_, time_);
   }
 };
 

@@ -14,6 +14,7 @@
 #include <cfddem/dem/particle_set.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 /// Non-aliasing pointer qualifier for the particle loops.
 #ifndef CFDDEM_RESTRICT
@@ -61,7 +62,8 @@ CFDDEM_DEM_HOT inline void kick_pass(ParticleSet& p, double dt, Index i0, Index 
 }
 
 /// Largest squared displacement over [i0, i1) from @p x_ref (positions at the last neighbour
-/// build; nullptr: 0).
+/// build; nullptr: 0). A non-finite position gives +inf (NaN mapped to inf, which every max keeps):
+/// the engine's finiteness check of the state, at one compare per particle.
 inline double max_displacement2(const ParticleSet& p, Index i0, Index i1, const double* x_ref) noexcept {
   if (!x_ref) return 0.0;
   const double* CFDDEM_RESTRICT x = p.x.data();
@@ -70,7 +72,8 @@ inline double max_displacement2(const ParticleSet& p, Index i0, Index i1, const 
   for (Index i = i0; i < i1; ++i) {
     const double d0 = x[3 * i] - xr[3 * i], d1 = x[3 * i + 1] - xr[3 * i + 1], d2 = x[3 * i + 2] - xr[3 * i + 2];
     const double d = d0 * d0 + d1 * d1 + d2 * d2;
-    m2 = d > m2 ? d : m2;
+    const double df = d == d ? d : INFINITY;
+    m2 = df > m2 ? df : m2;
   }
   return m2;
 }
