@@ -10,3 +10,8 @@ if(nlohmann_json_FOUND)
   cfddem_target(duct_cavity_parts)
   target_link_libraries(duct_cavity_parts PRIVATE nlohmann_json::nlohmann_json)
 endif()
+# Cost of the coupler's breakdown checks against the coupled step (docs/stability.md).
+add_executable(checks_cost_bench checks_cost_bench.cpp)
+cfddem_target(checks_cost_bench)
+target_include_directories(checks_cost_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/coupling)
+target_link_libraries(checks_cost_bench PRIVATE benchmark::benchmark)

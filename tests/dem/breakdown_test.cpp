@@ -46,13 +46,13 @@ TEST_CASE("a 90 % overlap is refused, in one add and within a batch", "[dem][bre
 TEST_CASE("the allowed placement overlap is the stated fraction", "[dem][breakdown]") {
   Engine<> eng(box_scene(), table(inter), params(1e-7));
   eng.add_particle(0, r, Vec3::Zero());
-  // 0.04 r overlap (below max_placement_overlap = 0.05) is accepted, 0.06 r is not.
-  REQUIRE_NOTHROW(eng.add_particle(0, r, Vec3(2.0 * r - 0.04 * r, 0, 0)));
-  REQUIRE_THROWS_WITH(eng.add_particle(0, r, Vec3(-(2.0 * r - 0.06 * r), 0, 0)),
-                      Contains("0.06 of the smaller radius") && Contains("max_placement_overlap = 0.05"));
-  // Resting on the floor (gap = r) and touching a side wall within 0.04 r are accepted.
+  // 0.08 r overlap (below max_placement_overlap = 0.1) is accepted, 0.12 r is not.
+  REQUIRE_NOTHROW(eng.add_particle(0, r, Vec3(2.0 * r - 0.08 * r, 0, 0)));
+  REQUIRE_THROWS_WITH(eng.add_particle(0, r, Vec3(-(2.0 * r - 0.12 * r), 0, 0)),
+                      Contains("0.12 of the smaller radius") && Contains("max_placement_overlap = 0.1"));
+  // Resting on the floor (gap = r) and pressed 0.08 r into a side wall are accepted.
   REQUIRE_NOTHROW(eng.add_particle(0, r, Vec3(0, -h + r, 0)));
-  REQUIRE_NOTHROW(eng.add_particle(0, r, Vec3(h - 0.96 * r, 5e-3, 0)));
+  REQUIRE_NOTHROW(eng.add_particle(0, r, Vec3(h - 0.92 * r, 5e-3, 0)));
 }
 
 TEST_CASE("a bead outside the box, outside the -x face or half through a wall is refused", "[dem][breakdown]") {

@@ -10,3 +10,4 @@ cfddem_add_test(models_void_fraction_test void_fraction/void_fraction_test.cpp)
 cfddem_add_test(models_smoothing_test smoothing/constant_diffusion_test.cpp)
 # Counts heap allocations globally, so it is its own executable.
 cfddem_add_test(models_no_allocation_test no_allocation_test.cpp)
+cfddem_add_test(models_breakdown_test breakdown_test.cpp)

@@ -42,12 +42,14 @@
 #include <cfddem/core/error.hpp>
 #include <cfddem/core/types.hpp>
 #include <cfddem/core/validate.hpp>
+#include <cfddem/coupling/finiteness_check.hpp>
 #include <cfddem/coupling/force_set.hpp>
 #include <cfddem/coupling/momentum.hpp>
 #include <cfddem/coupling/particle_remap.hpp>
 #include <cfddem/coupling/time_step_advice.hpp>
 #include <cfddem/coupling/transfer.hpp>
 #include <cfddem/coupling/undisturbed_velocity.hpp>
+#include <cfddem/coupling/validity_counts.hpp>
 #include <cfddem/dem/concepts.hpp>
 #include <cfddem/fluid/concepts.hpp>
 #include <cfddem/models/drag/concepts.hpp>
@@ -155,6 +157,9 @@ struct CouplingBalance {
   double lost_to_floor = 0.0;          ///< removed by eps_min [m^3]
   double lost_outside = 0.0;           ///< particles outside every fluid cell [m^3]
   Index uncoupled_particles = 0;
+  /// Force-model evaluations of this coupling step with a clamped input, resp. outside the fitted
+  /// range (all models; per model and cumulative: Coupler::validity(), docs/stability.md).
+  Index clamped_evaluations = 0, extrapolated_evaluations = 0;
   /// |fluid_force + particle_force| / max(|particle_force|, 1e-300).
   [[nodiscard]] double momentum_error() const noexcept {
     return (fluid_force + particle_force).norm() / std::max(particle_force.norm(), 1e-300);
@@ -301,6 +306,8 @@ class Coupler {
   [[nodiscard]] const Forces& forces() const noexcept { return forces_; }
   [[nodiscard]] const Correction& correction() const noexcept { return correction_; }
   [[nodiscard]] const CouplingBalance& balance() const noexcept { return balance_; }
+  /// Per force model: evaluations outside its stated validity range so far (report() prints them).
+  [[nodiscard]] const ValidityCounts<Forces>& validity() const noexcept { return validity_; }
   [[nodiscard]] const TimeStepAdvice& advice() const noexcept { return advice_; }
   [[nodiscard]] const CouplerTimings& timings() const noexcept { return timings_; }
   /// The momentum-coupling policy (to set its options, e.g. ImplicitCoupling::average).
@@ -335,6 +342,7 @@ class Coupler {
   bool initialized_ = false, have_v_prev_ = false;
   IdTracker ids_;
   CouplingBalance balance_;
+  ValidityCounts<Forces> validity_;
   TimeStepAdvice advice_;
   CouplerTimings timings_;
   using Clock = std::chrono::steady_clock;
@@ -367,6 +375,12 @@ class Coupler {
     if (beta_.size() == n) return;
     for (ScalarField* f : {&d_, &vol_, &eps_p_, &beta_, &beta_dem_, &m_add_}) f->setZero(n);
     for (Vec3Field* f : {&u_int_, &u_self_, &u_f_, &f_exp_, &f_react_, &v_fs_, &f_bas_}) f->setZero(3, n);
+    validity_.resize(n);
+  }
+  /// The finiteness and bounds check of the particles' coupling data (finiteness_check.hpp).
+  void check_particles_() const {
+    check_particle_data(ParticleCouplingData{&vff_.weights(), &beta_, &f_exp_, &u_int_, &u_f_, &eps_p_}, dem_.ids(),
+                        CheckContext{steps_, t_});
   }
   /// Moves the state kept across coupling steps to the current indices when the DEM's ids changed.
   void follow_particles_(Index n) {
@@ -443,6 +457,7 @@ class Coupler {
     const double rho = static_cast<double>(fluid_.density());
     const double nu = static_cast<double>(fluid_.viscosity());
     const double tc = p_.dt_fluid;
+    check_positions(x, dem_.ids(), CheckContext{steps_, t_});
 
     // 2. void fraction (+ smoothing)
     const void_fraction::VoidFractionReport rep = vff_.update(g, x, r, eps_);
@@ -492,6 +507,7 @@ class Coupler {
       u_f_.col(p) = uf;
       const force::ForceInput in = input_(p, xp, uf - vp);
       detail::SplitForces s = evaluate_(in);
+      validity_.record(forces_, p, in);
       if (basset_) {
         const Vec3 fb = basset_->advance(basset_state_, p, in.u_r, in.d, in.rho_f, in.nu);
         f_bas_.col(p) = fb;  // kept for refresh_dem_data_()
@@ -506,6 +522,8 @@ class Coupler {
       if constexpr (!correction::is_noop_v<Correction>)
         correction_.record(p, -(beta_dem_[p] * (uf - vp) + react) * tc);
     }
+    check_particles_();
+    const auto [clamped, extrapolated] = validity_.tally(w);
     hand_to_dem_();  // DEM coupling data for the next interval
     v_prev_ = v;
     have_v_prev_ = true;
@@ -548,7 +566,10 @@ class Coupler {
     bal.lost_to_floor = rep.lost_to_floor;
     bal.lost_outside = rep.lost_outside;
     bal.uncoupled_particles = rep.uncoupled_particles;
+    bal.clamped_evaluations = clamped;
+    bal.extrapolated_evaluations = extrapolated;
     balance_ = bal;
+    check_cell_fields(eps_, ksl_, CheckContext{steps_, t_});
 
     // 5. hand the fields to the fluid (its step follows)
     copy_to(eps_, fluid_.void_fraction());
@@ -585,6 +606,7 @@ class Coupler {
       if (basset_) s.force += f_bas_.col(p);
       (void)store_dem_data_(p, s, m[p], cn, ddem);
     }
+    check_particles_();
     hand_to_dem_();
   }
 

@@ -7,6 +7,7 @@
 #include <cfddem/core/error.hpp>
 #include <cfddem/core/types.hpp>
 #include <cfddem/core/validate.hpp>
+#include <cfddem/coupling/finiteness_check.hpp>
 #include <cfddem/models/drag/concepts.hpp>
 #include <cfddem/models/force/concepts.hpp>
 
@@ -177,6 +178,7 @@ class ForceSet : private detail::Slots<std::index_sequence_for<Ms...>, Ms...> {
       out.force.col(p) = r.force;
       if constexpr (has_added_mass) out.added_mass[p] = r.added_mass;
     }
+    check_force_batch(out.beta, out.force, *in.d, *in.eps_f, *in.u_r);  // NumericalError on NaN or beta < 0
   }
 
  private:

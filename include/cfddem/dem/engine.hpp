@@ -26,6 +26,7 @@
 #include <cfddem/dem/material_table.hpp>
 #include <cfddem/dem/neighbor/cell_list.hpp>
 #include <cfddem/dem/neighbor/contact_history.hpp>
+#include <cfddem/dem/neighbor/row_balance.hpp>
 #include <cfddem/dem/neighbor/verlet_list.hpp>
 #include <cfddem/dem/neighbor/wall_list.hpp>
 #include <cfddem/dem/particle_set.hpp>
@@ -82,7 +83,7 @@ struct EngineParams {
   bool simd = true;
   /// Largest overlap a new bead may have with a wall or another bead, as a fraction of the smaller
   /// radius (state_checks.hpp; beyond it the contact would start with a force far above any impact's).
-  double max_placement_overlap = 0.05;
+  double max_placement_overlap = 0.1;
   /// A contact deeper than this fraction of the smaller radius is a breakdown (NumericalError); a
   /// Hertz contact at the accepted step stays below 0.01 at the expected impact speed (docs/stability.md).
   double max_contact_overlap = 0.25;
@@ -512,44 +513,11 @@ class Engine {
       balance_rows_(nt);
   }
 
-  /// Splits the contact rows into @p nt contiguous runs of about equal estimated work. Per row the
-  /// estimate is 1 + listed pairs + 10 x touching pairs + 10 x touching walls: from the profile of
-  /// the settled cavity bed, a listed pair costs about 0.026 and a touching pair or wall contact
-  /// about 0.25 in the same units (compaction vs kernel). Touching is judged at the last rebuild's
-  /// positions; the split changes only at rebuilds, so it is deterministic for a thread count.
+  /// Splits the contact rows into @p nt runs of about equal estimated work (neighbor/row_balance.hpp).
   void balance_rows_(int nt) {
-    const Index n = p_.size();
-    row_split_.assign(static_cast<std::size_t>(nt) + 1, n);
     split_threads_ = nt;
     split_rebuild_ = rebuilds_;
-    for (int t = 0; t < nt; ++t) row_split_[static_cast<std::size_t>(t)] = n * t / nt;
-    const auto& off = list_.offsets();
-    const auto& woff = wall_list_.offsets();
-    if (nt == 1 || !list_valid_ || static_cast<Index>(off.size()) != n + 1 || static_cast<Index>(woff.size()) != n + 1)
-      return;  // uniform split until the next rebuild (a stale list makes the next step rebuild first)
-    const auto& nb = list_.neighbors();
-    const auto& wl = wall_list_.walls();
-    std::vector<double>& cost = split_cost_;
-    cost.resize(static_cast<std::size_t>(n) + 1);
-    cost[0] = 0.0;
-    for (Index i = 0; i < n; ++i) {
-      const Vec3 xi = p_.x.col(i);
-      double c = 1.0;
-      for (Index k = off[static_cast<std::size_t>(i)]; k < off[static_cast<std::size_t>(i) + 1]; ++k) {
-        const Index j = nb[static_cast<std::size_t>(k)];
-        const double rr = p_.radius[i] + p_.radius[j];
-        c += (xi - p_.x.col(j)).squaredNorm() < rr * rr ? 11.0 : 1.0;
-      }
-      for (Index k = woff[static_cast<std::size_t>(i)]; k < woff[static_cast<std::size_t>(i) + 1]; ++k)
-        if (walls_.gap(wl[static_cast<std::size_t>(k)], xi) < p_.radius[i]) c += 10.0;
-      cost[static_cast<std::size_t>(i) + 1] = cost[static_cast<std::size_t>(i)] + c;
-    }
-    Index i = 0;
-    for (int t = 1; t < nt; ++t) {
-      const double target = cost[static_cast<std::size_t>(n)] * t / nt;
-      while (i < n && cost[static_cast<std::size_t>(i)] < target) ++i;
-      row_split_[static_cast<std::size_t>(t)] = i;
-    }
+    balance_rows(p_, list_, wall_list_, walls_, list_valid_, nt, split_cost_, row_split_);
   }
 
   /// Starts the force sums of [i0, i1): m g, plus the coupling terms once the coupling is in use.

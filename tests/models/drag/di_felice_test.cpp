@@ -39,8 +39,18 @@ TEST_CASE("Di Felice limits", "[models][drag][di_felice]") {
   const double stokes = 3.0 * pi * 1e-3 * 1e-3;
   CHECK_THAT(df.beta(at(1e-3, 0.0, 1.0)) / stokes, WithinRel(0.96, 1e-12));
   CHECK_THAT(df.beta(at(1e-3, 1e-9, 1.0)) / stokes, WithinRel(0.96, 1e-3));
-  // Clamp: eps below eps_min (0.3) is evaluated at 0.3.
-  CHECK(df.beta(at(1e-3, 0.01, 0.1)) == df.beta(at(1e-3, 0.01, 0.3)));
+  // The default clamp is the void-fraction floor 0.1: eps = 0.1 is evaluated as written. Hand
+  // calculation from the header's formulas (d = 1 mm, |u_r| = 0.01 m/s, nu = 1e-6, rho 1000): Re_p = 1,
+  // chi = 3.7 - 0.65 exp(-1.125) = 3.488976, C_D = 5.43^2 = 29.4849, beta = C_D rho pi d^2 eps^(2-chi)
+  // |u_r| / 8 = 3.569731e-3 kg/s: 16.14 x the value at eps = 0.3 (2.212137e-4 kg/s), which the old
+  // default clamp (0.3, CFDEMcoupling's) returned.
+  CHECK_THAT(df.beta(at(1e-3, 0.01, 0.1)), WithinRel(3.569731e-3, 1e-6));
+  CHECK_THAT(df.beta(at(1e-3, 0.01, 0.3)), WithinRel(2.212137e-4, 1e-6));
+  // With CFDEMcoupling's clamp 0.3 set explicitly, eps below it is evaluated at 0.3 (and counted).
+  const DiFelice cfdem(DiFelice::Params{DiFeliceExponent::di_felice, 0.3});
+  CHECK(cfdem.beta(at(1e-3, 0.01, 0.1)) == cfdem.beta(at(1e-3, 0.01, 0.3)));
+  CHECK(cfdem.validity(at(1e-3, 0.01, 0.1)) == models::clamped);
+  CHECK(df.validity(at(1e-3, 0.01, 0.1)) == models::extrapolated);  // below the fit's eps 0.4, not clamped
 }
 
 TEST_CASE("Di Felice bad parameters", "[models][drag][di_felice]") {

@@ -4,6 +4,7 @@
 
 #include <cfddem/core/validate.hpp>
 #include <cfddem/models/drag/concepts.hpp>
+#include <cfddem/models/validity.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -18,6 +19,9 @@ namespace cfddem::drag {
 /// Same value as CFDEMcoupling-PFM BeetstraDrag without the filtered corrections (G = P = 1; PUBLIC
 /// has no Beetstra). Void fraction clamp: eps_f in [eps_min, 1] (default 0.1, PFM's minVoidfraction).
 /// Limits: Re_p -> 0 and eps_f -> 1 give Stokes (F -> 1). |u_r| = 0 returns the Re -> 0 limit.
+/// Validity: fitted to lattice-Boltzmann data for 0.1 <= phi <= 0.6 (0.4 <= eps_f <= 0.9) and
+/// Re_p <= 1000 (Beetstra et al. 2007); outside it evaluated as written, reported by validity().
+/// A NaN slip gives NaN (not the Re -> 0 value).
 struct Beetstra {
   static constexpr std::string_view name = "beetstra";
   struct Params {
@@ -36,11 +40,17 @@ struct Beetstra {
     const double phi = 1.0 - eps;
     const double e2 = eps * eps;
     double val = 10.0 * phi / e2 + e2 * (1.0 + 1.5 * std::sqrt(phi));
-    if (re > 0.0) {
+    if (!(re <= 0.0)) {  // (NaN enters the inertial term and stays NaN)
       val += 0.413 * re / (24.0 * e2) * (1.0 / eps + 3.0 * eps * phi + 8.4 * std::pow(re, -0.343)) /
              (1.0 + std::pow(10.0, 3.0 * phi) * std::pow(re, -0.5 * (1.0 + 4.0 * phi)));
     }
     return val;
+  }
+  /// models::clamped for eps_f outside [eps_min, 1]; models::extrapolated outside the fit (see above).
+  [[nodiscard]] unsigned validity(const DragInput& in) const noexcept {
+    const double re = std::clamp(in.eps_f, p_.eps_min, 1.0) * in.d * in.u_r.norm() / in.nu;
+    return models::eps_clamp_flag(in.eps_f, p_.eps_min) | models::outside_flag(in.eps_f, 0.4, 0.9) |
+           (re > 1000.0 ? models::extrapolated : 0u);
   }
   [[nodiscard]] double beta(const DragInput& in) const noexcept {
     const double eps = std::clamp(in.eps_f, p_.eps_min, 1.0);

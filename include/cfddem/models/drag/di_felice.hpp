@@ -4,6 +4,7 @@
 
 #include <cfddem/core/validate.hpp>
 #include <cfddem/models/drag/concepts.hpp>
+#include <cfddem/models/validity.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -22,7 +23,11 @@ enum class DiFeliceExponent {
 ///   beta = C_D rho_f pi d^2 eps_f^(2 - chi) |u_r| / 8
 /// i.e. F = C_D rho_f (pi d^2/4) (eps_f |u_r|)^2 eps_f^(-chi) / 2 along u_r. Same form as
 /// CFDEMcoupling (PUBLIC and PFM) DiFeliceDrag. Void fraction clamp: eps_f -> max(eps_f, eps_min)
-/// (default 0.3, CFDEMcoupling's interpolation clamp for this law) and min(eps_f, 1).
+/// (default 0.1, the coupler's void-fraction floor, so the law is evaluated as written down to the
+/// floor; set 0.3 for CFDEMcoupling's interpolation clamp of this law, which at eps_f = 0.1 gives
+/// 16 x too little drag) and min(eps_f, 1); both clamps are counted (validity()).
+/// Validity: fitted to data for Re_p <= 1e4 and 0.4 <= eps_f <= 1 (Di Felice 1994); outside it the
+/// law is evaluated as written and validity() reports `extrapolated`.
 /// Limits: eps_f -> 1 gives Dallavalle's single sphere; Re_p -> 0 gives 23.04/Re_p, i.e.
 /// 0.96 x Stokes times eps_f^(1 - chi) (Dallavalle's constant 4.8^2 = 23.04 instead of 24).
 /// |u_r| = 0 returns that Re -> 0 limit (chi = 3.7 resp. 2.65 (eps+1)).
@@ -30,10 +35,10 @@ struct DiFelice {
   static constexpr std::string_view name = "di_felice";
   struct Params {
     DiFeliceExponent exponent = DiFeliceExponent::di_felice;
-    double eps_min = 0.3;  ///< lower clamp of eps_f [-]
+    double eps_min = 0.1;  ///< lower clamp of eps_f [-] (the void-fraction floor)
     void validate() const {
       require_in_range("DiFelice::Params", "eps_min", eps_min, "", 0.0, Bound::open, 1.0, Bound::open,
-                       "use the void-fraction floor, e.g. 0.3");
+                       "use the void-fraction floor, e.g. 0.1");
     }
   };
   DiFelice() : DiFelice(Params{}) {}
@@ -45,6 +50,12 @@ struct DiFelice {
     const double g = re_p > 0.0 ? std::exp(-0.5 * (1.5 - std::log10(re_p)) * (1.5 - std::log10(re_p))) : 0.0;
     if (p_.exponent == DiFeliceExponent::rong) return 2.65 * (eps + 1.0) - (5.3 - 3.5 * eps) * eps * eps * g;
     return 3.7 - 0.65 * g;
+  }
+  /// models::clamped for eps_f outside [eps_min, 1]; models::extrapolated outside the fit (see above).
+  [[nodiscard]] unsigned validity(const DragInput& in) const noexcept {
+    const double re_p = std::clamp(in.eps_f, p_.eps_min, 1.0) * in.d * in.u_r.norm() / in.nu;
+    return models::eps_clamp_flag(in.eps_f, p_.eps_min) | models::outside_flag(in.eps_f, 0.4, 1.0) |
+           (re_p > 1e4 ? models::extrapolated : 0u);  // (Re_p -> 0 is the documented limit, not an extrapolation)
   }
   [[nodiscard]] double beta(const DragInput& in) const noexcept {
     const double eps = std::clamp(in.eps_f, p_.eps_min, 1.0);

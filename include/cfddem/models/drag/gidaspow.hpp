@@ -4,6 +4,7 @@
 
 #include <cfddem/core/validate.hpp>
 #include <cfddem/models/drag/concepts.hpp>
+#include <cfddem/models/validity.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -21,6 +22,8 @@ namespace cfddem::drag {
 /// eps_switch is a real jump of the published law (reported by the tests). psi is the sphericity.
 /// Void fraction clamp: eps_f in [eps_min, 1] (default 0.1). Limits: Re_p -> 0, eps_f -> 1 gives
 /// Stokes. |u_r| = 0 returns the Re -> 0 limit (CFDEMcoupling has no guard and gives the same).
+/// Validity: Ergun's packed-bed equation and Wen-Yu's dilute law; validity() reports eps_f outside
+/// [eps_min, 1] as clamped (no fit range beyond that is stated by the source).
 struct Gidaspow {
   static constexpr std::string_view name = "gidaspow";
   struct Params {
@@ -41,6 +44,9 @@ struct Gidaspow {
   explicit Gidaspow(const Params& p) : p_(p) { p_.validate(); }
   [[nodiscard]] const Params& params() const noexcept { return p_; }
 
+  [[nodiscard]] unsigned validity(const DragInput& in) const noexcept {
+    return models::eps_clamp_flag(in.eps_f, p_.eps_min);
+  }
   [[nodiscard]] double beta(const DragInput& in) const noexcept {
     const double eps = std::clamp(in.eps_f, p_.eps_min, 1.0);
     const double u = in.u_r.norm();

@@ -4,6 +4,7 @@
 
 #include <cfddem/core/validate.hpp>
 #include <cfddem/models/drag/concepts.hpp>
+#include <cfddem/models/validity.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -38,7 +39,8 @@ enum class KochHillLaddForm {
 /// Void fraction clamp: eps_f in [eps_min, 1 - 1e-15] (default eps_min = 0.1, the void-fraction
 /// floor). Limits: Re_p -> 0 and eps_f -> 1 give Stokes; at eps_f = 1 and finite Re it is
 /// 3 pi mu d (1 + 0.04525 Re_p), a dense-bed correlation that overpredicts single-sphere drag at
-/// Re_p ~ 250 by about 50 % (MODEL.md 13).
+/// Re_p ~ 250 by about 50 %. Validity: validity() reports eps_f outside [eps_min, 1] as clamped; no
+/// further fit range is stated here (the F0 branch switch at phi = 0.4 is part of the published law).
 struct KochHillLadd {
   static constexpr std::string_view name = "koch_hill_ladd";
   struct Params {
@@ -69,11 +71,14 @@ struct KochHillLadd {
     return 0.0673 + 0.212 * phi + 0.0232 / (e2 * e2 * eps);
   }
 
+  [[nodiscard]] unsigned validity(const DragInput& in) const noexcept {
+    return models::eps_clamp_flag(in.eps_f, p_.eps_min, 1.0);
+  }
   [[nodiscard]] double beta(const DragInput& in) const noexcept {
     constexpr double small = 1e-15;
     const double u = in.u_r.norm();
     if (p_.form == KochHillLaddForm::cfdem_public) {
-      if (!(u > 0.0)) return 0.0;
+      if (u == 0.0) return 0.0;  // (as coded there; a NaN slip stays NaN)
       const double eps = std::max(in.eps_f, p_.eps_min);
       const double re = eps * in.d * u / (in.nu + small);
       const double phi = std::max(small, std::min(1.0 - small, 1.0 - eps));

@@ -4,6 +4,7 @@
 
 #include <cfddem/core/validate.hpp>
 #include <cfddem/models/drag/concepts.hpp>
+#include <cfddem/models/validity.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -18,6 +19,8 @@ namespace cfddem::drag {
 /// CFDEMcoupling writes the same max(). Void fraction: ignored, no clamp (there is no voidage
 /// correction; pair it with a voidage-aware law for dense regions). |u_r| = 0 returns the Stokes limit
 /// 3 pi mu d (the beta of the limit Re_p -> 0), not 0, so that an implicit coupling stays smooth.
+/// Validity: Re_p <= 2e5 (below the drag crisis, Clift et al. 1978); validity() reports larger Re_p
+/// as extrapolated. eps_f is not read, so nothing is clamped.
 struct SchillerNaumann {
   static constexpr std::string_view name = "schiller_naumann";
   struct Params {
@@ -34,6 +37,9 @@ struct SchillerNaumann {
   /// Drag coefficient C_D at slip Reynolds number re_p > 0.
   [[nodiscard]] double cd(double re_p) const noexcept {
     return std::max(p_.cd_newton, 24.0 / re_p * (1.0 + 0.15 * std::pow(re_p, 0.687)));
+  }
+  [[nodiscard]] unsigned validity(const DragInput& in) const noexcept {
+    return in.d * in.u_r.norm() / in.nu > 2e5 ? models::extrapolated : models::within_range;
   }
   [[nodiscard]] double beta(const DragInput& in) const noexcept {
     const double u = in.u_r.norm();

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cfddem/models/lift/concepts.hpp>
+#include <cfddem/models/validity.hpp>
 
 #include <cmath>
 
@@ -36,7 +37,12 @@ enum class MeiVariant {
 /// w*, e, Omega_eq and the direction), the tanh argument 2.5 log10 e + 0.191, the direction
 /// Omega_p x u_r (the opposite of Saffman's for a spin equal to the vorticity, so a lagging particle is
 /// pushed toward the slower fluid) and w*/2 in place of O* in C*; only shear and combined exist there.
-/// No void-fraction dependence (model A). Zero slip or zero rotation gives 0.
+/// No void-fraction dependence (model A). Zero slip or zero rotation gives 0; NaN slip, vorticity or
+/// spin gives NaN (reported by the coupler), not 0.
+/// Validity: the first-order terms have no stated Re_p bound (their J* branches are the paper's).
+/// The second-order (combined) Omega_eq fit is used here up to Re_p = 100 and Re_w = 100: its factor
+/// (1 - 0.062 sqrt(Re_p) - 0.001 Re_p) changes the lift's sign at Re_p = 176.4 and (1 - 0.0075 Re_w)
+/// at Re_w = 133.3; validity() reports evaluations beyond those as extrapolated.
 template <MeiTerms Terms = MeiTerms::shear, MeiVariant Variant = MeiVariant::loth_dorgan>
 struct Mei {
   static_assert(Variant == MeiVariant::loth_dorgan || Terms == MeiTerms::shear || Terms == MeiTerms::combined,
@@ -58,10 +64,20 @@ struct Mei {
     return 1.0 - (0.675 + 0.15 * (1.0 + std::tanh(0.28 * (o_star - 2.0)))) * std::tanh(0.18 * std::sqrt(re_p));
   }
 
+  [[nodiscard]] unsigned validity(const ForceInput& in) const noexcept {
+    if constexpr (Terms != MeiTerms::combined) {
+      (void)in;
+      return models::within_range;
+    } else {
+      const double w = (Variant == MeiVariant::cfdem_public ? in.spin : in.vorticity).norm();
+      return in.d * in.u_r.norm() / in.nu > 100.0 || w * in.d * in.d / in.nu > 100.0 ? models::extrapolated
+                                                                                        : models::within_range;
+    }
+  }
   [[nodiscard]] Vec3 force(const ForceInput& in) const noexcept {
     constexpr double k = 0.125 * pi;
     const double u = in.u_r.norm();
-    if (!(u > 0.0)) return Vec3::Zero();
+    if (u == 0.0) return Vec3::Zero();
     const double re_p = in.d * u / in.nu;
     Vec3 f = Vec3::Zero();
     if constexpr (Terms == MeiTerms::spin || Terms == MeiTerms::shear_and_spin) {
@@ -71,10 +87,10 @@ struct Mei {
     if constexpr (Terms != MeiTerms::spin) {
       const Vec3& rot = Variant == MeiVariant::cfdem_public ? in.spin : in.vorticity;
       const double w = rot.norm();
-      if (!(w > 0.0)) return f;
+      if (w == 0.0) return f;
       const Vec3 dir = Variant == MeiVariant::cfdem_public ? rot.cross(in.u_r) : in.u_r.cross(rot);
       const double dn = dir.norm();
-      if (!(dn > 0.0)) return f;
+      if (dn == 0.0) return f;
       const double w_star = w * in.d / u;
       const double e = std::sqrt(w_star / re_p);
       double c_l = 4.11 * j_star(e) * e;

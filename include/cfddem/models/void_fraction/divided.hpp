@@ -74,8 +74,8 @@ struct Divided {
     Index found = 0;
     for (std::size_t m = 1; m < 29; ++m) {
       const Vec3 s = s0 + points_[m].cwiseProduct(scale);
-      const Index i = static_cast<Index>(std::floor(s[0])), j = static_cast<Index>(std::floor(s[1])),
-                  k = static_cast<Index>(std::floor(s[2]));
+      const Index i = StructuredCells::to_cell(s[0]), j = StructuredCells::to_cell(s[1]),
+                  k = StructuredCells::to_cell(s[2]);  // (safe for NaN r)
       if (!g.inside(i, j, k)) continue;
       const Index c = g.flat(i, j, k);
       if (!g.is_fluid(c)) continue;

@@ -45,11 +45,15 @@ struct StructuredCells {
     return origin + Vec3((static_cast<double>(i) + 0.5) * h[0], (static_cast<double>(j) + 0.5) * h[1],
                          (static_cast<double>(k) + 0.5) * h[2]);
   }
-  /// Integer cell coordinates of x (may be outside the grid).
+  /// Integer cell coordinates of x (may be outside the grid). A non-finite or huge coordinate maps
+  /// to far_outside (the float-to-integer cast of NaN or of |q| >= 2^63 would be undefined), which
+  /// stays outside the grid with any stencil offset added.
   [[nodiscard]] std::array<Index, 3> coords(const Vec3& x) const noexcept {
-    return {static_cast<Index>(std::floor((x[0] - origin[0]) / h[0])),
-            static_cast<Index>(std::floor((x[1] - origin[1]) / h[1])),
-            static_cast<Index>(std::floor((x[2] - origin[2]) / h[2]))};
+    return {to_cell((x[0] - origin[0]) / h[0]), to_cell((x[1] - origin[1]) / h[1]), to_cell((x[2] - origin[2]) / h[2])};
+  }
+  static constexpr Index far_outside = -(Index{1} << 40);
+  [[nodiscard]] static Index to_cell(double q) noexcept {
+    return std::abs(q) < 1e12 ? static_cast<Index>(std::floor(q)) : far_outside;  // false for NaN
   }
   /// The fluid cell containing x, or -1 when x is outside the grid or in a solid cell.
   [[nodiscard]] Index locate(const Vec3& x) const noexcept {

@@ -43,8 +43,12 @@ class VoidFractionField {
 
   /// Recomputes stencils and eps_f (resized to g.size(); solid cells get 1). x: 3 x n [m], r: n [m].
   VoidFractionReport update(const StructuredCells& g, const Vec3Field& x, const ScalarField& r, ScalarField& eps_f) {
-    w_.build(model_, g, x, r);
     const Index n = r.size();
+    // (before the stencils: a NaN radius or position would reach float-to-integer casts there)
+    if (!(x.allFinite() && r.allFinite() && (n == 0 || r.minCoeff() > 0.0)))
+      for (Index p = 0; p < n; ++p)
+        if (!(r[p] > 0.0 && r[p] < INFINITY) || !x.col(p).allFinite()) throw_non_finite_(p, x, r);
+    w_.build(model_, g, x, r);
     if (vp_.size() != n) vp_.resize(n);
     VoidFractionReport rep;
     for (Index p = 0; p < n; ++p) {
@@ -81,6 +85,13 @@ class VoidFractionField {
   }
 
  private:
+  /// A NaN radius or position would give NaN eps_f (or, for the position, no stencil at all).
+  [[noreturn]] static void throw_non_finite_(Index p, const Vec3Field& x, const ScalarField& r) {
+    throw NumericalError("VoidFractionField::update: particle index " + std::to_string(p) + " has radius " +
+                         cfddem::detail::format_value(r[p]) + " m and position (" + cfddem::detail::format_value(x(0, p)) +
+                         ", " + cfddem::detail::format_value(x(1, p)) + ", " + cfddem::detail::format_value(x(2, p)) +
+                         ") m: a non-finite (or non-positive) radius or position given to the void fraction");
+  }
   Params p_;
   M model_;
   CellWeights w_;
