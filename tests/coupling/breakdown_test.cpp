@@ -79,9 +79,9 @@ TEST_CASE("a negative drag coefficient is reported at the first coupling", "[cou
   using FS = coupling::ForceSet<NegativeStokes>;
   coupling::Coupler<fluid::Quiescent, dem::Engine<>, FS> c(fl, eng, params());
   REQUIRE_THROWS_AS(c.initialize(), NumericalError);
-  // 3 pi mu d = 3 pi 1000 1.002e-6 1.4e-3 = 1.32209e-5 kg/s
+  // 3 pi mu d = 3 pi 1000 1.002e-6 1.4e-3 = 9.424778 x 1.4028e-6 = 1.322108e-5 kg/s
   REQUIRE_THROWS_WITH(c.initialize(), Contains("coupling step 0") && Contains("particle 0") &&
-                                          Contains("beta = -1.32209e-05 kg/s"));
+                                          Contains("beta = -1.32211e-05 kg/s"));
 }
 
 TEST_CASE("a NaN position is reported, not taken as uncoupled", "[coupling][breakdown]") {

@@ -35,7 +35,7 @@ drag::DragInput drag_input(double eps, const Vec3& u_r) {
 }
 template <class L>
 void check_lift_nan(const L& law) {
-  const Vec3 u(0.01, 0, 0), w(0, 0, -10), sp(0, 0, -5), bad(nan_v, 0, 0);
+  const Vec3 u(0.01, 0, 0), w(0, 0, -10), sp(0, 0, -2), bad(nan_v, 0, 0);  // (spin != w / 2: Magnus acts)
   INFO(L::name);
   REQUIRE(law.force(lift_input(u, w, sp)).allFinite());
   CHECK(law.force(lift_input(bad, w, sp)).hasNaN());

@@ -49,7 +49,7 @@ TEST_CASE("Di Felice limits", "[models][drag][di_felice]") {
   // With CFDEMcoupling's clamp 0.3 set explicitly, eps below it is evaluated at 0.3 (and counted).
   const DiFelice cfdem(DiFelice::Params{DiFeliceExponent::di_felice, 0.3});
   CHECK(cfdem.beta(at(1e-3, 0.01, 0.1)) == cfdem.beta(at(1e-3, 0.01, 0.3)));
-  CHECK(cfdem.validity(at(1e-3, 0.01, 0.1)) == models::clamped);
+  CHECK(cfdem.validity(at(1e-3, 0.01, 0.1)) == (models::clamped | models::extrapolated));  // 0.1 < 0.4 too
   CHECK(df.validity(at(1e-3, 0.01, 0.1)) == models::extrapolated);  // below the fit's eps 0.4, not clamped
 }
 
