@@ -394,6 +394,16 @@ json run_case(const Case& cs, const std::optional<io::ParticleTable>& bed_in, co
                                 {"output", output_wall / wall}};
   sum["steady"] = steady;
   sum["ended_by"] = ended_by;
+  {  // force-model evaluations outside their stated ranges (docs/stability.md "Counts")
+    json v = json::array();
+    for (const auto& m : sim.validity().counts())
+      if (m.stated)
+        v.push_back({{"model", std::string(m.name)}, {"evaluations", m.evaluations}, {"clamped", m.clamped},
+                     {"extrapolated", m.extrapolated}});
+    sum["model_validity"] = v;
+    std::fprintf(stderr, "duct_cavity: force-model evaluations outside their stated ranges:\n%s",
+                 sim.validity().report().c_str());
+  }
   std::ofstream(dir + "/summary.json") << sum.dump(2) << '\n';
   if (!failure.empty()) std::ofstream(dir + "/failure.txt") << failure << '\n';
   std::fprintf(stderr,

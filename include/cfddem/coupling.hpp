@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cfddem/coupling/coupler.hpp>
+#include <cfddem/coupling/finiteness_check.hpp>
 #include <cfddem/coupling/force_set.hpp>
 #include <cfddem/coupling/force_sets.hpp>
 #include <cfddem/coupling/isolated_particle.hpp>
@@ -13,3 +14,4 @@
 #include <cfddem/coupling/time_step_advice.hpp>
 #include <cfddem/coupling/transfer.hpp>
 #include <cfddem/coupling/undisturbed_velocity.hpp>
+#include <cfddem/coupling/validity_counts.hpp>

@@ -14,5 +14,6 @@
 #include <cfddem/dem/rolling/cdt.hpp>
 #include <cfddem/dem/rolling/epsd.hpp>
 #include <cfddem/dem/rolling/none.hpp>
+#include <cfddem/dem/state_checks.hpp>
 #include <cfddem/dem/time_step_limits.hpp>
 #include <cfddem/dem/walls/wall_set.hpp>

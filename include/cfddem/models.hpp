@@ -7,4 +7,5 @@
 #include <cfddem/models/force.hpp>
 #include <cfddem/models/lift.hpp>
 #include <cfddem/models/smoothing.hpp>
+#include <cfddem/models/validity.hpp>
 #include <cfddem/models/void_fraction.hpp>

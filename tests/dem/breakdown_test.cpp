@@ -39,8 +39,29 @@ TEST_CASE("a 90 % overlap is refused, in one add and within a batch", "[dem][bre
   x.col(1) = Vec3(-3e-3, 0, 0);
   x.col(2) = Vec3(-3e-3 + 0.2 * r, 0, 0);
   REQUIRE_THROWS_WITH(eng.add_particles(0, ScalarField::Constant(3, r), x),
-                      Contains("new particle 2") && Contains("overlaps new particle 3"));
+                      Contains("new particle 3") && Contains("overlaps new particle 2"));
   CHECK(eng.particle_count() == 1);  // nothing of the batch was added
+}
+
+TEST_CASE("a large batch is checked against itself and the existing beads", "[dem][breakdown]") {
+  // 5 x 5 lattice of 2.2 r spacing (no overlap) plus one existing bead under the lattice's bead 12:
+  // more than 8 new beads take the hash-grid path.
+  Engine<> eng(box_scene(), table(inter), params(1e-7));
+  Vec3Field x(3, 25);
+  for (int i = 0; i < 5; ++i)
+    for (int k = 0; k < 5; ++k) x.col(5 * i + k) = Vec3((i - 2) * 2.2 * r, 0, (k - 2) * 2.2 * r);
+  REQUIRE_NOTHROW(eng.add_particles(0, ScalarField::Constant(25, r), x));
+  Engine<> e2(box_scene(), table(inter), params(1e-7));
+  e2.add_particle(0, r, Vec3(0, 0.5 * r, 0));  // 1.5 r overlap with the lattice's centre bead (index 12)
+  REQUIRE_THROWS_WITH(e2.add_particles(0, ScalarField::Constant(25, r), x),
+                      Contains("new particle 13") && Contains("overlaps particle 0") && Contains("by 1.5 of the smaller"));
+  // A second layer 4 mm higher (clear of the first) with one overlap within the batch: ids 25..49.
+  Vec3Field x2 = x;
+  x2.row(1).array() += 4e-3;
+  x2.col(24) = x2.col(23) + Vec3(0, 0, 0.5 * r);  // 1.5 r overlap of new beads 48 and 49
+  REQUIRE_THROWS_WITH(eng.add_particles(0, ScalarField::Constant(25, r), x2),
+                      Contains("new particle 49") && Contains("overlaps new particle 48"));
+  CHECK(eng.particle_count() == 25);
 }
 
 TEST_CASE("the allowed placement overlap is the stated fraction", "[dem][breakdown]") {

@@ -4,5 +4,6 @@
 
 #include <cfddem/dem/neighbor/cell_list.hpp>
 #include <cfddem/dem/neighbor/contact_history.hpp>
+#include <cfddem/dem/neighbor/row_balance.hpp>
 #include <cfddem/dem/neighbor/verlet_list.hpp>
 #include <cfddem/dem/neighbor/wall_list.hpp>

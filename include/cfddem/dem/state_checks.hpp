@@ -68,9 +68,9 @@ void for_each_touching(const ParticleSet& p, const WallSet& walls, bool list_fre
 /// the value and the bound): a non-finite position, velocity or spin; a centre outside the domain
 /// box @p scene.domain or inside a solid (behind a wall plane or in a solid box); an overlap with a
 /// wall or with another bead (existing in @p p or new) above @p max_overlap_fraction of the smaller
-/// radius (the overlap delta = r_i + r_j - |x_i - x_j|, resp. r - gap for a wall). Beads are
-/// compared with a hash grid of cell 2 r_max (O(N) for a batch). @p first_id is the id the first
-/// new bead will get; @p v and @p omega may be empty.
+/// radius (the overlap delta = r_i + r_j - |x_i - x_j|, resp. r - gap for a wall). A few new beads
+/// are compared with every existing one, a batch through a hash grid of cell 2 r_max (O(N)).
+/// @p first_id is the id the first new bead will get; @p v and @p omega may be empty.
 inline void check_placement(const geometry::Scene& scene, const WallSet& walls, const ParticleSet& p,
                             const ScalarField& r, const Vec3Field& x, const Vec3Field& v, const Vec3Field& omega,
                             double max_overlap_fraction, std::int64_t first_id, std::string_view who) {
@@ -102,14 +102,39 @@ inline void check_placement(const geometry::Scene& scene, const WallSet& walls, 
                       " of its radius" + allowed);
     }
   }
-  // Pairs: bin old and new beads in cells of 2 r_max; a pair closer than r_i + r_j lies in
-  // neighbouring cells.
+  // Pairs. Up to 8 new beads: a plain loop over the existing ones (O(k N); add_particle called N
+  // times costs N^2 / 2 distance tests, about 0.1 s for 7,000 beads, and no allocation). A larger
+  // batch: a hash grid of cell 2 r_max over old and new beads (O(N + k)).
   const Index n_old = p.size();
+  // New bead q against bead a (a < n_old: existing index a, else new bead a - n_old).
+  auto overlap_with = [&](Index q, Index a) {
+    const Vec3 xb = a < n_old ? Vec3(p.x.col(a)) : Vec3(x.col(a - n_old));
+    const double rb = a < n_old ? p.radius[a] : r[a - n_old];
+    const double delta = r[q] + rb - (Vec3(x.col(q)) - xb).norm();
+    const double rmin = std::min(r[q], rb);
+    if (!(delta > max_overlap_fraction * rmin)) return;
+    const std::string other = a < n_old ? "particle " + std::to_string(p.id[static_cast<std::size_t>(a)])
+                                        : "new particle " + std::to_string(first_id + (a - n_old));
+    refuse(q, "overlaps " + other + " at " + detail::format_vec(xb) + " m by " +
+                  cfddem::detail::format_value(delta / rmin) + " of the smaller radius" + allowed);
+  };
+  if (k <= 8) {
+    for (Index q = 0; q < k; ++q) {
+      const double* xq = x.data() + 3 * q;
+      const double rq = r[q];
+      for (Index b = 0; b < n_old; ++b) {  // cheap test first (the message only on failure)
+        const double dx = xq[0] - p.x(0, b), dy = xq[1] - p.x(1, b), dz = xq[2] - p.x(2, b);
+        const double lim = rq + p.radius[b] - max_overlap_fraction * std::min(rq, p.radius[b]);
+        if (dx * dx + dy * dy + dz * dz < lim * lim) overlap_with(q, b);
+      }
+      for (Index b = 0; b < q; ++b) overlap_with(q, n_old + b);
+    }
+    return;
+  }
   double r_max = r.maxCoeff();
   if (n_old > 0) r_max = std::max(r_max, p.radius.maxCoeff());
   const double h = 2.0 * r_max;
   auto pos = [&](Index a) -> Vec3 { return a < n_old ? Vec3(p.x.col(a)) : Vec3(x.col(a - n_old)); };
-  auto rad = [&](Index a) { return a < n_old ? p.radius[a] : r[a - n_old]; };
   auto key = [&](std::int64_t i, std::int64_t j, std::int64_t l) {
     return (i * 73856093) ^ (j * 19349663) ^ (l * 83492791);  // spatial hash (Teschner et al. 2003)
   };
@@ -118,7 +143,9 @@ inline void check_placement(const geometry::Scene& scene, const WallSet& walls, 
   grid.reserve(static_cast<std::size_t>(n_old + k));
   for (Index a = 0; a < n_old + k; ++a) {
     const Vec3 c = pos(a);
-    if (!c.allFinite()) continue;  // an existing broken bead is the run's error, reported by the step
+    // (an existing bead outside the box is the run's error, reported by the next rebuild; skipping
+    // it keeps the cell casts below in range)
+    if (!scene.domain.contains(c)) continue;
     grid[key(cell(c, 0), cell(c, 1), cell(c, 2))].push_back(a);
   }
   for (Index q = 0; q < k; ++q) {
@@ -130,17 +157,8 @@ inline void check_placement(const geometry::Scene& scene, const WallSet& walls, 
         for (std::int64_t dl = -1; dl <= 1; ++dl) {
           const auto it = grid.find(key(ci + di, cj + dj, cl + dl));
           if (it == grid.end()) continue;
-          for (const Index b : it->second) {
-            if (b == a || (b >= n_old && b < a)) continue;  // each new pair once
-            const double delta = rad(a) + rad(b) - (c - pos(b)).norm();
-            const double rmin = std::min(rad(a), rad(b));
-            if (delta > max_overlap_fraction * rmin) {
-              const std::string other = b < n_old ? "particle " + std::to_string(p.id[static_cast<std::size_t>(b)])
-                                                  : "new particle " + std::to_string(first_id + (b - n_old));
-              refuse(q, "overlaps " + other + " at " + detail::format_vec(pos(b)) + " m by " +
-                            cfddem::detail::format_value(delta / rmin) + " of the smaller radius" + allowed);
-            }
-          }
+          for (const Index b : it->second)
+            if (b < a) overlap_with(q, b);
         }
   }
 }
