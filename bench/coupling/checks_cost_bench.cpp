@@ -8,15 +8,19 @@
 //                      check, the particle-data check twice (coupling and refresh), the cell-field
 //                      check, and the validity flags of every particle and model plus their tally;
 //                      its counter percent_of_step is its time over BM_CoupledStep's
-// The DEM's own checks sit inside its loops (one compare per particle in the drift's displacement
-// scan, a min/fma/max per touching contact); their cost is measured by dem_throughput against the
-// parent commit (docs/stability.md "Cost").
+// The DEM's own checks sit inside its loops (an addition per particle in the drift's displacement
+// scan, a max per contact); they cannot be timed apart. The same source compiles against the headers
+// of a commit without any checks (BM_CouplerChecks is then left out), so BM_CoupledStep can be
+// compared with and without them (docs/stability.md "Cost" has the commands and figures).
 //
 // Usage: checks_cost_bench [--benchmark_repetitions=3 ...]
 #include "coupler_settling.hpp"
 
+#if __has_include(<cfddem/coupling/finiteness_check.hpp>)
+#define CFDDEM_BENCH_HAS_CHECKS 1
 #include <cfddem/coupling/finiteness_check.hpp>
 #include <cfddem/coupling/validity_counts.hpp>
+#endif
 
 #include <benchmark/benchmark.h>
 
@@ -74,6 +78,7 @@ void BM_CoupledStep(benchmark::State& st) {
 }
 BENCHMARK(BM_CoupledStep)->Unit(benchmark::kMillisecond)->Iterations(60);
 
+#ifdef CFDDEM_BENCH_HAS_CHECKS
 void BM_CouplerChecks(benchmark::State& st) {
   Scene& s = scene();
   const CouplerT& c = *s.c;
@@ -112,6 +117,7 @@ void BM_CouplerChecks(benchmark::State& st) {
   st.counters["cells"] = static_cast<double>(g.size());
 }
 BENCHMARK(BM_CouplerChecks)->Unit(benchmark::kMicrosecond);
+#endif
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -142,7 +142,7 @@ TEST_CASE("a contact deeper than max_contact_overlap is a breakdown", "[dem][bre
     } catch (const NumericalError& e) {
       const std::string m = e.what();
       CHECK_THAT(m, Contains("the contact of particle 0 with particle 1") || Contains("the contact of particle 1 with particle 0"));
-      CHECK_THAT(m, Contains("of the smaller radius") && Contains("max_contact_overlap = 0.25"));
+      CHECK_THAT(m, Contains("of 2 r_i r_j / (r_i + r_j)") && Contains("max_contact_overlap = 0.25"));
       // Stopped as soon as the bound was passed: the overlap is just above 0.25 r.
       const double d = (eng.positions().col(0) - eng.positions().col(1)).norm();
       CHECK((2 * r - d) / r > 0.25);

@@ -21,6 +21,7 @@
 #include <cfddem/core/validate.hpp>
 #include <cfddem/dem/concepts.hpp>
 #include <cfddem/dem/contact/hertz_mindlin.hpp>
+#include <cfddem/dem/contact/lane_scratch.hpp>
 #include <cfddem/dem/contact/pair_lanes.hpp>
 #include <cfddem/dem/integrate/velocity_verlet.hpp>
 #include <cfddem/dem/material_table.hpp>
@@ -84,8 +85,9 @@ struct EngineParams {
   /// Largest overlap a new bead may have with a wall or another bead, as a fraction of the smaller
   /// radius (state_checks.hpp; beyond it the contact would start with a force far above any impact's).
   double max_placement_overlap = 0.1;
-  /// A contact deeper than this fraction of the smaller radius is a breakdown (NumericalError); a
-  /// Hertz contact at the accepted step stays below 0.01 at the expected impact speed (docs/stability.md).
+  /// A contact deeper than this fraction of 2 r_i r_j / (r_i + r_j) (the radius for equal beads; a
+  /// wall contact: of r) is a breakdown (NumericalError); a Hertz contact at the accepted step stays
+  /// below 0.01 at the expected impact speed (docs/stability.md).
   double max_contact_overlap = 0.25;
 
   void validate() const {
@@ -359,23 +361,9 @@ class Engine {
   /// Touching pairs handed to the lane kernel at a time (whole rows: a chunk ends after the row that
   /// reaches it, so its capacity is lane_chunk_ + the longest row).
   static constexpr std::size_t lane_chunk_ = 128;
-  /// Per-thread scratch of the lane path: the compacted touching pairs of a run of rows and the
-  /// kernel's per-pair outputs.
-  struct LaneScratch {
-    std::vector<Index> i, j, k;
-    std::vector<const contact::PairCoefficients*> c;
-    std::vector<typename Contact::History*> xi;
-    std::vector<double> out;
-    std::size_t stride = 0;
-    // Touching wall contacts of a run of rows (capacity: the whole wall list).
-    std::vector<Index> wi;
-    std::vector<double> wn, wd, wout;  // normals (x block, y block, z block), overlaps, outputs
-    std::vector<const contact::PairCoefficients*> wc;
-    std::vector<typename Contact::History*> wxi;
-    std::size_t wstride = 0;
-  };
+  using LaneScratch = contact::LaneScratch<typename Contact::History>;  // per-thread scratch of the lane path
   std::vector<LaneScratch> lane_;                 // per thread (lane path only)
-  std::vector<double> excess_;                    // per thread: the force loop's overlap excess (check_contacts_)
+  std::vector<double> max_delta_;                 // per thread: the force loop's largest overlap (check_contacts_)
   bool lanes_ = false;
   std::int64_t eval_ = 0;                         // force evaluations so far (history stamps)
   std::int64_t steps_ = 0, deleted_ = 0, rebuilds_ = 0, reorders_ = 0;
@@ -452,7 +440,7 @@ class Engine {
 
   /// The serial part between drift and forces: outlet deletion, list rebuild (with the sort when due).
   void between_(double maxd2) {
-    if (maxd2 == INFINITY) throw_non_finite(p_, steps_, time_);  // (max_displacement2 maps NaN to inf)
+    if (maxd2 == INFINITY) throw_non_finite(p_, steps_, time_);  // (max_displacement2: inf for a NaN)
     if (!walls_.outlets().empty()) {
       Index k = 0;
       for (Index i = p_.size() - 1; i >= 0; --i)
@@ -469,7 +457,7 @@ class Engine {
   /// Grows the per-thread force/torque buffers and row scratch for @p nt threads and the current count.
   void prepare_buffers_(int nt) {
     const Index n = p_.size();
-    if (excess_.size() < static_cast<std::size_t>(nt)) excess_.resize(static_cast<std::size_t>(nt));
+    if (max_delta_.size() < static_cast<std::size_t>(nt)) max_delta_.resize(static_cast<std::size_t>(nt));
     if (static_cast<int>(fbuf_.size()) < nt - 1) {
       fbuf_.resize(static_cast<std::size_t>(nt - 1));
       tbuf_.resize(static_cast<std::size_t>(nt - 1));
@@ -484,30 +472,8 @@ class Engine {
     if (lanes_) {
       if (lane_.size() < static_cast<std::size_t>(nt)) lane_.resize(static_cast<std::size_t>(nt));
       const std::size_t cap = (lane_chunk_ + row_cap_ + 3) / 4 * 4;  // see compact_touching
-      for (int t = 0; t < nt; ++t) {
-        LaneScratch& s = lane_[static_cast<std::size_t>(t)];
-        if (s.stride >= cap) continue;
-        s.i.resize(cap);
-        s.j.resize(cap);
-        s.k.resize(cap);
-        s.c.resize(cap);
-        s.xi.resize(cap);
-        s.out.resize(contact::out_components * cap);
-        s.stride = cap;
-      }
-      const std::size_t wcap = (static_cast<std::size_t>(wall_list_.num_contacts()) + 3) / 4 * 4;
-      for (int t = 0; t < nt; ++t) {
-        LaneScratch& s = lane_[static_cast<std::size_t>(t)];
-        if (s.wstride >= wcap && s.wstride > 0) continue;
-        const std::size_t w = std::max<std::size_t>(wcap, 4);
-        s.wi.resize(w);
-        s.wn.resize(3 * w);
-        s.wd.resize(w);
-        s.wc.resize(w);
-        s.wxi.resize(w);
-        s.wout.resize(contact::out_components * w);
-        s.wstride = w;
-      }
+      for (int t = 0; t < nt; ++t)
+        lane_[static_cast<std::size_t>(t)].reserve(cap, static_cast<std::size_t>(wall_list_.num_contacts()));
     }
     if (split_threads_ != nt || split_rebuild_ != rebuilds_ || row_split_.empty() || row_split_.back() != n)
       balance_rows_(nt);
@@ -550,13 +516,26 @@ class Engine {
 #pragma omp barrier
 #endif
     }
-    excess_[static_cast<std::size_t>(t)] = contacts_(r0, r1, t == 0 ? p_.force : fbuf_[static_cast<std::size_t>(t - 1)],
-                                                     t == 0 ? p_.torque : tbuf_[static_cast<std::size_t>(t - 1)], t);
+    {  // the contacts of its rows; their largest overlap for check_contacts_
+      Index* touch = touch_.data() + static_cast<std::size_t>(t) * row_cap_;
+      PairGeometry* geo = geo_.data() + static_cast<std::size_t>(t) * row_cap_;
+      Vec3Field& Fo = t == 0 ? p_.force : fbuf_[static_cast<std::size_t>(t - 1)];
+      Vec3Field& To = t == 0 ? p_.torque : tbuf_[static_cast<std::size_t>(t - 1)];
+      double& md = max_delta_[static_cast<std::size_t>(t)];
+      if constexpr (lanes_supported_) {
+        if (lanes_)
+          md = contacts_rows_lanes_(r0, r1, Fo, To, lane_[static_cast<std::size_t>(t)]);
+        else
+          md = contacts_rows_(r0, r1, Fo, To, touch, geo);
+      } else {
+        md = contacts_rows_(r0, r1, Fo, To, touch, geo);
+      }
+    }
 #ifdef _OPENMP
 #pragma omp barrier
 #endif
-    // Every thread reads all excesses here; they are rewritten only after the next step's first barrier.
-    const double excess = *std::max_element(excess_.begin(), excess_.begin() + nt);
+    // Every thread reads all of them here; they are rewritten only after the next step's first barrier.
+    const double max_delta = *std::max_element(max_delta_.begin(), max_delta_.begin() + nt);
     double* F = p_.force.data();
     double* T = p_.torque.data();
     for (int s = 0; s < nt - 1; ++s) {  // buffer s is thread s + 1's, written from its first row on
@@ -570,7 +549,7 @@ class Engine {
       }
     }
     if (kick) integrate::half_kick(p_, params_.dt, i0, i1);
-    return excess;
+    return max_delta;
   }
 
   /// Whether between_() has work to do (it then runs outside the parallel region: the neighbour
@@ -600,7 +579,7 @@ class Engine {
       prepare_buffers_(nt);
       int completed = 0;
       bool paused = false;
-      double paused_maxd2 = 0.0, excess = 0.0;
+      double paused_maxd2 = 0.0, max_delta = 0.0;
 #pragma omp parallel num_threads(nt)
       {
         const int t = omp_get_thread_num();
@@ -637,13 +616,13 @@ class Engine {
             time_ += dt;
             ++steps_;
             ++completed;
-            excess = e;
+            max_delta = e;
           }
-          if (e > 0.0) break;  // (every thread read the same excesses)
+          if (e > deep_bound_()) break;  // (every thread read the same overlaps)
         }
       }
       done += completed;
-      check_contacts_(excess);
+      check_contacts_(max_delta);
       if (paused) {  // finish the drifted step serially, then continue in a new region
         --eval_;     // forces_ stamps this evaluation itself
         between_(paused_maxd2);
@@ -731,30 +710,31 @@ class Engine {
     prepare_buffers_(nt);
     if (nt == 1) {
       body_forces_(0, n);
-      check_contacts_(contacts_(0, n, p_.force, p_.torque, 0));
+      double max_delta = 0.0;
+      if constexpr (lanes_supported_) {
+        if (lanes_)
+          max_delta = contacts_rows_lanes_(0, n, p_.force, p_.torque, lane_[0]);
+        else
+          max_delta = contacts_rows_(0, n, p_.force, p_.torque, touch_.data(), geo_.data());
+      } else {
+        max_delta = contacts_rows_(0, n, p_.force, p_.torque, touch_.data(), geo_.data());
+      }
+      check_contacts_(max_delta);
       if (kick) integrate::half_kick(p_, params_.dt, 0, n);
       return;
     }
 #ifdef _OPENMP
-    double excess = 0.0;
+    double max_delta = 0.0;
 #pragma omp parallel num_threads(nt)
     {
       const double e = forces_block_(omp_get_thread_num(), nt, kick);
 #pragma omp master
-      excess = e;
+      max_delta = e;
     }
-    check_contacts_(excess);
+    check_contacts_(max_delta);
 #endif
   }
 
-  /// The pair and wall contacts of rows [r0, r1) by thread @p t (lane or scalar path); returns the
-  /// deepest overlap's excess over max_contact_overlap (> 0: breakdown, see check_contacts_).
-  double contacts_(Index r0, Index r1, Vec3Field& Fo, Vec3Field& To, int t) {
-    if constexpr (lanes_supported_)
-      if (lanes_) return contacts_rows_lanes_(r0, r1, Fo, To, lane_[static_cast<std::size_t>(t)]);
-    return contacts_rows_(r0, r1, Fo, To, touch_.data() + static_cast<std::size_t>(t) * row_cap_,
-                          geo_.data() + static_cast<std::size_t>(t) * row_cap_);
-  }
 
   /// Pair and wall contacts of rows [i0, i1): forces into F, torques into T (both bodies).
   /// Raw pointers and V3 keep the kernel in registers (see contact/v3.hpp).
@@ -772,8 +752,7 @@ class Engine {
     const int* type = p_.type.data();
     double* Fp = F.data();
     double* Tp = T.data();
-    const double frac = params_.max_contact_overlap;
-    double excess = -INFINITY;
+    double max_delta = 0.0;
     for (Index i = i0; i < i1; ++i) {
       const V3 xi = V3::load(X + 3 * i);
       const double ri = R[i], mi = M[i];
@@ -797,10 +776,10 @@ class Engine {
         const double rs = ri + rj;
         const double dist = std::sqrt(norm2(d));
         const double delta = rs - dist;
-        excess = std::max(excess, delta - frac * std::min(ri, rj));
         const double mj = M[j], ms = mi + mj;
         // One division for 1/dist, R* = r_i r_j / (r_i + r_j) and m* = m_i m_j / (m_i + m_j).
         const double inv = 1.0 / (dist * rs * ms);
+        max_delta = std::max(max_delta, delta);
         geo[q] = PairGeometry{(rs * ms * inv) * d, delta, ri * rj * dist * ms * inv, mi * mj * dist * rs * inv,
                               ri - 0.5 * delta, rj - 0.5 * delta};
       }
@@ -840,16 +819,17 @@ class Engine {
           tr.add_to(Tp + 3 * j);
         }
       }
-      walls_row_(i, Fp, Tp, excess);
+      walls_row_(i, Fp, Tp, max_delta);
     }
-    return excess;
+    return max_delta;
   }
 
   /// Wall contacts of particle @p i, added to its force and torque after its pair contacts.
-  CFDDEM_DEM_INLINE void walls_row_(Index i, double* Fp, double* Tp, double& excess) {
+  CFDDEM_DEM_INLINE void walls_row_(Index i, double* Fp, double* Tp, double& max_delta_io) {
     const Index* woff = wall_list_.offsets().data();
     const Index w0 = woff[i], w1 = woff[i + 1];
     if (w0 == w1) return;
+    double max_delta = max_delta_io;  // (a local: the history stores could alias the reference)
     const int* wl = wall_list_.walls().data();
     const double dt = params_.dt;
     const History zero = wall_hist_.zero();
@@ -864,7 +844,7 @@ class Engine {
       const WallContact wc = walls_.contact(wl[k], xi.eigen());
       const double delta = ri - wc.gap;
       if (delta <= 0.0) continue;
-      excess = std::max(excess, delta - params_.max_contact_overlap * ri);
+      max_delta = std::max(max_delta, delta);
       History& h = wall_hist_[k];
       if (h.touched != eval_ - 1) h = zero;
       h.touched = eval_;
@@ -880,6 +860,7 @@ class Engine {
         tqi -= rolling_.template torque<true>(rin, h.r);
       }
     }
+    max_delta_io = max_delta;
     fi.add_to(Fp + 3 * i);
     tqi.add_to(Tp + 3 * i);
   }
@@ -914,9 +895,8 @@ class Engine {
     b.c = s.c.data();
     b.xi = s.xi.data();
     b.dt = params_.dt;
-    double excess = -INFINITY;
-    b.excess = &excess;
-    b.overlap_fraction = params_.max_contact_overlap;
+    double max_delta = 0.0;
+    b.max_delta = &max_delta;
     for (Index i = i0; i < i1;) {
       // Compact the touching pairs of rows [row0, i) (branch-free, as contacts_rows_' pass 1).
       const Index row0 = i;
@@ -964,18 +944,19 @@ class Engine {
           }
       }
 #endif
-      walls_rows_lanes_(row0, i, Fp, Tp, s, excess);
+      walls_rows_lanes_(row0, i, Fp, Tp, s, max_delta);
     }
-    return excess;
+    return max_delta;
   }
 
   /// The lane path of walls_row_ for rows [r0, r1): the touching wall contacts are compacted in row
   /// order, evaluated four at a time by contact::wall_forces_avx2, and each row's contributions are
   /// summed in order into a zero V3 that is then added to the row, as walls_row_ does (so the sums
   /// are bitwise the same).
-  void walls_rows_lanes_(Index r0, Index r1, double* Fp, double* Tp, LaneScratch& s, double& excess) {
+  void walls_rows_lanes_(Index r0, Index r1, double* Fp, double* Tp, LaneScratch& s, double& max_delta_io) {
     const Index* woff = wall_list_.offsets().data();
     if (woff[r0] == woff[r1]) return;
+    double max_delta = max_delta_io;  // (a local: the stores below could alias the reference)
     const int* wl = wall_list_.walls().data();
     const History zero = wall_hist_.zero();
     const double* X = p_.x.data();
@@ -992,7 +973,7 @@ class Engine {
         const WallContact wc = walls_.contact(wl[k], V3::load(X + 3 * r).eigen());
         const double delta = R[r] - wc.gap;
         if (delta <= 0.0) continue;
-        excess = std::max(excess, delta - params_.max_contact_overlap * R[r]);
+        max_delta = std::max(max_delta, delta);
         History& h = wall_hist_[k];
         if (h.touched != eval_ - 1) h = zero;
         h.touched = eval_;
@@ -1005,6 +986,7 @@ class Engine {
         s.wc[c] = coeff_.data() + static_cast<std::size_t>(type[r] * ntypes + params_.wall_type);
         ++c;
       }
+    max_delta_io = max_delta;
     const double* o = s.wout.data();
     if (c > 0) {
       contact::WallBatch b;
@@ -1054,11 +1036,16 @@ class Engine {
   [[nodiscard]] bool list_fresh_() const {
     return list_valid_ && list_.size() == p_.size() && !list_.needs_rebuild(p_.x);
   }
-  /// The force loop's deepest overlap beyond max_contact_overlap (> 0) is a breakdown.
-  void check_contacts_(double excess) const {
-    if (excess > 0.0)
-      throw_deep_contact(p_, walls_, list_fresh_(), list_.offsets(), list_.neighbors(), params_.max_contact_overlap,
-                         steps_, time_);
+  [[nodiscard]] double deep_bound_() const {
+    return params_.max_contact_overlap * *std::min_element(min_radius_.begin(), min_radius_.end());
+  }
+  /// The force loop's largest overlap @p max_delta: below the bound for the smallest radius ever
+  /// added (every contact's depth scale is at least that) nothing is deep; otherwise the exact test
+  /// per contact (rare: it throws, or passes for large beads of a polydisperse bed).
+  void check_contacts_(double max_delta) const {
+    if (max_delta > deep_bound_())
+      check_contact_depth(p_, walls_, list_fresh_(), list_.offsets(), list_.neighbors(), params_.max_contact_overlap,
+                          steps_, time_);
   }
 };
 

@@ -5,7 +5,7 @@
 ///    of the smaller radius (InvalidArgument at the add call, naming the id and the value);
 ///  - throw_non_finite / check_positions: a non-finite or escaped position during a run
 ///    (NumericalError naming the step, the time, the particle id and the value);
-///  - throw_deep_contact: a contact deeper than the breakdown fraction of the smaller radius.
+///  - check_contact_depth: a contact deeper than the breakdown fraction of its depth scale.
 /// The engine calls these only where it already touches the data (additions, the displacement
 /// scan of the drift, neighbour rebuilds, the overlaps of the force loop), and only on the rare
 /// path once a cheap test has failed.
@@ -195,28 +195,35 @@ inline void check_positions(const ParticleSet& p, const geometry::Box& domain, s
   }
 }
 
-/// The force loop found a contact with overlap above @p max_fraction of the smaller radius: finds
-/// the deepest contact and throws NumericalError naming its particles (or wall), the step, the time
-/// and the overlap fraction.
-[[noreturn]] inline void throw_deep_contact(const ParticleSet& p, const WallSet& walls, bool list_fresh,
-                                            const std::vector<Index>& offsets, const std::vector<Index>& neighbors,
-                                            double max_fraction, std::int64_t step, double time) {
+/// The depth scale of a contact: 2 R* = 2 r_i r_j / (r_i + r_j) for a pair (r for equal beads,
+/// between the smaller radius and twice it otherwise; the force loop has R* at hand), r for a wall.
+[[nodiscard]] inline double contact_depth_scale(double ri, double rj) noexcept { return 2.0 * ri * rj / (ri + rj); }
+
+/// The exact depth test, run when the force loop's largest overlap exceeds the bound for the
+/// smallest radius: a contact with overlap delta above @p max_fraction of its depth scale
+/// (contact_depth_scale) is a breakdown: NumericalError naming the deepest contact's particles (or
+/// wall), the step, the time and the overlap fraction.
+inline void check_contact_depth(const ParticleSet& p, const WallSet& walls, bool list_fresh,
+                                const std::vector<Index>& offsets, const std::vector<Index>& neighbors,
+                                double max_fraction, std::int64_t step, double time) {
   double worst = -1.0, worst_delta = 0.0;
   Index wi = -1, wj = -1;
   for_each_touching(p, walls, list_fresh, offsets, neighbors, [&](Index i, Index j, double delta) {
-    const double rmin = j >= 0 ? std::min(p.radius[i], p.radius[j]) : p.radius[i];
-    if (delta / rmin > worst) {
-      worst = delta / rmin;
+    const double scale = j >= 0 ? contact_depth_scale(p.radius[i], p.radius[j]) : p.radius[i];
+    if (delta / scale > worst) {
+      worst = delta / scale;
       worst_delta = delta;
       wi = i;
       wj = j;
     }
   });
+  if (worst <= max_fraction) return;
   const std::string a = wi >= 0 ? std::to_string(p.id[static_cast<std::size_t>(wi)]) : "?";
   const std::string b = wj >= 0 ? "particle " + std::to_string(p.id[static_cast<std::size_t>(wj)]) : "a wall";
   throw NumericalError(detail::step_time(step, time) + ": the contact of particle " + a + " with " + b +
                        " overlaps by " + cfddem::detail::format_value(worst_delta) + " m = " +
-                       cfddem::detail::format_value(worst) + " of the smaller radius, above the breakdown bound " +
+                       cfddem::detail::format_value(worst) + (wj >= 0 ? " of 2 r_i r_j / (r_i + r_j)" : " of its radius") +
+                       ", above the breakdown bound " +
                        "EngineParams::max_contact_overlap = " + cfddem::detail::format_value(max_fraction) +
                        " (the DEM step is too large for the impact speed, or the contact is too soft)");
 }

@@ -54,10 +54,9 @@ struct PairBatch {
   V3* const* xi = nullptr;    ///< tangential spring of pair q (read and updated)
   std::size_t n = 0;          ///< number of pairs (every pair must overlap: delta > 0)
   double dt = 0.0;            ///< time step [s]
-  /// Overlap check (dem/state_checks.hpp): when non-null, *excess is raised to the largest
-  /// delta - overlap_fraction min(r_i, r_j) of the batch (> 0: a contact deeper than the bound).
-  double* excess = nullptr;
-  double overlap_fraction = 0.0;
+  /// Overlap check (dem/state_checks.hpp): when non-null, *max_delta is raised to the largest
+  /// overlap delta of the batch (one max per four pairs).
+  double* max_delta = nullptr;
 };
 
 /// Output components: out[comp * stride + q] for pair q.
@@ -81,11 +80,11 @@ inline void pair_forces_scalar(const HertzMindlin& law, const PairBatch& b, doub
     const double rs = ri + rj;
     const double dist = std::sqrt(norm2(d));
     const double delta = rs - dist;
-    if (b.excess) *b.excess = std::max(*b.excess, delta - b.overlap_fraction * std::min(ri, rj));
     const double ms = mi + mj;
     const double inv = 1.0 / (dist * rs * ms);
     const V3 nrm = (rs * ms * inv) * d;
     const double r_eff = ri * rj * dist * ms * inv, m_eff = mi * mj * dist * rs * inv;
+    if (b.max_delta) *b.max_delta = std::max(*b.max_delta, delta);
     const double ci = ri - 0.5 * delta, cj = rj - 0.5 * delta;
     const PairCoefficients& c = *b.c[q];
     const ContactInput in{nrm,
@@ -303,7 +302,6 @@ CFDDEM_AVX2_INLINE int group_indices(const PairBatch& b, std::size_t q0, Index* 
 struct Geo {
   L3 n, os, wr;
   __m256d delta, r_eff, m_eff, ci, cj, sq, sqm, w2, sw;
-  __m256d excess;  ///< delta - overlap_fraction min(r_i, r_j) (pairs only)
 };
 
 template <bool WithCdt>
@@ -316,7 +314,6 @@ CFDDEM_AVX2_INLINE void pair_geometry_avx2(const PairBatch& b, std::size_t q0, G
   const __m256d rs = _mm256_add_pd(ri, rj);
   const __m256d dist = _mm256_sqrt_pd(dot3(d, d));
   g.delta = _mm256_sub_pd(rs, dist);
-  g.excess = _mm256_sub_pd(g.delta, _mm256_mul_pd(_mm256_set1_pd(b.overlap_fraction), _mm256_min_pd(ri, rj)));
   const __m256d ms = _mm256_add_pd(mi, mj);
   const __m256d inv = _mm256_div_pd(one, _mm256_mul_pd(_mm256_mul_pd(dist, rs), ms));
   g.n = scale(_mm256_mul_pd(_mm256_mul_pd(rs, ms), inv), d);
@@ -459,13 +456,13 @@ template <bool WithCdt, bool Add>
 CFDDEM_AVX2_INLINE void pair_driver_avx2(const HertzMindlin& law, const PairBatch& b, double* out, std::size_t stride,
                                          double* F, double* T) noexcept {
   Geo geo[lane_groups];
-  __m256d excess = _mm256_set1_pd(-INFINITY);  // (lanes past b.n repeat pair n - 1: harmless for a max)
+  __m256d max_delta = _mm256_setzero_pd();  // (lanes past b.n repeat pair n - 1: harmless for a max)
   for (std::size_t base = 0; base < b.n; base += 4 * lane_groups) {
     const std::size_t end = b.n - base > 4 * lane_groups ? base + 4 * lane_groups : b.n;
     std::size_t g = 0;
     for (std::size_t q0 = base; q0 < end; q0 += 4, ++g) {
       pair_geometry_avx2<WithCdt>(b, q0, geo[g]);
-      excess = _mm256_max_pd(excess, geo[g].excess);
+      max_delta = _mm256_max_pd(max_delta, geo[g].delta);
     }
     g = 0;
     for (std::size_t q0 = base; q0 < end; q0 += 4, ++g) {
@@ -500,10 +497,10 @@ CFDDEM_AVX2_INLINE void pair_driver_avx2(const HertzMindlin& law, const PairBatc
       }
     }
   }
-  if (b.excess) {
+  if (b.max_delta) {
     alignas(32) double e[4];
-    _mm256_store_pd(e, excess);
-    *b.excess = std::max({*b.excess, e[0], e[1], e[2], e[3]});
+    _mm256_store_pd(e, max_delta);
+    *b.max_delta = std::max({*b.max_delta, e[0], e[1], e[2], e[3]});
   }
 }
 

@@ -62,20 +62,21 @@ CFDDEM_DEM_HOT inline void kick_pass(ParticleSet& p, double dt, Index i0, Index 
 }
 
 /// Largest squared displacement over [i0, i1) from @p x_ref (positions at the last neighbour
-/// build; nullptr: 0). A non-finite position gives +inf (NaN mapped to inf, which every max keeps):
-/// the engine's finiteness check of the state, at one compare per particle.
+/// build; nullptr: 0). A non-finite position gives +inf: the engine's finiteness check of the
+/// state, at one addition per particle (the max drops a NaN d, the sum of all d keeps it; an
+/// infinite d is the max itself; the sum of squared displacements within a domain cannot overflow).
 inline double max_displacement2(const ParticleSet& p, Index i0, Index i1, const double* x_ref) noexcept {
   if (!x_ref) return 0.0;
   const double* CFDDEM_RESTRICT x = p.x.data();
   const double* CFDDEM_RESTRICT xr = x_ref;
-  double m2 = 0.0;
+  double m2 = 0.0, sum = 0.0;
   for (Index i = i0; i < i1; ++i) {
     const double d0 = x[3 * i] - xr[3 * i], d1 = x[3 * i + 1] - xr[3 * i + 1], d2 = x[3 * i + 2] - xr[3 * i + 2];
     const double d = d0 * d0 + d1 * d1 + d2 * d2;
-    const double df = d == d ? d : INFINITY;
-    m2 = df > m2 ? df : m2;
+    m2 = d > m2 ? d : m2;
+    sum += d;
   }
-  return m2;
+  return sum == sum ? m2 : INFINITY;
 }
 }  // namespace detail
 

@@ -55,7 +55,9 @@ struct Divided {
   [[nodiscard]] Index max_cells(const StructuredCells&, double) const noexcept { return 29; }
   [[nodiscard]] Index stencil(const StructuredCells& g, const Vec3& x, double r, Index* cells, double* w) const noexcept {
     const Index c0 = g.locate(x);
-    if (c0 < 0) return 0;
+    // (x is finite here; a radius outside (0, 1e6 cells) would make the casts below undefined: such
+    // a particle is left uncoupled, and VoidFractionField::update reports it before getting here)
+    if (c0 < 0 || !(r > 0.0 && r < 1e6 * g.h.minCoeff())) return 0;
     const double big_r = std::cbrt(p_.porosity) * r;
     // Work in cell units: one division per axis per particle instead of per point.
     const Vec3 inv_h = g.h.cwiseInverse();
@@ -74,8 +76,8 @@ struct Divided {
     Index found = 0;
     for (std::size_t m = 1; m < 29; ++m) {
       const Vec3 s = s0 + points_[m].cwiseProduct(scale);
-      const Index i = StructuredCells::to_cell(s[0]), j = StructuredCells::to_cell(s[1]),
-                  k = StructuredCells::to_cell(s[2]);  // (safe for NaN r)
+      const Index i = static_cast<Index>(std::floor(s[0])), j = static_cast<Index>(std::floor(s[1])),
+                  k = static_cast<Index>(std::floor(s[2]));
       if (!g.inside(i, j, k)) continue;
       const Index c = g.flat(i, j, k);
       if (!g.is_fluid(c)) continue;
