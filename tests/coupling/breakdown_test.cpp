@@ -155,6 +155,7 @@ TEST_CASE("clamps and extrapolations are counted per model", "[coupling][breakdo
   CHECK(m[2].extrapolated == fast);
   CHECK(m[2].clamped == 0);
   CHECK_THAT(c.validity().report(), Contains("di_felice") && Contains("magnus") && Contains("no stated range"));
+  WARN("validity report after " << c.steps() << " coupling steps:\n" << c.validity().report());
 }
 
 TEST_CASE("a dense bed at the void-fraction floor does not trip the checks", "[coupling][breakdown]") {
