@@ -19,7 +19,7 @@ import sys
 
 FIELDS = ["configuration", "re", "chi", "H_star_floor", "H_star_cavity_bottom", "peak_z_over_dh", "incline_deg",
           "n_res", "n_p0", "n_res_over_n0", "f_over_f0", "f0_re", "particles_inserted", "particles_left",
-          "physical_time_s", "wall_time_s", "wall_time_share", "steady", "ended_by"]
+          "physical_time_s", "wall_time_s", "wall_time_share", "steady", "ended_by", "model_validity"]
 SHARES = ["dem", "void_fraction", "forces", "fluid", "output"]
 OUTPUTS = ["summary.json", "configuration.json", "top_position_line.csv", "time_series.csv", "beads.pvd", "fluid.pvd",
            "top_position_line.png", "centre_plane_velocity.png", "time_series.png", "bed.csv", "bed_end.csv"]
@@ -48,6 +48,11 @@ def check(d, momentum_tol, allow_null_incline=False):
         v = s[k]
         if k == "wall_time_share":
             vals = list(v.values())
+        elif k == "model_validity":  # per model with a stated range: counts, none above the evaluations
+            for m in v:
+                if not (0 <= m["clamped"] <= m["evaluations"] and 0 <= m["extrapolated"] <= m["evaluations"]):
+                    fail(f"model_validity entry {m} is inconsistent")
+            continue
         elif isinstance(v, (bool, str)):
             continue
         else:
