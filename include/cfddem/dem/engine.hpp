@@ -21,18 +21,21 @@
 #include <cfddem/core/validate.hpp>
 #include <cfddem/dem/concepts.hpp>
 #include <cfddem/dem/contact/hertz_mindlin.hpp>
+#include <cfddem/dem/contact/lane_scratch.hpp>
 #include <cfddem/dem/contact/pair_lanes.hpp>
 #include <cfddem/dem/engine_params.hpp>
 #include <cfddem/dem/integrate/velocity_verlet.hpp>
 #include <cfddem/dem/material_table.hpp>
 #include <cfddem/dem/neighbor/cell_list.hpp>
 #include <cfddem/dem/neighbor/contact_history.hpp>
+#include <cfddem/dem/neighbor/row_balance.hpp>
 #include <cfddem/dem/neighbor/verlet_list.hpp>
 #include <cfddem/dem/neighbor/wall_list.hpp>
 #include <cfddem/dem/particle_set.hpp>
 #include <cfddem/dem/rolling/cdt.hpp>
 #include <cfddem/dem/rolling/epsd.hpp>
 #include <cfddem/dem/rolling/none.hpp>
+#include <cfddem/dem/state_checks.hpp>
 #include <cfddem/dem/time_step_limits.hpp>
 #include <cfddem/dem/walls/wall_set.hpp>
 #include <cfddem/geometry/scene.hpp>
@@ -110,19 +113,15 @@ class Engine {
   // ---- particles ----
 
   /// Adds a sphere of material @p type (density from the table) and returns its id. Throws
-  /// InvalidArgument on a bad type, radius, position, or when its radius makes dt exceed the limit.
+  /// InvalidArgument on a bad type, radius, position, on a placement check_placement refuses
+  /// (state_checks.hpp), or when its radius makes dt exceed the limit.
   std::int64_t add_particle(int type, double radius, const Vec3& x, const Vec3& v = Vec3::Zero(),
                             const Vec3& omega = Vec3::Zero()) {
     materials_.check_type(type, "Engine::add_particle");
     require_positive("Engine::add_particle", "radius", radius, "m");
-    if (radius < min_radius_[static_cast<std::size_t>(type)]) {
-      std::vector<double> r = min_radius_;
-      r[static_cast<std::size_t>(type)] = radius;
-      const TimeStepLimits lim = compute_limits_(r);
-      check_dt_(lim);
-      min_radius_ = std::move(r);
-      limits_ = lim;
-    }
+    check_placement(scene_, walls_, p_, ScalarField::Constant(1, radius), x, v, omega, params_.max_placement_overlap,
+                    p_.next_id(), "Engine::add_particle");
+    admit_radius_(type, radius);
     const std::int64_t pid = p_.add(type, radius, materials_.material(type).density, x, v, omega);
     const Index i = p_.size() - 1;
     p_.force.col(i) = p_.mass[i] * params_.gravity;
@@ -140,14 +139,9 @@ class Engine {
     if (radius.size() == 0) return p_.next_id();
     const double r_min = radius.minCoeff();
     require_positive("Engine::add_particles", "radius", r_min, "m");
-    if (r_min < min_radius_[static_cast<std::size_t>(type)]) {
-      std::vector<double> r = min_radius_;
-      r[static_cast<std::size_t>(type)] = r_min;
-      const TimeStepLimits lim = compute_limits_(r);
-      check_dt_(lim);
-      min_radius_ = std::move(r);
-      limits_ = lim;
-    }
+    check_placement(scene_, walls_, p_, radius, x, v, omega, params_.max_placement_overlap, p_.next_id(),
+                    "Engine::add_particles");
+    admit_radius_(type, r_min);
     const Index n0 = p_.size();
     const std::int64_t first = p_.add_many(type, radius, materials_.material(type).density, x, v, omega);
     for (Index i = n0; i < p_.size(); ++i) p_.force.col(i) = p_.mass[i] * params_.gravity;
@@ -318,22 +312,9 @@ class Engine {
   /// Touching pairs handed to the lane kernel at a time (whole rows: a chunk ends after the row that
   /// reaches it, so its capacity is lane_chunk_ + the longest row).
   static constexpr std::size_t lane_chunk_ = 128;
-  /// Per-thread scratch of the lane path: the compacted touching pairs of a run of rows and the
-  /// kernel's per-pair outputs.
-  struct LaneScratch {
-    std::vector<Index> i, j, k;
-    std::vector<const contact::PairCoefficients*> c;
-    std::vector<typename Contact::History*> xi;
-    std::vector<double> out;
-    std::size_t stride = 0;
-    // Touching wall contacts of a run of rows (capacity: the whole wall list).
-    std::vector<Index> wi;
-    std::vector<double> wn, wd, wout;  // normals (x block, y block, z block), overlaps, outputs
-    std::vector<const contact::PairCoefficients*> wc;
-    std::vector<typename Contact::History*> wxi;
-    std::size_t wstride = 0;
-  };
+  using LaneScratch = contact::LaneScratch<typename Contact::History>;  // per-thread scratch of the lane path
   std::vector<LaneScratch> lane_;                 // per thread (lane path only)
+  std::vector<double> max_delta_;                 // per thread: the force loop's largest overlap (check_contacts_)
   bool lanes_ = false;
   std::int64_t eval_ = 0;                         // force evaluations so far (history stamps)
   std::int64_t steps_ = 0, deleted_ = 0, rebuilds_ = 0, reorders_ = 0;
@@ -356,6 +337,16 @@ class Engine {
   }
   void check_dt_(const TimeStepLimits& L) const {
     check_time_step(params_.dt, params_.max_dt_fraction, L, damping_form_(), params_.expected_impact_speed);
+  }
+  /// Checks dt against the limits with a new particle of radius @p r of @p type (throws before changing anything).
+  void admit_radius_(int type, double r) {
+    if (r >= min_radius_[static_cast<std::size_t>(type)]) return;
+    std::vector<double> mr = min_radius_;
+    mr[static_cast<std::size_t>(type)] = r;
+    const TimeStepLimits lim = compute_limits_(mr);
+    check_dt_(lim);
+    min_radius_ = std::move(mr);
+    limits_ = lim;
   }
 
   // ---- step ----
@@ -400,6 +391,7 @@ class Engine {
 
   /// The serial part between drift and forces: outlet deletion, list rebuild (with the sort when due).
   void between_(double maxd2) {
+    if (maxd2 == INFINITY) throw_non_finite(p_, steps_, time_);  // (max_displacement2: inf for a NaN)
     if (!walls_.outlets().empty()) {
       Index k = 0;
       for (Index i = p_.size() - 1; i >= 0; --i)
@@ -416,6 +408,7 @@ class Engine {
   /// Grows the per-thread force/torque buffers and row scratch for @p nt threads and the current count.
   void prepare_buffers_(int nt) {
     const Index n = p_.size();
+    if (max_delta_.size() < static_cast<std::size_t>(nt)) max_delta_.resize(static_cast<std::size_t>(nt));
     if (static_cast<int>(fbuf_.size()) < nt - 1) {
       fbuf_.resize(static_cast<std::size_t>(nt - 1));
       tbuf_.resize(static_cast<std::size_t>(nt - 1));
@@ -430,73 +423,18 @@ class Engine {
     if (lanes_) {
       if (lane_.size() < static_cast<std::size_t>(nt)) lane_.resize(static_cast<std::size_t>(nt));
       const std::size_t cap = (lane_chunk_ + row_cap_ + 3) / 4 * 4;  // see compact_touching
-      for (int t = 0; t < nt; ++t) {
-        LaneScratch& s = lane_[static_cast<std::size_t>(t)];
-        if (s.stride >= cap) continue;
-        s.i.resize(cap);
-        s.j.resize(cap);
-        s.k.resize(cap);
-        s.c.resize(cap);
-        s.xi.resize(cap);
-        s.out.resize(contact::out_components * cap);
-        s.stride = cap;
-      }
-      const std::size_t wcap = (static_cast<std::size_t>(wall_list_.num_contacts()) + 3) / 4 * 4;
-      for (int t = 0; t < nt; ++t) {
-        LaneScratch& s = lane_[static_cast<std::size_t>(t)];
-        if (s.wstride >= wcap && s.wstride > 0) continue;
-        const std::size_t w = std::max<std::size_t>(wcap, 4);
-        s.wi.resize(w);
-        s.wn.resize(3 * w);
-        s.wd.resize(w);
-        s.wc.resize(w);
-        s.wxi.resize(w);
-        s.wout.resize(contact::out_components * w);
-        s.wstride = w;
-      }
+      for (int t = 0; t < nt; ++t)
+        lane_[static_cast<std::size_t>(t)].reserve(cap, static_cast<std::size_t>(wall_list_.num_contacts()));
     }
     if (split_threads_ != nt || split_rebuild_ != rebuilds_ || row_split_.empty() || row_split_.back() != n)
       balance_rows_(nt);
   }
 
-  /// Splits the contact rows into @p nt contiguous runs of about equal estimated work. Per row the
-  /// estimate is 1 + listed pairs + 10 x touching pairs + 10 x touching walls: from the profile of
-  /// the settled cavity bed, a listed pair costs about 0.026 and a touching pair or wall contact
-  /// about 0.25 in the same units (compaction vs kernel). Touching is judged at the last rebuild's
-  /// positions; the split changes only at rebuilds, so it is deterministic for a thread count.
+  /// Splits the contact rows into @p nt runs of about equal estimated work (neighbor/row_balance.hpp).
   void balance_rows_(int nt) {
-    const Index n = p_.size();
-    row_split_.assign(static_cast<std::size_t>(nt) + 1, n);
     split_threads_ = nt;
     split_rebuild_ = rebuilds_;
-    for (int t = 0; t < nt; ++t) row_split_[static_cast<std::size_t>(t)] = n * t / nt;
-    const auto& off = list_.offsets();
-    const auto& woff = wall_list_.offsets();
-    if (nt == 1 || !list_valid_ || static_cast<Index>(off.size()) != n + 1 || static_cast<Index>(woff.size()) != n + 1)
-      return;  // uniform split until the next rebuild (a stale list makes the next step rebuild first)
-    const auto& nb = list_.neighbors();
-    const auto& wl = wall_list_.walls();
-    std::vector<double>& cost = split_cost_;
-    cost.resize(static_cast<std::size_t>(n) + 1);
-    cost[0] = 0.0;
-    for (Index i = 0; i < n; ++i) {
-      const Vec3 xi = p_.x.col(i);
-      double c = 1.0;
-      for (Index k = off[static_cast<std::size_t>(i)]; k < off[static_cast<std::size_t>(i) + 1]; ++k) {
-        const Index j = nb[static_cast<std::size_t>(k)];
-        const double rr = p_.radius[i] + p_.radius[j];
-        c += (xi - p_.x.col(j)).squaredNorm() < rr * rr ? 11.0 : 1.0;
-      }
-      for (Index k = woff[static_cast<std::size_t>(i)]; k < woff[static_cast<std::size_t>(i) + 1]; ++k)
-        if (walls_.gap(wl[static_cast<std::size_t>(k)], xi) < p_.radius[i]) c += 10.0;
-      cost[static_cast<std::size_t>(i) + 1] = cost[static_cast<std::size_t>(i)] + c;
-    }
-    Index i = 0;
-    for (int t = 1; t < nt; ++t) {
-      const double target = cost[static_cast<std::size_t>(n)] * t / nt;
-      while (i < n && cost[static_cast<std::size_t>(i)] < target) ++i;
-      row_split_[static_cast<std::size_t>(t)] = i;
-    }
+    balance_rows(p_, list_, wall_list_, walls_, list_valid_, nt, split_cost_, row_split_);
   }
 
   /// Starts the force sums of [i0, i1): m g, plus the coupling terms once the coupling is in use.
@@ -519,7 +457,7 @@ class Engine {
   /// threads; contains one barrier, two without @p initialised): the contacts of its rows
   /// (row_split_), then the buffer sums and (with @p kick) the second half kick of its particle
   /// block. With @p initialised, the caller has already run forces_init_(t, nt) and a barrier since.
-  void forces_block_(int t, int nt, bool kick, bool initialised = false) {
+  double forces_block_(int t, int nt, bool kick, bool initialised = false) {
     const Index n = p_.size();
     const Index i0 = n * t / nt, i1 = n * (t + 1) / nt;
     const Index r0 = row_split_[static_cast<std::size_t>(t)], r1 = row_split_[static_cast<std::size_t>(t) + 1];
@@ -529,23 +467,26 @@ class Engine {
 #pragma omp barrier
 #endif
     }
-    Index* touch = touch_.data() + static_cast<std::size_t>(t) * row_cap_;
-    PairGeometry* geo = geo_.data() + static_cast<std::size_t>(t) * row_cap_;
-    {
+    {  // the contacts of its rows; their largest overlap for check_contacts_
+      Index* touch = touch_.data() + static_cast<std::size_t>(t) * row_cap_;
+      PairGeometry* geo = geo_.data() + static_cast<std::size_t>(t) * row_cap_;
       Vec3Field& Fo = t == 0 ? p_.force : fbuf_[static_cast<std::size_t>(t - 1)];
       Vec3Field& To = t == 0 ? p_.torque : tbuf_[static_cast<std::size_t>(t - 1)];
+      double& md = max_delta_[static_cast<std::size_t>(t)];
       if constexpr (lanes_supported_) {
         if (lanes_)
-          contacts_rows_lanes_(r0, r1, Fo, To, lane_[static_cast<std::size_t>(t)]);
+          md = contacts_rows_lanes_(r0, r1, Fo, To, lane_[static_cast<std::size_t>(t)]);
         else
-          contacts_rows_(r0, r1, Fo, To, touch, geo);
+          md = contacts_rows_(r0, r1, Fo, To, touch, geo);
       } else {
-        contacts_rows_(r0, r1, Fo, To, touch, geo);
+        md = contacts_rows_(r0, r1, Fo, To, touch, geo);
       }
     }
 #ifdef _OPENMP
 #pragma omp barrier
 #endif
+    // Every thread reads all of them here; they are rewritten only after the next step's first barrier.
+    const double max_delta = *std::max_element(max_delta_.begin(), max_delta_.begin() + nt);
     double* F = p_.force.data();
     double* T = p_.torque.data();
     for (int s = 0; s < nt - 1; ++s) {  // buffer s is thread s + 1's, written from its first row on
@@ -559,6 +500,7 @@ class Engine {
       }
     }
     if (kick) integrate::half_kick(p_, params_.dt, i0, i1);
+    return max_delta;
   }
 
   /// Whether between_() has work to do (it then runs outside the parallel region: the neighbour
@@ -588,7 +530,7 @@ class Engine {
       prepare_buffers_(nt);
       int completed = 0;
       bool paused = false;
-      double paused_maxd2 = 0.0;
+      double paused_maxd2 = 0.0, max_delta = 0.0;
 #pragma omp parallel num_threads(nt)
       {
         const int t = omp_get_thread_num();
@@ -619,16 +561,19 @@ class Engine {
             }
             break;
           }
-          forces_block_(t, nt, s + 1 == nsteps, true);  // the last step's half kick is not deferred
+          const double e = forces_block_(t, nt, s + 1 == nsteps, true);  // the last step's half kick is not deferred
 #pragma omp master
           {
             time_ += dt;
             ++steps_;
             ++completed;
+            max_delta = e;
           }
+          if (e > deep_bound_()) break;  // (every thread read the same overlaps)
         }
       }
       done += completed;
+      check_contacts_(max_delta);
       if (paused) {  // finish the drifted step serially, then continue in a new region
         --eval_;     // forces_ stamps this evaluation itself
         between_(paused_maxd2);
@@ -662,6 +607,7 @@ class Engine {
       last_reorder_ = steps_;
       ++reorders_;
     }
+    check_positions(p_, scene_.domain, steps_, time_);
     const std::span<const std::int64_t> ids(p_.id.data(), p_.id.size());
     list_.build(p_.x, p_.radius, ids);
     pair_hist_.update(list_);
@@ -715,26 +661,35 @@ class Engine {
     prepare_buffers_(nt);
     if (nt == 1) {
       body_forces_(0, n);
+      double max_delta = 0.0;
       if constexpr (lanes_supported_) {
         if (lanes_)
-          contacts_rows_lanes_(0, n, p_.force, p_.torque, lane_[0]);
+          max_delta = contacts_rows_lanes_(0, n, p_.force, p_.torque, lane_[0]);
         else
-          contacts_rows_(0, n, p_.force, p_.torque, touch_.data(), geo_.data());
+          max_delta = contacts_rows_(0, n, p_.force, p_.torque, touch_.data(), geo_.data());
       } else {
-        contacts_rows_(0, n, p_.force, p_.torque, touch_.data(), geo_.data());
+        max_delta = contacts_rows_(0, n, p_.force, p_.torque, touch_.data(), geo_.data());
       }
+      check_contacts_(max_delta);
       if (kick) integrate::half_kick(p_, params_.dt, 0, n);
       return;
     }
 #ifdef _OPENMP
+    double max_delta = 0.0;
 #pragma omp parallel num_threads(nt)
-    forces_block_(omp_get_thread_num(), nt, kick);
+    {
+      const double e = forces_block_(omp_get_thread_num(), nt, kick);
+#pragma omp master
+      max_delta = e;
+    }
+    check_contacts_(max_delta);
 #endif
   }
 
+
   /// Pair and wall contacts of rows [i0, i1): forces into F, torques into T (both bodies).
   /// Raw pointers and V3 keep the kernel in registers (see contact/v3.hpp).
-  CFDDEM_DEM_HOT void contacts_rows_(Index i0, Index i1, Vec3Field& F, Vec3Field& T, Index* touch, PairGeometry* geo) {
+  CFDDEM_DEM_HOT double contacts_rows_(Index i0, Index i1, Vec3Field& F, Vec3Field& T, Index* touch, PairGeometry* geo) {
     const Index* off = list_.offsets().data();
     const Index* nb = list_.neighbors().data();
     const int ntypes = materials_.type_count();
@@ -748,6 +703,7 @@ class Engine {
     const int* type = p_.type.data();
     double* Fp = F.data();
     double* Tp = T.data();
+    double max_delta = 0.0;
     for (Index i = i0; i < i1; ++i) {
       const V3 xi = V3::load(X + 3 * i);
       const double ri = R[i], mi = M[i];
@@ -774,6 +730,7 @@ class Engine {
         const double mj = M[j], ms = mi + mj;
         // One division for 1/dist, R* = r_i r_j / (r_i + r_j) and m* = m_i m_j / (m_i + m_j).
         const double inv = 1.0 / (dist * rs * ms);
+        max_delta = std::max(max_delta, delta);
         geo[q] = PairGeometry{(rs * ms * inv) * d, delta, ri * rj * dist * ms * inv, mi * mj * dist * rs * inv,
                               ri - 0.5 * delta, rj - 0.5 * delta};
       }
@@ -813,15 +770,17 @@ class Engine {
           tr.add_to(Tp + 3 * j);
         }
       }
-      walls_row_(i, Fp, Tp);
+      walls_row_(i, Fp, Tp, max_delta);
     }
+    return max_delta;
   }
 
   /// Wall contacts of particle @p i, added to its force and torque after its pair contacts.
-  CFDDEM_DEM_INLINE void walls_row_(Index i, double* Fp, double* Tp) {
+  CFDDEM_DEM_INLINE void walls_row_(Index i, double* Fp, double* Tp, double& max_delta_io) {
     const Index* woff = wall_list_.offsets().data();
     const Index w0 = woff[i], w1 = woff[i + 1];
     if (w0 == w1) return;
+    double max_delta = max_delta_io;  // (a local: the history stores could alias the reference)
     const int* wl = wall_list_.walls().data();
     const double dt = params_.dt;
     const History zero = wall_hist_.zero();
@@ -836,6 +795,7 @@ class Engine {
       const WallContact wc = walls_.contact(wl[k], xi.eigen());
       const double delta = ri - wc.gap;
       if (delta <= 0.0) continue;
+      max_delta = std::max(max_delta, delta);
       History& h = wall_hist_[k];
       if (h.touched != eval_ - 1) h = zero;
       h.touched = eval_;
@@ -851,6 +811,7 @@ class Engine {
         tqi -= rolling_.template torque<true>(rin, h.r);
       }
     }
+    max_delta_io = max_delta;
     fi.add_to(Fp + 3 * i);
     tqi.add_to(Tp + 3 * i);
   }
@@ -861,7 +822,7 @@ class Engine {
   /// order; then the rows' wall contacts. A row's force is complete once its own pairs are added (later
   /// rows only touch particles j > row), so deferring its walls to the end of the chunk keeps the
   /// order of every particle's additions.
-  void contacts_rows_lanes_(Index i0, Index i1, Vec3Field& F, Vec3Field& T, LaneScratch& s) {
+  double contacts_rows_lanes_(Index i0, Index i1, Vec3Field& F, Vec3Field& T, LaneScratch& s) {
     const Index* off = list_.offsets().data();
     const Index* nb = list_.neighbors().data();
     const int ntypes = materials_.type_count();
@@ -885,6 +846,8 @@ class Engine {
     b.c = s.c.data();
     b.xi = s.xi.data();
     b.dt = params_.dt;
+    double max_delta = 0.0;
+    b.max_delta = &max_delta;
     for (Index i = i0; i < i1;) {
       // Compact the touching pairs of rows [row0, i) (branch-free, as contacts_rows_' pass 1).
       const Index row0 = i;
@@ -932,17 +895,19 @@ class Engine {
           }
       }
 #endif
-      walls_rows_lanes_(row0, i, Fp, Tp, s);
+      walls_rows_lanes_(row0, i, Fp, Tp, s, max_delta);
     }
+    return max_delta;
   }
 
   /// The lane path of walls_row_ for rows [r0, r1): the touching wall contacts are compacted in row
   /// order, evaluated four at a time by contact::wall_forces_avx2, and each row's contributions are
   /// summed in order into a zero V3 that is then added to the row, as walls_row_ does (so the sums
   /// are bitwise the same).
-  void walls_rows_lanes_(Index r0, Index r1, double* Fp, double* Tp, LaneScratch& s) {
+  void walls_rows_lanes_(Index r0, Index r1, double* Fp, double* Tp, LaneScratch& s, double& max_delta_io) {
     const Index* woff = wall_list_.offsets().data();
     if (woff[r0] == woff[r1]) return;
+    double max_delta = max_delta_io;  // (a local: the stores below could alias the reference)
     const int* wl = wall_list_.walls().data();
     const History zero = wall_hist_.zero();
     const double* X = p_.x.data();
@@ -959,6 +924,7 @@ class Engine {
         const WallContact wc = walls_.contact(wl[k], V3::load(X + 3 * r).eigen());
         const double delta = R[r] - wc.gap;
         if (delta <= 0.0) continue;
+        max_delta = std::max(max_delta, delta);
         History& h = wall_hist_[k];
         if (h.touched != eval_ - 1) h = zero;
         h.touched = eval_;
@@ -971,6 +937,7 @@ class Engine {
         s.wc[c] = coeff_.data() + static_cast<std::size_t>(type[r] * ntypes + params_.wall_type);
         ++c;
       }
+    max_delta_io = max_delta;
     const double* o = s.wout.data();
     if (c > 0) {
       contact::WallBatch b;
@@ -1015,29 +982,21 @@ class Engine {
   /// current lists (or brute force when the lists are stale).
   template <class Fn>
   void for_each_touching_(Fn&& f) const {
-    const Index n = p_.size();
-    const bool fresh = list_valid_ && list_.size() == n && !list_.needs_rebuild(p_.x);
-    if (fresh) {
-      const auto& off = list_.offsets();
-      const auto& nb = list_.neighbors();
-      for (Index i = 0; i < n; ++i)
-        for (Index k = off[static_cast<std::size_t>(i)]; k < off[static_cast<std::size_t>(i) + 1]; ++k) {
-          const Index j = nb[static_cast<std::size_t>(k)];
-          const double delta = p_.radius[i] + p_.radius[j] - (p_.x.col(i) - p_.x.col(j)).norm();
-          if (delta > 0.0) f(i, j, delta);
-        }
-    } else {
-      for (Index i = 0; i < n; ++i)
-        for (Index j = i + 1; j < n; ++j) {
-          const double delta = p_.radius[i] + p_.radius[j] - (p_.x.col(i) - p_.x.col(j)).norm();
-          if (delta > 0.0) f(i, j, delta);
-        }
-    }
-    for (Index i = 0; i < n; ++i)
-      for (int w = 0; w < walls_.size(); ++w) {
-        const double delta = p_.radius[i] - walls_.gap(w, p_.x.col(i));
-        if (delta > 0.0) f(i, Index{-1}, delta);
-      }
+    for_each_touching(p_, walls_, list_fresh_(), list_.offsets(), list_.neighbors(), f);
+  }
+  [[nodiscard]] bool list_fresh_() const {
+    return list_valid_ && list_.size() == p_.size() && !list_.needs_rebuild(p_.x);
+  }
+  [[nodiscard]] double deep_bound_() const {
+    return params_.max_contact_overlap * *std::min_element(min_radius_.begin(), min_radius_.end());
+  }
+  /// The force loop's largest overlap @p max_delta: below the bound for the smallest radius ever
+  /// added (every contact's depth scale is at least that) nothing is deep; otherwise the exact test
+  /// per contact (rare: it throws, or passes for large beads of a polydisperse bed).
+  void check_contacts_(double max_delta) const {
+    if (max_delta > deep_bound_())
+      check_contact_depth(p_, walls_, list_fresh_(), list_.offsets(), list_.neighbors(), params_.max_contact_overlap,
+                          steps_, time_);
   }
 };
 

@@ -38,6 +38,13 @@ struct EngineParams {
   /// the CPU has AVX2 and the laws allow it (HertzMindlin with rolling::None or rolling::Cdt);
   /// false: one contact at a time. Both give bitwise identical results.
   bool simd = true;
+  /// Largest overlap a new bead may have with a wall or another bead, as a fraction of the smaller
+  /// radius (state_checks.hpp; beyond it the contact would start with a force far above any impact's).
+  double max_placement_overlap = 0.1;
+  /// A contact deeper than this fraction of 2 r_i r_j / (r_i + r_j) (the radius for equal beads; a
+  /// wall contact: of r) is a breakdown (NumericalError); a Hertz contact at the accepted step stays
+  /// below 0.01 at the expected impact speed (docs/stability.md).
+  double max_contact_overlap = 0.25;
 
   void validate() const {
     constexpr std::string_view o = "EngineParams";
@@ -49,6 +56,9 @@ struct EngineParams {
     require_in_range(o, "reorder_every", reorder_every, "steps", 0.0, Bound::closed, INFINITY, Bound::open);
     require_non_negative(o, "reference_radius", reference_radius, "m");
     require_in_range(o, "particles_per_thread", particles_per_thread, "", 1.0, Bound::closed, INFINITY, Bound::open);
+    require_in_range(o, "max_placement_overlap", max_placement_overlap, "", 0.0, Bound::closed, 1.0, Bound::open);
+    require_in_range(o, "max_contact_overlap", max_contact_overlap, "", max_placement_overlap, Bound::open, 2.0,
+                     Bound::closed, "above max_placement_overlap; 0.25 by default");
   }
 };
 

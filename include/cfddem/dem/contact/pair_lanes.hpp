@@ -27,6 +27,7 @@
 #include <cfddem/dem/contact/v3.hpp>
 #include <cfddem/dem/rolling/cdt.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 
@@ -53,6 +54,9 @@ struct PairBatch {
   V3* const* xi = nullptr;    ///< tangential spring of pair q (read and updated)
   std::size_t n = 0;          ///< number of pairs (every pair must overlap: delta > 0)
   double dt = 0.0;            ///< time step [s]
+  /// Overlap check (dem/state_checks.hpp): when non-null, *max_delta is raised to the largest
+  /// overlap delta of the batch (one max per four pairs).
+  double* max_delta = nullptr;
 };
 
 /// Output components: out[comp * stride + q] for pair q.
@@ -80,6 +84,7 @@ inline void pair_forces_scalar(const HertzMindlin& law, const PairBatch& b, doub
     const double inv = 1.0 / (dist * rs * ms);
     const V3 nrm = (rs * ms * inv) * d;
     const double r_eff = ri * rj * dist * ms * inv, m_eff = mi * mj * dist * rs * inv;
+    if (b.max_delta) *b.max_delta = std::max(*b.max_delta, delta);
     const double ci = ri - 0.5 * delta, cj = rj - 0.5 * delta;
     const PairCoefficients& c = *b.c[q];
     const ContactInput in{nrm,
@@ -451,10 +456,14 @@ template <bool WithCdt, bool Add>
 CFDDEM_AVX2_INLINE void pair_driver_avx2(const HertzMindlin& law, const PairBatch& b, double* out, std::size_t stride,
                                          double* F, double* T) noexcept {
   Geo geo[lane_groups];
+  __m256d max_delta = _mm256_setzero_pd();  // (lanes past b.n repeat pair n - 1: harmless for a max)
   for (std::size_t base = 0; base < b.n; base += 4 * lane_groups) {
     const std::size_t end = b.n - base > 4 * lane_groups ? base + 4 * lane_groups : b.n;
     std::size_t g = 0;
-    for (std::size_t q0 = base; q0 < end; q0 += 4, ++g) pair_geometry_avx2<WithCdt>(b, q0, geo[g]);
+    for (std::size_t q0 = base; q0 < end; q0 += 4, ++g) {
+      pair_geometry_avx2<WithCdt>(b, q0, geo[g]);
+      max_delta = _mm256_max_pd(max_delta, geo[g].delta);
+    }
     g = 0;
     for (std::size_t q0 = base; q0 < end; q0 += 4, ++g) {
       Index I[4], J[4];
@@ -487,6 +496,11 @@ CFDDEM_AVX2_INLINE void pair_driver_avx2(const HertzMindlin& law, const PairBatc
         store3(out + out_rolling * stride, stride, q0, o.rolling);
       }
     }
+  }
+  if (b.max_delta) {
+    alignas(32) double e[4];
+    _mm256_store_pd(e, max_delta);
+    *b.max_delta = std::max({*b.max_delta, e[0], e[1], e[2], e[3]});
   }
 }
 

@@ -55,7 +55,9 @@ struct Divided {
   [[nodiscard]] Index max_cells(const StructuredCells&, double) const noexcept { return 29; }
   [[nodiscard]] Index stencil(const StructuredCells& g, const Vec3& x, double r, Index* cells, double* w) const noexcept {
     const Index c0 = g.locate(x);
-    if (c0 < 0) return 0;
+    // (x is finite here; a radius outside (0, 1e6 cells) would make the casts below undefined: such
+    // a particle is left uncoupled, and VoidFractionField::update reports it before getting here)
+    if (c0 < 0 || !(r > 0.0 && r < 1e6 * g.h.minCoeff())) return 0;
     const double big_r = std::cbrt(p_.porosity) * r;
     // Work in cell units: one division per axis per particle instead of per point.
     const Vec3 inv_h = g.h.cwiseInverse();
