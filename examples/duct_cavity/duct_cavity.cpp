@@ -11,6 +11,7 @@
 // Model choices are types chosen once here (fluid arrangement x rolling law: four instantiations of
 // run_case); every other switch of the scene (start, smoothing, friction, restitution, ...) is a
 // value of the configuration.
+#include "../common/fill_settings.hpp"
 #include "bed_input.hpp"
 #include "settings.hpp"
 #include "setup.hpp"
@@ -155,17 +156,8 @@ json run_case(const Case& cs, const std::optional<io::ParticleTable>& bed_in, co
     geometry::DuctCavityParams open = s.geo;
     open.block_length = 0.0;
     Engine fill(geometry::duct_cavity(open), mats, ep);
-    dem::FillParams fp;
-    fp.insert.region = geometry::Box{Vec3(-0.5 * s.dh, 0.0, 0.0), Vec3(0.5 * s.dh, s.dh, s.geo.cavity_length * s.dh)};
-    fp.insert.count = static_cast<Index>(c.integer_value("particles"));
-    fp.insert.radius = r;
-    fp.insert.seed = static_cast<std::uint64_t>(c.integer_value("seed"));
-    fp.insert.clearance = 0.02 * r;
-    fp.insert.max_attempts = 400 * fp.insert.count + 100000;
-    fp.insert.require_all = false;
-    fp.rounds = c.int_value("fill_rounds");
-    fp.settle.max_time = c.num("fill_settle_time");
-    fp.settle.min_time = std::min(fp.settle.min_time, fp.settle.max_time);
+    const dem::FillParams fp = fill_params(
+        c, geometry::Box{Vec3(-0.5 * s.dh, 0.0, 0.0), Vec3(0.5 * s.dh, s.dh, s.geo.cavity_length * s.dh)}, r);
     // Progress over the phases' time budgets: rounds x max_time, then the settling with the block.
     const double budget = fp.rounds * fp.settle.max_time + fp.final_settle.max_time;
     double done_before = 0.0;

@@ -10,6 +10,7 @@
 // exactly, and the bed's pressure drop is read between y_d and a plane above the bed.
 #pragma once
 
+#include "../common/fill_settings.hpp"
 #include "settings.hpp"
 
 #include <cfddem/analysis/packed_bed.hpp>
@@ -103,16 +104,7 @@ typename Fluid::Params fluid_params(const Configuration& c, const Column& k) {
 /// the whole column above the distributor, settling under gravity (no fluid) after each round.
 inline dem::FillReport fill(Engine& engine, const Configuration& c, const Column& k) {
   const double r = 0.5 * k.d;
-  dem::FillParams fp;
-  fp.insert.region = k.dem_scene.domain;
-  fp.insert.count = static_cast<Index>(c.integer_value("particles"));
-  fp.insert.radius = r;
-  fp.insert.seed = static_cast<std::uint64_t>(c.integer_value("seed"));
-  fp.insert.clearance = 0.02 * r;
-  fp.insert.max_attempts = 400 * fp.insert.count + 100000;
-  fp.insert.require_all = false;
-  fp.rounds = c.int_value("fill_rounds");
-  fp.settle.max_time = c.num("fill_settle_time");
+  dem::FillParams fp = fill_params(c, k.dem_scene.domain, r);
   fp.settle.min_time = std::min(0.1, fp.settle.max_time);  // a fall over the column takes ~0.1 s
   return dem::fill_bed(
       engine, static_cast<Engine*>(nullptr), std::optional<geometry::Box>{}, fp, [](const dem::FillProgress&) {},
