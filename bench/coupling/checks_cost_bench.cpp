@@ -52,7 +52,7 @@ struct Scene {
     cp.dt_fluid = 1e-3;
     cp.override_advice = true;
     cp.print_advice = false;
-    c = std::make_unique<CouplerT>(fluid, dem, cp, FS(drag::DiFelice{}, settling::buoyancy(), {}));
+    c = std::make_unique<CouplerT>(fluid, dem, cp, FS(drag::DiFelice{}, force::Buoyancy{}, {}));
     c->initialize();
     for (int s = 0; s < 5; ++s) c->step();  // past the first contacts
   }

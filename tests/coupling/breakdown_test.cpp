@@ -54,7 +54,7 @@ TEST_CASE("a drag law returning NaN is reported with the particle, step and valu
   auto eng = settling::engine(s);
   eng.add_particle(0, 0.5 * settling::d, settling::release(s, h));
   using FS = coupling::ForceSet<NaNAboveSlip, force::Buoyancy>;
-  coupling::Coupler<fluid::Quiescent, dem::Engine<>, FS> c(fl, eng, params(), FS(NaNAboveSlip{}, settling::buoyancy()));
+  coupling::Coupler<fluid::Quiescent, dem::Engine<>, FS> c(fl, eng, params(), FS(NaNAboveSlip{}, force::Buoyancy{}));
   c.initialize();
   try {
     for (int k = 0; k < 1000; ++k) c.step();
@@ -99,7 +99,7 @@ TEST_CASE("a NaN position is reported, not taken as uncoupled", "[coupling][brea
   auto eng = settling::engine(s);
   eng.add_particle(0, 0.5 * settling::d, settling::release(s, h));
   using FS = coupling::ForceSet<SN, force::Buoyancy>;
-  coupling::Coupler<fluid::Quiescent, dem::Engine<>, FS> c(fl, eng, params(), FS(SN{}, settling::buoyancy()));
+  coupling::Coupler<fluid::Quiescent, dem::Engine<>, FS> c(fl, eng, params(), FS(SN{}, force::Buoyancy{}));
   c.step();
   eng.state().v(0, 0) = std::numeric_limits<double>::quiet_NaN();
   REQUIRE_THROWS_WITH(c.step(), Contains("particle 0 has a non-finite state"));
@@ -136,7 +136,7 @@ TEST_CASE("clamps and extrapolations are counted per model", "[coupling][breakdo
   using FS = coupling::ForceSet<drag::DiFelice, force::Buoyancy, lift::Magnus>;
   const drag::DiFelice df(drag::DiFelice::Params{drag::DiFeliceExponent::di_felice, 0.6});
   coupling::Coupler<fluid::Quiescent, dem::Engine<>, FS, void_fraction::Centre> c(fl, eng, params(1e-3),
-                                                                                   FS(df, settling::buoyancy(), {}));
+                                                                                   FS(df, force::Buoyancy{}, {}));
   c.initialize();
   long fast = 0;  // coupling steps with Re_p = d |v| / nu >= 140 at the coupling instant
   for (int k = 0; k < 80; ++k) {
@@ -173,7 +173,7 @@ TEST_CASE("a dense bed at the void-fraction floor does not trip the checks", "[c
   auto cp = params(1e-3);
   cp.eps_min = 0.6;
   using FS = coupling::ForceSet<drag::DiFelice, force::Buoyancy>;
-  coupling::Coupler<fluid::Quiescent, dem::Engine<>, FS, void_fraction::Centre> c(fl, eng, cp, FS(drag::DiFelice{}, settling::buoyancy()));
+  coupling::Coupler<fluid::Quiescent, dem::Engine<>, FS, void_fraction::Centre> c(fl, eng, cp, FS(drag::DiFelice{}, force::Buoyancy{}));
   REQUIRE_NOTHROW(c.initialize());
   for (int k = 0; k < 30; ++k) REQUIRE_NOTHROW(c.step());
   CHECK(c.balance().lost_to_floor > 0.0);            // the floor was hit ...

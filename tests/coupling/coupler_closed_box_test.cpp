@@ -73,7 +73,7 @@ Result settle() {
   coupling::CouplerParams cp;
   cp.dt_fluid = 1e-3;
   cp.print_advice = false;
-  coupling::Coupler<F, dem::Engine<>, FS> c(fl, eng, cp, FS(SN{}, settling::buoyancy()));
+  coupling::Coupler<F, dem::Engine<>, FS> c(fl, eng, cp, FS(SN{}, force::Buoyancy{}));
   c.initialize();
   const double v_box = s.domain.volume();
   Result r;

@@ -62,7 +62,7 @@ TEST_CASE("CsvTimeSeries and VtkSeries follow the DEM's ids across a re-sort", "
   coupling::CouplerParams cp;
   cp.dt_fluid = 1e-3;
   cp.print_advice = false;
-  coupling::Coupler<fluid::Piso, dem::Engine<>, FS> c(fl, eng, cp, FS(drag::SchillerNaumann{}, settling::buoyancy()));
+  coupling::Coupler<fluid::Piso, dem::Engine<>, FS> c(fl, eng, cp, FS(drag::SchillerNaumann{}, force::Buoyancy{}));
   {
     coupling::Observers obs(coupling::CsvTimeSeries((dir / "series.csv").string(), {0, 1, 2, 3}),
                             coupling::VtkSeries(dir.string(), "t", 1));

@@ -145,7 +145,7 @@ TEST_CASE("advice through the Coupler: the README's DEM step and a 1 ms coupling
   cp.expected_slip = 0.2;
   cp.print_advice = false;
   using FS = coupling::ForceSet<drag::SchillerNaumann, force::Buoyancy>;
-  coupling::Coupler<fluid::Piso, decltype(engine), FS> c(fl, engine, cp, FS(drag::SchillerNaumann{}, settling::buoyancy()));
+  coupling::Coupler<fluid::Piso, decltype(engine), FS> c(fl, engine, cp, FS(drag::SchillerNaumann{}, force::Buoyancy{}));
   c.initialize();
   const coupling::TimeStepAdvice& a = c.advice();
   INFO(a.table());
