@@ -19,6 +19,7 @@ namespace {
 struct UpFlow {
   Vec3 velocity(const Vec3&, double) const { return Vec3(0.0, 0.01, 0.0); }
   Vec3 pressure_gradient(const Vec3&, double) const { return Vec3(0.0, -2.0, 0.0); }
+  static constexpr bool pressure_includes_hydrostatic = false;  // a dynamic pressure (PressureGradient<false>)
 };
 }  // namespace
 
