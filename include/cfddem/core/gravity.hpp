@@ -49,9 +49,7 @@ template <class T>
 }
 
 namespace detail {
-inline std::string format_vector(const Vec3& v) {
-  return "(" + format_value(v.x()) + ", " + format_value(v.y()) + ", " + format_value(v.z()) + ") m/s^2";
-}
+inline std::string format_vector(const Vec3& v) { return format_vec(v) + " m/s^2"; }
 }  // namespace detail
 
 /// Collects the gravity of each part of a composition and throws InvalidArgument at the first part

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cfddem/core/error.hpp>
+#include <cfddem/core/types.hpp>
 
 #include <cmath>
 #include <sstream>
@@ -23,6 +24,10 @@ inline std::string format_value(double v) {
   s.precision(6);
   s << v;
   return s.str();
+}
+/// "(x, y, z)" with format_value's digits; the caller appends the unit.
+inline std::string format_vec(const Vec3& v) {
+  return "(" + format_value(v[0]) + ", " + format_value(v[1]) + ", " + format_value(v[2]) + ")";
 }
 inline std::string format_range(double lo, Bound lo_b, double hi, Bound hi_b) {
   std::string r = lo_b == Bound::closed ? "[" : "(";

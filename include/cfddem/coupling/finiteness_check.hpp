@@ -29,10 +29,7 @@ struct CheckContext {
 };
 
 namespace detail {
-inline std::string vec_str(const Vec3& v) {
-  return "(" + cfddem::detail::format_value(v[0]) + ", " + cfddem::detail::format_value(v[1]) + ", " +
-         cfddem::detail::format_value(v[2]) + ")";
-}
+inline std::string vec_str(const Vec3& v) { return cfddem::detail::format_vec(v); }
 inline std::string where(const CheckContext& c) {
   return "Coupler: coupling step " + std::to_string(c.step) + " (t = " + cfddem::detail::format_value(c.time) + " s)";
 }

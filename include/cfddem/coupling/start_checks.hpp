@@ -19,10 +19,7 @@
 namespace cfddem::coupling {
 
 namespace detail {
-inline std::string format_point(const Vec3& x) {
-  return "(" + cfddem::detail::format_value(x[0]) + ", " + cfddem::detail::format_value(x[1]) + ", " +
-         cfddem::detail::format_value(x[2]) + ") m";
-}
+inline std::string format_point(const Vec3& x) { return cfddem::detail::format_vec(x) + " m"; }
 inline std::string format_box(const geometry::Box& b) { return "[" + format_point(b.lo) + ", " + format_point(b.hi) + "]"; }
 }  // namespace detail
 

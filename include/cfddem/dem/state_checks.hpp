@@ -29,10 +29,7 @@
 namespace cfddem::dem {
 
 namespace detail {
-inline std::string format_vec(const Vec3& v) {
-  return "(" + cfddem::detail::format_value(v[0]) + ", " + cfddem::detail::format_value(v[1]) + ", " +
-         cfddem::detail::format_value(v[2]) + ")";
-}
+using cfddem::detail::format_vec;
 inline std::string step_time(std::int64_t step, double time) {
   return "DEM step " + std::to_string(step) + ", t = " + cfddem::detail::format_value(time) + " s";
 }
