@@ -173,8 +173,9 @@ struct CouplingBalance {
   Vec3 particle_force = Vec3::Zero();
   /// sum_c V_c (K_sl,c (U_s,c - U_c) + f_c) with the fluid's cell velocities U_c at the same
   /// instant: the force the fluid receives [N]. Equals -particle_force to round-off with stencil
-  /// interpolation and without smoothing (smoothing conserves sum V K_sl U_s and sum V f, not
-  /// sum V K_sl U_c for a non-uniform U).
+  /// interpolation and drag-weighted U_s, without smoothing or with SmoothedExchange::
+  /// implicit_force_balanced (to the smoothing solver's tolerance); not with `coefficient` (it keeps
+  /// sum V K_sl U_s, not sum V K_sl U_c for a non-uniform U) nor `implicit_force`.
   Vec3 fluid_force = Vec3::Zero();
   /// Momentum given to the fluid and taken from the particles over the coming step, (fluid_force,
   /// -particle_force) times T_c [N s].
