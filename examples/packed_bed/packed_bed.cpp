@@ -341,9 +341,13 @@ json run_fluidisation(const Configuration& c, const std::string& dir) {
   const auto wall0 = Clock::now();
   const Column k = column(c);
   const analysis::BedMaterials bm = bed_materials(c);
-  Engine engine(k.dem_scene, materials(c), engine_params(c));
+  Engine filled(k.dem_scene, materials(c), engine_params(c));
   double fill_wall = 0.0;
-  fill_column(engine, c, k, dir, fill_wall);
+  fill_column(filled, c, k, dir, fill_wall);
+  // The coupled run starts a fresh engine at the fluid's t = 0 with the settled beads at rest (the
+  // coupler refuses clocks that differ), as a rerun from bed.csv would.
+  Engine engine(k.dem_scene, materials(c), engine_params(c));
+  engine.add_particles(0, filled.radii(), filled.positions());
   const BedState b0 = bed_state(engine.positions(), engine.radii(), k);
   const double u_mf = analysis::wen_yu_u_mf(bm), peak = c.num("ramp_peak") * u_mf;
   const double t_up = c.num("ramp_up_time"), t_hold = c.num("ramp_hold_time"), t_down = c.num("ramp_down_time");
