@@ -285,6 +285,20 @@ TEST_CASE("momentum given to the fluid equals that taken from the particles, to 
   }
 }
 
+namespace {
+/// The smoothed-exchange cases: one particle, centre void fraction, constant-diffusion smoothing.
+using SmoothedCoupler = coupling::Coupler<StubFluid, StubDem, coupling::ForceSet<ConstantDrag>, void_fraction::Centre,
+                                          smoothing::ConstantDiffusion>;
+coupling::CouplerParams smoothed_params(coupling::SmoothedExchange mode) {
+  coupling::CouplerParams cp;
+  cp.dt_fluid = 1e-3;
+  cp.override_advice = true;
+  cp.print_advice = false;
+  cp.smoothed_exchange = mode;
+  return cp;
+}
+}  // namespace
+
 TEST_CASE("smoothed exchange: CFDEMcoupling's implicit-force smoothing follows its formula", "[coupling][coupler][seams]") {
   // One particle (centre void fraction: all its weight in its cell c0) moving along a uniform flow
   // U0 = 0.01 m/s: unsmoothed, K_sl = K / V_c0 and U_s = v in c0 and nothing elsewhere. With
@@ -302,14 +316,7 @@ TEST_CASE("smoothed exchange: CFDEMcoupling's implicit-force smoothing follows i
     StubFluid fl(s, 2e-3, Vec3(u0, 0.0, 0.0));
     StubDem dem(1e-5, Vec3::Zero());
     dem.add(Vec3(3.1e-3, 4.2e-3, 3.7e-3), 0.5e-3, 2500.0);
-    coupling::CouplerParams cp;
-    cp.dt_fluid = 1e-3;
-    cp.override_advice = true;
-    cp.print_advice = false;
-    cp.smoothed_exchange = mode;
-    coupling::Coupler<StubFluid, StubDem, coupling::ForceSet<ConstantDrag>, void_fraction::Centre,
-                      smoothing::ConstantDiffusion>
-        c(fl, dem, cp, {}, {}, sm);
+    SmoothedCoupler c(fl, dem, smoothed_params(mode), {}, {}, sm);
     c.initialize();
     c.step();
     const double v = dem.velocities()(0, 0);  // the velocity the coupler used (the DEM moved first)
@@ -377,14 +384,7 @@ TEST_CASE("smoothed exchange: the balanced mode gives the fluid exactly the smoo
     StubDem dem(1e-5, Vec3::Zero());
     dem.add(Vec3(3.1e-3, 4.2e-3, 3.7e-3), 0.5e-3, 2500.0);
     dem.v().col(0) = Vec3(0.0, 0.02, 0.0);
-    coupling::CouplerParams cp;
-    cp.dt_fluid = 1e-3;
-    cp.override_advice = true;
-    cp.print_advice = false;
-    cp.smoothed_exchange = mode;
-    coupling::Coupler<StubFluid, StubDem, coupling::ForceSet<ConstantDrag>, void_fraction::Centre,
-                      smoothing::ConstantDiffusion>
-        c(fl, dem, cp, {}, {}, smoothing::ConstantDiffusion(sp));
+    SmoothedCoupler c(fl, dem, smoothed_params(mode), {}, {}, smoothing::ConstantDiffusion(sp));
     c.initialize();
     c.step();
     err[k++] = c.balance().momentum_error();
