@@ -41,7 +41,7 @@ double cpu_seconds() {
 void usage() {
   std::printf(
       "Usage: dem_throughput [--bed FILE] [--steps N] [--threads T] [--contact liggghts|cfddem]\n"
-      "                      [--kernel simd|scalar]\n"
+      "                      [--kernel simd|scalar] [--sleep-speed V]\n"
       "  Times N DEM steps of the settled cavity bed with the LIGGGHTS anchor case-B settings\n"
       "  (anchors/liggghts/RESULTS.md section 5) and prints one JSON object on the last line.\n"
       "  --bed FILE    particle CSV id,x,y,z,radius[,vx,vy,vz,omegax,omegay,omegaz]\n"
@@ -51,7 +51,10 @@ void usage() {
       "  --contact C   liggghts (default: tensile end, half-step dashpot, as LIGGGHTS 3.8) or\n"
       "                cfddem (the engine's default contact treatment)\n"
       "  --kernel K    simd (default: AVX2 pair lanes where the CPU has them) or scalar\n"
-      "                (EngineParams::simd = false; bitwise the same trajectory)\n");
+      "                (EngineParams::simd = false; bitwise the same trajectory)\n"
+      "  --sleep-speed V  resting beads (EngineParams::sleep.speed, m/s; default 0 = off): beads\n"
+      "                slower than V that moved less than 1e-3 r over a sweep are held still and\n"
+      "                their mutual contacts skipped (docs/dem.md \"Resting beads\")\n");
 }
 
 }  // namespace
@@ -74,6 +77,7 @@ int main(int argc, char** argv) {
   int threads = 1;
   std::string contact_name = "liggghts";
   std::string kernel = "simd";
+  double sleep_speed = 0.0;
   try {
     for (int a = 1; a < argc; ++a) {
       const std::string arg = argv[a];
@@ -94,6 +98,8 @@ int main(int argc, char** argv) {
         contact_name = value();
       } else if (arg == "--kernel") {
         kernel = value();
+      } else if (arg == "--sleep-speed") {
+        sleep_speed = std::stod(value());
       } else {
         throw InvalidArgument("dem_throughput: unknown argument '" + arg + "' (see --help)");
       }
@@ -120,6 +126,7 @@ int main(int argc, char** argv) {
         contact_name == "liggghts" ? dem::contact::HertzMindlin::Params::liggghts() : dem::contact::HertzMindlin::Params{};
     dem::EngineParams engine_params = bench::case_b_params();
     engine_params.simd = kernel == "simd";
+    engine_params.sleep.speed = sleep_speed;
     dem::Engine<dem::contact::HertzMindlin, dem::rolling::Cdt> engine(scene, bench::case_b_materials(), engine_params,
                                                                       contact_params);
     for (Index i = 0; i < t.size(); ++i) {
@@ -159,7 +166,8 @@ int main(int argc, char** argv) {
         "\"seconds_per_particle_step\": %.6g, \"contacts_per_particle\": %.6g, \"all_contacts_per_particle\": %.6g, "
         "\"pp_contacts\": %lld, \"wall_contacts\": %lld, \"pp_contacts_end\": %lld, \"wall_contacts_end\": %lld, "
         "\"neighbor_pairs\": %lld, \"rebuilds_timed\": %lld, \"kinetic_energy_start_J\": %.6g, "
-        "\"kinetic_energy_end_J\": %.6g, \"state_hash\": \"%016llx\", \"omp_wait_policy\": \"%s\"}\n",
+        "\"kinetic_energy_end_J\": %.6g, \"state_hash\": \"%016llx\", \"omp_wait_policy\": \"%s\", "
+        "\"sleep_speed\": %.6g, \"resting_end\": %lld, \"slept\": %lld, \"woken_by_contact\": %lld}\n",
         bed.c_str(), contact_name.c_str(), static_cast<long long>(n), steps, threads,
         engine.uses_simd() ? "simd" : "scalar", wall, cpu, ps, static_cast<double>(n) * static_cast<double>(steps) / cpu,
         1.0 / ps,
@@ -169,7 +177,8 @@ int main(int argc, char** argv) {
         static_cast<long long>(c1.wall), static_cast<long long>(listed),
         static_cast<long long>(engine.rebuild_count() - rebuilds0), ke0, engine.kinetic_energy(),
         static_cast<unsigned long long>(state_hash(engine.particles())),
-        io::omp_wait_description().c_str());
+        io::omp_wait_description().c_str(), sleep_speed, static_cast<long long>(engine.sleep_counts().asleep),
+        static_cast<long long>(engine.sleep_counts().slept), static_cast<long long>(engine.sleep_counts().woken_contact));
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "dem_throughput: error: %s\n", e.what());

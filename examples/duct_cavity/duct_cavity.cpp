@@ -140,7 +140,7 @@ json run_case(const Case& cs, const std::optional<io::ParticleTable>& bed_in, co
   const dem::MaterialTable mats = materials(c);
   const dem::EngineParams ep = engine_params(c);
   using Engine = dem::Engine<dem::contact::HertzMindlin, Rolling>;
-  Engine engine(scene, mats, ep);
+  Engine engine(scene, mats, coupled_engine_params(c));
   const auto lim_check = [&] {
     const auto L = engine.limits();
     std::fprintf(stderr, "duct_cavity: DEM dt %.3g s = %.2f of the %s limit %.3g s (Rayleigh %.3g, Hertz %.3g, collision %.3g s)\n",
@@ -295,8 +295,10 @@ json run_case(const Case& cs, const std::optional<io::ParticleTable>& bed_in, co
       Sample q = sample();
       record(q);
       char note[200];
-      std::snprintf(note, sizeof note, "t %.3f s, %lld beads left, KE %.2e J, f/f0 %.3f", q.t,
-                    static_cast<long long>(q.left), q.ke, q.f_over_f0);
+      const dem::SleepCounts sc = engine.sleep_counts();
+      std::snprintf(note, sizeof note, "t %.3f s, %lld beads left, KE %.2e J, f/f0 %.3f, %lld resting (woken by contact %lld, fluid %lld)",
+                    q.t, static_cast<long long>(q.left), q.ke, q.f_over_f0, static_cast<long long>(sc.asleep),
+                    static_cast<long long>(sc.woken_contact), static_cast<long long>(sc.woken_fluid));
       progress.update(q.t, note);
       if (!(std::isfinite(q.ke) && std::isfinite(q.dp)))
         throw NumericalError("duct_cavity: non-finite bed kinetic energy or pressure drop at t = " + std::to_string(q.t) + " s");

@@ -60,6 +60,17 @@ inline Configuration schema() {
   c.number("dem_added_mass_ratio", -1.0, "-",
            "added mass the DEM integrates with, X = m_add/m (negative: from the virtual-mass force, 0.2 for "
            "glass in water; the study's LIGGGHTS input: 0.4)", -1.0, Bound::closed, 10.0);
+  // ---- resting beads (dem::SleepParams; docs/dem.md "Resting beads") ----
+  c.number("sleep_speed", 0.0, "m/s",
+           "beads slower than this, that moved less than 1e-3 r over a sweep and are in balance, are held still "
+           "and their mutual contacts skipped until something moves them (0: off)", 0.0, Bound::closed, 1.0);
+  c.number("sleep_force", 0.01, "-", "resting beads: largest net force that lets a bead fall asleep, in its weights",
+           0.0, Bound::open, 10.0);
+  c.number("wake_speed", 0.0, "m/s", "resting beads: relative speed of a touching moving bead that wakes one (0: "
+           "sleep_speed / 50)", 0.0, Bound::closed, 1.0);
+  c.number("wake_force", 0.01, "-", "resting beads: change of the fluid force that wakes one, in its weights", 0.0,
+           Bound::open, 10.0);
+  c.integer("sleep_check_every", 1000, "-", "resting beads: DEM steps between sweeps", 1, 1000000);
   // ---- contact (validation configuration of the scene) ----
   c.choice("rolling", "cdt", {"cdt", "epsd"}, "rolling resistance law");
   c.number("youngs_pp", 3.3e8, "Pa", "effective particle-particle Young's modulus E*", 0.0, Bound::open);

@@ -75,6 +75,18 @@ inline dem::EngineParams engine_params(const Configuration& c) {
   return ep;
 }
 
+/// The coupled run's engine settings: engine_params plus resting beads (the fill does without them,
+/// so that a bed is the same whatever the sleep settings).
+inline dem::EngineParams coupled_engine_params(const Configuration& c) {
+  dem::EngineParams ep = engine_params(c);
+  ep.sleep.speed = c.num("sleep_speed");
+  ep.sleep.force = c.num("sleep_force");
+  ep.sleep.wake_speed = c.num("wake_speed");
+  ep.sleep.wake_force = c.num("wake_force");
+  ep.sleep.check_every = c.int_value("sleep_check_every");
+  return ep;
+}
+
 inline fluid::Inlet inlet_of(const Configuration& c, const SceneFacts& s) {
   fluid::Inlet inlet;
   inlet.shape = fluid::InletShape::fully_developed_duct;

@@ -20,6 +20,7 @@
 #include <cfddem/core/types.hpp>
 #include <cfddem/core/validate.hpp>
 #include <cfddem/dem/concepts.hpp>
+#include <cfddem/dem/contact_rows.hpp>
 #include <cfddem/dem/contact/hertz_mindlin.hpp>
 #include <cfddem/dem/contact/lane_scratch.hpp>
 #include <cfddem/dem/contact/pair_lanes.hpp>
@@ -35,6 +36,7 @@
 #include <cfddem/dem/rolling/cdt.hpp>
 #include <cfddem/dem/rolling/epsd.hpp>
 #include <cfddem/dem/rolling/none.hpp>
+#include <cfddem/dem/sleep.hpp>
 #include <cfddem/dem/state_checks.hpp>
 #include <cfddem/dem/time_step_limits.hpp>
 #include <cfddem/dem/walls/wall_set.hpp>
@@ -161,6 +163,9 @@ class Engine {
   /// OpenMP parallel region (two barriers per step, no fork/join per step).
   void step(int n = 1) {
     if (n <= 0) return;
+    if (params_.sleep.enabled())
+      sleep::wake_on_inputs(p_, params_.sleep, params_.gravity, coupled_, sleep_counts_,
+                            [this](Index i) { renew_held_stamps_(i); });
     if (threads_() > 1) {
       step_parallel_(n);
       return;
@@ -204,6 +209,12 @@ class Engine {
   /// Cell-order sorts of the particles so far (each one inside a rebuild).
   [[nodiscard]] std::int64_t reorder_count() const noexcept { return reorders_; }
   [[nodiscard]] const VerletList& neighbor_list() const noexcept { return list_; }
+  /// Resting beads (EngineParams::sleep): how many rest now, and how often beads fell asleep and woke.
+  [[nodiscard]] SleepCounts sleep_counts() const {
+    SleepCounts c = sleep_counts_;
+    for (const std::uint8_t a : p_.asleep) c.asleep += a;
+    return c;
+  }
   /// Whether the pair contacts run in the AVX2 lane kernel (EngineParams::simd, CPU and laws permitting).
   [[nodiscard]] bool uses_simd() const noexcept { return lanes_; }
 
@@ -298,21 +309,15 @@ class Engine {
   Vec3Field x_build_;                             // positions at the last neighbour build
   std::size_t row_cap_ = 1;                       // longest neighbour row seen
   std::vector<Index> touch_;                      // per-thread scratch, row_cap_ each
-  /// Geometry of one touching pair (pass 1b of contacts_rows_).
-  struct PairGeometry {
-    V3 n;
-    double delta, r_eff, m_eff, ci, cj;
-  };
   std::vector<PairGeometry> geo_;                 // per-thread scratch, row_cap_ each
   std::vector<double> split_cost_;                // balance_rows_ scratch (prefix sums of row work)
   /// The lane kernel exists for these laws only (others run the scalar loop).
   static constexpr bool lanes_supported_ =
       std::is_same_v<Contact, contact::HertzMindlin> &&
       (std::is_same_v<Rolling, rolling::Cdt> || std::is_same_v<Rolling, rolling::None>);
-  /// Touching pairs handed to the lane kernel at a time (whole rows: a chunk ends after the row that
-  /// reaches it, so its capacity is lane_chunk_ + the longest row).
-  static constexpr std::size_t lane_chunk_ = 128;
-  using LaneScratch = contact::LaneScratch<typename Contact::History>;  // per-thread scratch of the lane path
+  using Rows = ContactRows<Contact, Rolling, History>;  // the force loop (contact_rows.hpp)
+  static constexpr std::size_t lane_chunk_ = Rows::lane_chunk;
+  using LaneScratch = typename Rows::Lanes;       // per-thread scratch of the lane path
   std::vector<LaneScratch> lane_;                 // per thread (lane path only)
   std::vector<double> max_delta_;                 // per thread: the force loop's largest overlap (check_contacts_)
   bool lanes_ = false;
@@ -321,6 +326,17 @@ class Engine {
   std::int64_t last_reorder_ = -1;  ///< step count at the last cell-order sort (-1: never sorted)
   bool forces_valid_ = false, list_valid_ = false;
   bool coupled_ = false;  ///< a coupling hook has been handed out (see coupling_beta())
+  // Resting beads (sleep.hpp): wake marks of the contact loop (zero between evaluations), the
+  // step of the last sweep, counts (wakes by contact per thread, summed on request).
+  std::vector<std::uint8_t> wake_;
+  std::uint8_t any_wake_ = 0;
+  std::int64_t last_sweep_ = 0;
+  SleepCounts sleep_counts_;
+  std::vector<Index> rev_off_, rev_slot_;  // list slots where particle i is the neighbour j (CSR)
+  /// Beads woken while the lists were stale (ids): their held stamps are renewed after the next build
+  /// (a touching pair of two such beads restarts its history: both must have been woken by the inputs
+  /// between the same two steps, after beads were added or removed).
+  std::vector<std::int64_t> renew_pending_;
 
   // ---- limits (dem/time_step_limits.hpp) ----
   /// The normal dashpot form of the contact law (laws without the option are treated as the
@@ -403,12 +419,22 @@ class Engine {
       deleted_ += k;
     }
     if (needs_rebuild_(maxd2)) rebuild_();
+    if (sweep_due_()) {
+      sleep::sweep(p_, params_.sleep, params_.gravity, sleep_counts_);
+      last_sweep_ = steps_;
+    }
+  }
+  [[nodiscard]] bool sweep_due_() const noexcept {
+    return params_.sleep.enabled() && steps_ - last_sweep_ >= params_.sleep.check_every;
   }
 
   /// Grows the per-thread force/torque buffers and row scratch for @p nt threads and the current count.
   void prepare_buffers_(int nt) {
     const Index n = p_.size();
     if (max_delta_.size() < static_cast<std::size_t>(nt)) max_delta_.resize(static_cast<std::size_t>(nt));
+    if (params_.sleep.enabled()) {
+      if (wake_.size() < static_cast<std::size_t>(n)) wake_.resize(static_cast<std::size_t>(n), 0);
+    }
     if (static_cast<int>(fbuf_.size()) < nt - 1) {
       fbuf_.resize(static_cast<std::size_t>(nt - 1));
       tbuf_.resize(static_cast<std::size_t>(nt - 1));
@@ -472,15 +498,7 @@ class Engine {
       PairGeometry* geo = geo_.data() + static_cast<std::size_t>(t) * row_cap_;
       Vec3Field& Fo = t == 0 ? p_.force : fbuf_[static_cast<std::size_t>(t - 1)];
       Vec3Field& To = t == 0 ? p_.torque : tbuf_[static_cast<std::size_t>(t - 1)];
-      double& md = max_delta_[static_cast<std::size_t>(t)];
-      if constexpr (lanes_supported_) {
-        if (lanes_)
-          md = contacts_rows_lanes_(r0, r1, Fo, To, lane_[static_cast<std::size_t>(t)]);
-        else
-          md = contacts_rows_(r0, r1, Fo, To, touch, geo);
-      } else {
-        md = contacts_rows_(r0, r1, Fo, To, touch, geo);
-      }
+      max_delta_[static_cast<std::size_t>(t)] = contacts_(r0, r1, Fo, To, touch, geo, t);
     }
 #ifdef _OPENMP
 #pragma omp barrier
@@ -499,14 +517,22 @@ class Engine {
         tb[k] = 0.0;
       }
     }
+    if (params_.sleep.enabled()) sleep::hold(p_, i0, i1);
     if (kick) integrate::half_kick(p_, params_.dt, i0, i1);
+    if (params_.sleep.enabled() && any_wake_) {  // (set before the last barrier: every thread sees it)
+#ifdef _OPENMP
+#pragma omp barrier
+#pragma omp master
+#endif
+      wake_marked_();  // serial: after every thread's hold, before the next step's contacts
+    }
     return max_delta;
   }
 
   /// Whether between_() has work to do (it then runs outside the parallel region: the neighbour
   /// build and the reordering have parallel regions of their own).
   [[nodiscard]] bool needs_between_(double maxd2) const {
-    if (needs_rebuild_(maxd2)) return true;
+    if (needs_rebuild_(maxd2) || sweep_due_()) return true;
     if (!walls_.outlets().empty())
       for (Index i = 0; i < p_.size(); ++i)
         if (walls_.past_outlet(p_.x.col(i))) return true;
@@ -615,6 +641,13 @@ class Engine {
                      [this](int w, const Vec3& q) { return walls_.gap(w, q); });
     wall_hist_.update(wall_list_);
     x_build_ = p_.x;
+    if (params_.sleep.enabled()) {
+      build_reverse_();
+      list_valid_ = true;  // (renew_held_stamps_ reads the new list)
+      for (const std::int64_t id : renew_pending_)
+        if (const Index i = p_.index_of(id); i >= 0) renew_held_stamps_(i);
+      renew_pending_.clear();
+    }
     const auto& off = list_.offsets();
     Index longest = 1;
     for (std::size_t i = 0; i + 1 < off.size(); ++i) longest = std::max(longest, off[i + 1] - off[i]);
@@ -661,16 +694,12 @@ class Engine {
     prepare_buffers_(nt);
     if (nt == 1) {
       body_forces_(0, n);
-      double max_delta = 0.0;
-      if constexpr (lanes_supported_) {
-        if (lanes_)
-          max_delta = contacts_rows_lanes_(0, n, p_.force, p_.torque, lane_[0]);
-        else
-          max_delta = contacts_rows_(0, n, p_.force, p_.torque, touch_.data(), geo_.data());
-      } else {
-        max_delta = contacts_rows_(0, n, p_.force, p_.torque, touch_.data(), geo_.data());
-      }
+      const double max_delta = contacts_(0, n, p_.force, p_.torque, touch_.data(), geo_.data(), 0);
       check_contacts_(max_delta);
+      if (params_.sleep.enabled()) {
+        sleep::hold(p_, 0, n);
+        if (any_wake_) wake_marked_();
+      }
       if (kick) integrate::half_kick(p_, params_.dt, 0, n);
       return;
     }
@@ -687,295 +716,79 @@ class Engine {
   }
 
 
-  /// Pair and wall contacts of rows [i0, i1): forces into F, torques into T (both bodies).
-  /// Raw pointers and V3 keep the kernel in registers (see contact/v3.hpp).
-  CFDDEM_DEM_HOT double contacts_rows_(Index i0, Index i1, Vec3Field& F, Vec3Field& T, Index* touch, PairGeometry* geo) {
+  /// Wakes the beads the contact loop marked (serial; between an evaluation and the next step's).
+  void wake_marked_() {
+    for (Index i = 0; i < p_.size(); ++i)
+      if (wake_[static_cast<std::size_t>(i)]) {
+        renew_held_stamps_(i);
+        sleep::wake(p_, i);
+        wake_[static_cast<std::size_t>(i)] = 0;
+        ++sleep_counts_.woken_contact;
+      }
+    any_wake_ = 0;
+  }
+  /// Before resting bead @p i wakes: its touching contacts with resting beads and walls, skipped while
+  /// it rested, get the last evaluation's stamp, so the next evaluation continues their history.
+  void renew_held_stamps_(Index i) {
+    if (!list_valid_ || x_build_.cols() != p_.size()) {  // (particles added or removed since the last step)
+      renew_pending_.push_back(p_.id[static_cast<std::size_t>(i)]);  // renewed right after the next build
+      return;
+    }
     const Index* off = list_.offsets().data();
     const Index* nb = list_.neighbors().data();
-    const int ntypes = materials_.type_count();
-    const double dt = params_.dt;
-    const History zero = pair_hist_.zero();
-    const double* X = p_.x.data();
-    const double* V = p_.v.data();
-    const double* W = p_.omega.data();
-    const double* R = p_.radius.data();
-    const double* M = p_.mass.data();
-    const int* type = p_.type.data();
-    double* Fp = F.data();
-    double* Tp = T.data();
-    double max_delta = 0.0;
-    for (Index i = i0; i < i1; ++i) {
-      const V3 xi = V3::load(X + 3 * i);
-      const double ri = R[i], mi = M[i];
-      const contact::PairCoefficients* crow = coeff_.data() + static_cast<std::size_t>(type[i] * ntypes);
-      // Pass 1, branch-free: compact the touching slots of row i (two thirds of the listed pairs of a
-      // settled bed do not touch, and an unpredictable branch per pair cost more than the test).
-      Index nt_row = 0;
-      for (Index k = off[i], k1 = off[i + 1]; k < k1; ++k) {
-        const Index j = nb[k];
-        const V3 d = xi - V3::load(X + 3 * j);
-        const double rs = ri + R[j];
-        touch[nt_row] = k;
-        nt_row += norm2(d) < rs * rs ? 1 : 0;
-      }
-      // Pass 1b: the geometry of the row's touching pairs (sqrt and division chains of different
-      // contacts overlap here; in the kernel loop they sat on the critical path of each contact).
-      for (Index q = 0; q < nt_row; ++q) {
-        const Index j = nb[touch[q]];
-        const V3 d = V3::load(X + 3 * i) - V3::load(X + 3 * j);
-        const double rj = R[j];
-        const double rs = ri + rj;
-        const double dist = std::sqrt(norm2(d));
-        const double delta = rs - dist;
-        const double mj = M[j], ms = mi + mj;
-        // One division for 1/dist, R* = r_i r_j / (r_i + r_j) and m* = m_i m_j / (m_i + m_j).
-        const double inv = 1.0 / (dist * rs * ms);
-        max_delta = std::max(max_delta, delta);
-        geo[q] = PairGeometry{(rs * ms * inv) * d, delta, ri * rj * dist * ms * inv, mi * mj * dist * rs * inv,
-                              ri - 0.5 * delta, rj - 0.5 * delta};
-      }
-      // Pass 2: the contact kernels of the touching pairs. Row i's force and torque are summed in
-      // the output arrays (not in registers) and its v, omega re-read per contact: the kernel
-      // needs every register, and keeping row values live made GCC spill (measured with callgrind).
-      for (Index q = 0; q < nt_row; ++q) {
-        const Index k = touch[q];
-        const Index j = nb[k];
-        const double rj = R[j];
-        const double mj = M[j];
-        History& h = pair_hist_[k];
-        if (h.touched != eval_ - 1) h = zero;
-        h.touched = eval_;
-        const PairGeometry& g = geo[q];
-        const V3 nrm = g.n;
-        const double delta = g.delta, ci = g.ci, cj = g.cj;
-        const contact::PairCoefficients& c = crow[type[j]];
-        const contact::ContactInput in{nrm,
-                                       delta,
-                                       g.r_eff,
-                                       g.m_eff,
-                                       ci,
-                                       cj,
-                                       V3::load(V + 3 * i) - V3::load(V + 3 * j),
-                                       ci * V3::load(W + 3 * i) + cj * V3::load(W + 3 * j)};
-        const contact::ContactOutput out = contact_.evaluate(c, in, h.t, dt);
-        out.force_i.add_to(Fp + 3 * i);
-        out.force_i.sub_from(Fp + 3 * j);
-        (ci * out.n_cross_ft).sub_from(Tp + 3 * i);
-        (cj * out.n_cross_ft).sub_from(Tp + 3 * j);
-        if constexpr (Rolling::enabled) {
-          const rolling::RollingInput rin{nrm, V3::load(W + 3 * i) - V3::load(W + 3 * j), out.k_n, delta, out.f_n, in.r_eff, ri, ci,
-                                          mi * ri * ri, mj * rj * rj, c.mu_r, c.eta_r, dt};
-          const V3 tr = rolling_.template torque<false>(rin, h.r);
-          tr.sub_from(Tp + 3 * i);
-          tr.add_to(Tp + 3 * j);
-        }
-      }
-      walls_row_(i, Fp, Tp, max_delta);
-    }
-    return max_delta;
-  }
-
-  /// Wall contacts of particle @p i, added to its force and torque after its pair contacts.
-  CFDDEM_DEM_INLINE void walls_row_(Index i, double* Fp, double* Tp, double& max_delta_io) {
-    const Index* woff = wall_list_.offsets().data();
-    const Index w0 = woff[i], w1 = woff[i + 1];
-    if (w0 == w1) return;
-    double max_delta = max_delta_io;  // (a local: the history stores could alias the reference)
-    const int* wl = wall_list_.walls().data();
-    const double dt = params_.dt;
-    const History zero = wall_hist_.zero();
-    const double* V = p_.v.data();
-    const double* W = p_.omega.data();
-    const V3 xi = V3::load(p_.x.data() + 3 * i);
-    const double ri = p_.radius[i], mi = p_.mass[i];
-    const contact::PairCoefficients& cw =
-        coeff_[static_cast<std::size_t>(p_.type[static_cast<std::size_t>(i)] * materials_.type_count() + params_.wall_type)];
-    V3 fi{}, tqi{};
-    for (Index k = w0; k < w1; ++k) {
-      const WallContact wc = walls_.contact(wl[k], xi.eigen());
-      const double delta = ri - wc.gap;
-      if (delta <= 0.0) continue;
-      max_delta = std::max(max_delta, delta);
-      History& h = wall_hist_[k];
-      if (h.touched != eval_ - 1) h = zero;
-      h.touched = eval_;
-      const double ci = ri - 0.5 * delta;
-      const V3 wi = V3::load(W + 3 * i);
-      const V3 n(wc.n);
-      const contact::ContactInput in{n, delta, ri, mi, ci, 0.0, V3::load(V + 3 * i), ci * wi};
-      const contact::ContactOutput out = contact_.evaluate(cw, in, h.t, dt);
-      fi += out.force_i;
-      tqi -= ci * out.n_cross_ft;
-      if constexpr (Rolling::enabled) {
-        const rolling::RollingInput rin{n, wi, out.k_n, delta, out.f_n, ri, ri, ci, mi * ri * ri, 0.0, cw.mu_r, cw.eta_r, dt};
-        tqi -= rolling_.template torque<true>(rin, h.r);
-      }
-    }
-    max_delta_io = max_delta;
-    fi.add_to(Fp + 3 * i);
-    tqi.add_to(Tp + 3 * i);
-  }
-
-  /// The lane path of contacts_rows_ (same contributions in the same order per particle, hence
-  /// bitwise the same sums): the touching pairs of a run of rows are compacted into @p s, evaluated
-  /// by contact::pair_forces_add_avx2 four at a time and added to F and T pair by pair in list
-  /// order; then the rows' wall contacts. A row's force is complete once its own pairs are added (later
-  /// rows only touch particles j > row), so deferring its walls to the end of the chunk keeps the
-  /// order of every particle's additions.
-  double contacts_rows_lanes_(Index i0, Index i1, Vec3Field& F, Vec3Field& T, LaneScratch& s) {
-    const Index* off = list_.offsets().data();
-    const Index* nb = list_.neighbors().data();
-    const int ntypes = materials_.type_count();
-    const History zero = pair_hist_.zero();
-    const double* X = p_.x.data();
-    const double* R = p_.radius.data();
-    const int* type = p_.type.data();
-    double* Fp = F.data();
-    double* Tp = T.data();
-    Index* si = s.i.data();
-    Index* sj = s.j.data();
-    Index* sk = s.k.data();
-    contact::PairBatch b;
-    b.x = X;
-    b.v = p_.v.data();
-    b.w = p_.omega.data();
-    b.r = R;
-    b.m = p_.mass.data();
-    b.i = si;
-    b.j = sj;
-    b.c = s.c.data();
-    b.xi = s.xi.data();
-    b.dt = params_.dt;
-    double max_delta = 0.0;
-    b.max_delta = &max_delta;
-    for (Index i = i0; i < i1;) {
-      // Compact the touching pairs of rows [row0, i) (branch-free, as contacts_rows_' pass 1).
-      const Index row0 = i;
-      std::size_t c = 0;
-      i = contact::compact_touching(X, R, off, nb, i, i1, lane_chunk_, si, sk, c);
-      // Histories (zeroed when new), coefficients, kernel and sums, then the rows' walls.
-      const std::int64_t ev = eval_;  // (a local: the history writes could alias the member)
-      for (std::size_t q = 0; q < c; ++q) {
-        const Index k = sk[q];
-        const Index j = nb[k];
-        sj[q] = j;
-        if (q + 8 < c) CFDDEM_PREFETCH_WRITE(&pair_hist_[sk[q + 8]]);  // its stamp is read next
-        History& h = pair_hist_[k];
-        if (h.touched != ev - 1) h = zero;
-        h.touched = ev;
-        s.xi[q] = &h.t;
-        s.c[q] = coeff_.data() + static_cast<std::size_t>(type[si[q]] * ntypes + type[j]);
-      }
-      b.n = c;
-#if CFDDEM_PAIR_LANES_AVX2
-      contact::pair_forces_add_avx2<Rolling::enabled>(contact_, b, Fp, Tp);
-#else  // (lanes_ is false without the AVX2 kernel; this keeps the function well-formed)
-      const std::size_t S = s.stride;
-      contact::pair_forces_scalar<Rolling::enabled>(contact_, b, s.out.data(), S);
-      const double* o = s.out.data();
-      for (std::size_t q = 0; q < c; ++q) {
-        double* fi = Fp + 3 * si[q];
-        double* fj = Fp + 3 * sj[q];
-        double* ti = Tp + 3 * si[q];
-        double* tj = Tp + 3 * sj[q];
-        for (int a = 0; a < 3; ++a) {
-          const double f = o[(contact::out_force + a) * S + q];
-          fi[a] += f;
-          fj[a] -= f;
-        }
-        for (int a = 0; a < 3; ++a) {
-          ti[a] -= o[(contact::out_torque_i + a) * S + q];
-          tj[a] -= o[(contact::out_torque_j + a) * S + q];
-        }
-        if constexpr (Rolling::enabled)
-          for (int a = 0; a < 3; ++a) {
-            const double tr = o[(contact::out_rolling + a) * S + q];
-            ti[a] -= tr;
-            tj[a] += tr;
-          }
-      }
-#endif
-      walls_rows_lanes_(row0, i, Fp, Tp, s, max_delta);
-    }
-    return max_delta;
-  }
-
-  /// The lane path of walls_row_ for rows [r0, r1): the touching wall contacts are compacted in row
-  /// order, evaluated four at a time by contact::wall_forces_avx2, and each row's contributions are
-  /// summed in order into a zero V3 that is then added to the row, as walls_row_ does (so the sums
-  /// are bitwise the same).
-  void walls_rows_lanes_(Index r0, Index r1, double* Fp, double* Tp, LaneScratch& s, double& max_delta_io) {
-    const Index* woff = wall_list_.offsets().data();
-    if (woff[r0] == woff[r1]) return;
-    double max_delta = max_delta_io;  // (a local: the stores below could alias the reference)
-    const int* wl = wall_list_.walls().data();
-    const History zero = wall_hist_.zero();
-    const double* X = p_.x.data();
-    const double* R = p_.radius.data();
-    const int* type = p_.type.data();
-    const int ntypes = materials_.type_count();
-    const std::size_t S = s.wstride;
-    double* nx = s.wn.data();
-    double* ny = nx + S;
-    double* nz = ny + S;
-    std::size_t c = 0;
-    for (Index r = r0; r < r1; ++r)
-      for (Index k = woff[r]; k < woff[r + 1]; ++k) {
-        const WallContact wc = walls_.contact(wl[k], V3::load(X + 3 * r).eigen());
-        const double delta = R[r] - wc.gap;
-        if (delta <= 0.0) continue;
-        max_delta = std::max(max_delta, delta);
-        History& h = wall_hist_[k];
-        if (h.touched != eval_ - 1) h = zero;
-        h.touched = eval_;
-        s.wi[c] = r;
-        nx[c] = wc.n[0];
-        ny[c] = wc.n[1];
-        nz[c] = wc.n[2];
-        s.wd[c] = delta;
-        s.wxi[c] = &h.t;
-        s.wc[c] = coeff_.data() + static_cast<std::size_t>(type[r] * ntypes + params_.wall_type);
-        ++c;
-      }
-    max_delta_io = max_delta;
-    const double* o = s.wout.data();
-    if (c > 0) {
-      contact::WallBatch b;
-      b.v = p_.v.data();
-      b.w = p_.omega.data();
-      b.r = R;
-      b.m = p_.mass.data();
-      b.i = s.wi.data();
-      b.nx = nx;
-      b.ny = ny;
-      b.nz = nz;
-      b.delta = s.wd.data();
-      b.c = s.wc.data();
-      b.xi = s.wxi.data();
-      b.n = c;
-      b.dt = params_.dt;
-#if CFDDEM_PAIR_LANES_AVX2
-      contact::wall_forces_avx2<Rolling::enabled>(contact_, b, s.wout.data(), S);
-#else  // (lanes_ is false without the AVX2 kernel; this keeps the function well-formed)
-      contact::wall_forces_scalar<Rolling::enabled>(contact_, b, s.wout.data(), S);
-#endif
-    }
-    auto lane3 = [o, S](int comp, std::size_t q) {
-      return V3{o[static_cast<std::size_t>(comp) * S + q], o[static_cast<std::size_t>(comp + 1) * S + q],
-                o[static_cast<std::size_t>(comp + 2) * S + q]};
+    const std::uint8_t* S = p_.asleep.data();
+    auto touching = [this](Index a, Index b) {
+      const double rs = p_.radius[a] + p_.radius[b];
+      return (p_.x.col(a) - p_.x.col(b)).squaredNorm() < rs * rs;
     };
-    std::size_t q = 0;
-    for (Index r = r0; r < r1; ++r) {
-      if (woff[r] == woff[r + 1]) continue;
-      V3 fi{}, tqi{};
-      for (; q < c && s.wi[q] == r; ++q) {
-        fi += lane3(contact::out_force, q);
-        tqi -= lane3(contact::out_torque_i, q);
-        if constexpr (Rolling::enabled) tqi -= lane3(contact::out_rolling, q);
-      }
-      fi.add_to(Fp + 3 * r);
-      tqi.add_to(Tp + 3 * r);
+    for (Index k = off[i]; k < off[i + 1]; ++k)
+      if (S[nb[k]] && touching(i, nb[k])) pair_hist_[k].touched = eval_;
+    for (Index q = rev_off_[static_cast<std::size_t>(i)]; q < rev_off_[static_cast<std::size_t>(i) + 1]; ++q) {
+      const Index k = rev_slot_[static_cast<std::size_t>(q)];
+      const Index row = std::upper_bound(off, off + p_.size() + 1, k) - off - 1;
+      if (S[row] && touching(row, i)) pair_hist_[k].touched = eval_;
     }
+    const Index* woff = wall_list_.offsets().data();
+    for (Index k = woff[i]; k < woff[i + 1]; ++k)
+      if (p_.radius[i] - walls_.gap(wall_list_.walls()[static_cast<std::size_t>(k)], p_.x.col(i)) > 0.0)
+        wall_hist_[k].touched = eval_;
+  }
+  /// The reverse of the neighbour list (slots k where particle i is the neighbour), for renew_held_stamps_.
+  void build_reverse_() {
+    const Index n = p_.size();
+    const Index* off = list_.offsets().data();
+    const Index* nb = list_.neighbors().data();
+    rev_off_.assign(static_cast<std::size_t>(n) + 1, 0);
+    for (Index k = 0; k < off[n]; ++k) ++rev_off_[static_cast<std::size_t>(nb[k]) + 1];
+    for (Index i = 0; i < n; ++i) rev_off_[static_cast<std::size_t>(i) + 1] += rev_off_[static_cast<std::size_t>(i)];
+    rev_slot_.resize(static_cast<std::size_t>(off[n]));
+    std::vector<Index> fill(rev_off_.begin(), rev_off_.end() - 1);
+    for (Index k = 0; k < off[n]; ++k) rev_slot_[static_cast<std::size_t>(fill[static_cast<std::size_t>(nb[k])]++)] = k;
+  }
+
+  /// The pair and wall contacts of rows [r0, r1) into F and T (thread @p t's scratch); returns the
+  /// largest overlap. One view of the arrays per call (contact_rows.hpp), the lane or the scalar
+  /// loop, with or without resting beads.
+  double contacts_(Index r0, Index r1, Vec3Field& F, Vec3Field& T, Index* touch, PairGeometry* geo, int t) {
+    const bool sleep = params_.sleep.enabled();
+    const double ws = params_.sleep.effective_wake_speed();
+    const Rows view{contact_,           rolling_,          walls_,
+                    pair_hist_,         wall_hist_,        list_.offsets().data(),
+                    list_.neighbors().data(), wall_list_.offsets().data(), wall_list_.walls().data(),
+                    coeff_.data(),      materials_.type_count(), params_.wall_type,
+                    p_.x.data(),        p_.v.data(),       p_.omega.data(),
+                    p_.radius.data(),   p_.mass.data(),    p_.type.data(),
+                    params_.dt,         eval_,             sleep ? p_.asleep.data() : nullptr,
+                    sleep ? wake_.data() : nullptr, sleep ? &any_wake_ : nullptr, ws * ws};
+    double* Fp = F.data();
+    double* Tp = T.data();
+    if constexpr (lanes_supported_) {
+      if (lanes_) {
+        LaneScratch& s = lane_[static_cast<std::size_t>(t)];
+        return sleep ? view.template lane_rows<true>(r0, r1, Fp, Tp, s) : view.template lane_rows<false>(r0, r1, Fp, Tp, s);
+      }
+    }
+    return sleep ? view.template rows<true>(r0, r1, Fp, Tp, touch, geo) : view.template rows<false>(r0, r1, Fp, Tp, touch, geo);
   }
 
   /// Calls f(i, j, delta) for every touching pair (j >= 0) and wall contact (j = -1), using the

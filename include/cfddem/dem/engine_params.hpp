@@ -5,6 +5,7 @@
 #include <cfddem/core/gravity.hpp>
 #include <cfddem/core/types.hpp>
 #include <cfddem/core/validate.hpp>
+#include <cfddem/dem/sleep.hpp>
 
 #include <cmath>
 #include <string_view>
@@ -45,6 +46,8 @@ struct EngineParams {
   /// wall contact: of r) is a breakdown (NumericalError); a Hertz contact at the accepted step stays
   /// below 0.01 at the expected impact speed (docs/stability.md).
   double max_contact_overlap = 0.25;
+  /// Resting beads held still with their mutual contacts skipped (sleep.hpp); off by default.
+  SleepParams sleep;
 
   void validate() const {
     constexpr std::string_view o = "EngineParams";
@@ -59,6 +62,7 @@ struct EngineParams {
     require_in_range(o, "max_placement_overlap", max_placement_overlap, "", 0.0, Bound::closed, 1.0, Bound::open);
     require_in_range(o, "max_contact_overlap", max_contact_overlap, "", max_placement_overlap, Bound::open, 2.0,
                      Bound::closed, "above max_placement_overlap; 0.25 by default");
+    sleep.validate();
   }
 };
 

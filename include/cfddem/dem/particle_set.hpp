@@ -40,6 +40,11 @@ struct ParticleSet {
   Vec3Field coupling_torque;       ///< explicit fluid torque [N m]
   ScalarField added_mass;          ///< X [-]: dv = dt F / (m (1 + X))
 
+  // Resting beads (dem/sleep.hpp; untouched while the engine's sleep is off).
+  std::vector<std::uint8_t> asleep;  ///< 1 = resting: held still, contacts with resting beads skipped
+  Vec3Field sleep_reference;         ///< fluid force at rest beta u_f + F_c when it fell asleep [N]
+  Vec3Field sweep_x;                 ///< position at the last sleep sweep [m]
+
   /// Number of particles.
   [[nodiscard]] Index size() const noexcept { return static_cast<Index>(id.size()); }
 
@@ -81,6 +86,9 @@ struct ParticleSet {
     coupling_force.col(n).setZero();
     coupling_torque.col(n).setZero();
     added_mass[n] = 0.0;
+    asleep.push_back(0);
+    sleep_reference.col(n).setZero();
+    sweep_x.col(n) = x0;
     return pid;
   }
 
@@ -119,6 +127,9 @@ struct ParticleSet {
       coupling_force.col(i).setZero();
       coupling_torque.col(i).setZero();
       added_mass[i] = 0.0;
+      asleep.push_back(0);
+      sleep_reference.col(i).setZero();
+      sweep_x.col(i) = x.col(i);
     }
     return first;
   }
@@ -135,6 +146,7 @@ struct ParticleSet {
     }
     type.pop_back();
     id.pop_back();
+    asleep.pop_back();
     resize_(last);
   }
 
@@ -157,6 +169,8 @@ struct ParticleSet {
     permute_cols_(fluid_velocity, perm);
     permute_cols_(coupling_force, perm);
     permute_cols_(coupling_torque, perm);
+    permute_cols_(sleep_reference, perm);
+    permute_cols_(sweep_x, perm);
     permute_entries_(radius, perm);
     permute_entries_(mass, perm);
     permute_entries_(inertia, perm);
@@ -164,6 +178,7 @@ struct ParticleSet {
     permute_entries_(added_mass, perm);
     permute_vector_(type, perm);
     permute_vector_(id, perm);
+    permute_vector_(asleep, perm);
     for (Index i = 0; i < size(); ++i) index_of_id_[static_cast<std::size_t>(id[static_cast<std::size_t>(i)])] = i;
   }
 
@@ -187,6 +202,8 @@ struct ParticleSet {
     fluid_velocity.conservativeResize(3, n);
     coupling_force.conservativeResize(3, n);
     coupling_torque.conservativeResize(3, n);
+    sleep_reference.conservativeResize(3, n);
+    sweep_x.conservativeResize(3, n);
     radius.conservativeResize(n);
     mass.conservativeResize(n);
     inertia.conservativeResize(n);
@@ -202,6 +219,8 @@ struct ParticleSet {
     fluid_velocity.col(to) = fluid_velocity.col(from);
     coupling_force.col(to) = coupling_force.col(from);
     coupling_torque.col(to) = coupling_torque.col(from);
+    sleep_reference.col(to) = sleep_reference.col(from);
+    sweep_x.col(to) = sweep_x.col(from);
     radius[to] = radius[from];
     mass[to] = mass[from];
     inertia[to] = inertia[from];
@@ -209,6 +228,7 @@ struct ParticleSet {
     added_mass[to] = added_mass[from];
     type[static_cast<std::size_t>(to)] = type[static_cast<std::size_t>(from)];
     id[static_cast<std::size_t>(to)] = id[static_cast<std::size_t>(from)];
+    asleep[static_cast<std::size_t>(to)] = asleep[static_cast<std::size_t>(from)];
   }
   static void permute_cols_(Vec3Field& f, const std::vector<Index>& perm) {
     Vec3Field out(3, f.cols());
