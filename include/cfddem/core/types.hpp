@@ -20,4 +20,11 @@ using ScalarField = Eigen::VectorXd;
 /// Signed index type used for particles and cells throughout.
 using Index = Eigen::Index;
 
+/// Cross product a x b. Written out here so that the force laws need only <Eigen/Core>: the
+/// MatrixBase::cross of <Eigen/Geometry> (about 0.5 s of compile time in every translation unit) computes the
+/// same three differences in the same order, so the results are bit-identical.
+[[nodiscard]] inline Vec3 cross(const Vec3& a, const Vec3& b) noexcept {
+  return Vec3(a(1) * b(2) - a(2) * b(1), a(2) * b(0) - a(0) * b(2), a(0) * b(1) - a(1) * b(0));
+}
+
 }  // namespace cfddem

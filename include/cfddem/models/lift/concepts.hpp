@@ -4,8 +4,6 @@
 
 #include <cfddem/models/force/concepts.hpp>
 
-#include <Eigen/Geometry>  // cross products
-
 namespace cfddem::lift {
 
 using force::ForceInput;

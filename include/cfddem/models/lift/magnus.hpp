@@ -32,7 +32,7 @@ struct Magnus {
     const double re_r = in.d * in.d * w / in.nu;
     const double re_p = in.d * u / in.nu;
     const double c_lr = 0.45 + (re_r / re_p - 0.45) * std::exp(-0.05684 * std::pow(re_r, 0.4) * std::pow(re_p, 0.3));
-    return (0.125 * pi * in.rho_f * in.d * in.d * u * c_lr / w) * omega_r.cross(in.u_r);
+    return (0.125 * pi * in.rho_f * in.d * in.d * u * c_lr / w) * cross(omega_r, in.u_r);
   }
 };
 static_assert(LiftLaw<Magnus>);

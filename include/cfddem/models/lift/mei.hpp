@@ -82,13 +82,13 @@ struct Mei {
     Vec3 f = Vec3::Zero();
     if constexpr (Terms == MeiTerms::spin || Terms == MeiTerms::shear_and_spin) {
       const double o_star = in.spin.norm() * in.d / u;
-      f += (k * in.rho_f * c_spin(o_star, re_p) * in.d * in.d * in.d) * in.u_r.cross(in.spin);
+      f += (k * in.rho_f * c_spin(o_star, re_p) * in.d * in.d * in.d) * cross(in.u_r, in.spin);
     }
     if constexpr (Terms != MeiTerms::spin) {
       const Vec3& rot = Variant == MeiVariant::cfdem_public ? in.spin : in.vorticity;
       const double w = rot.norm();
       if (w == 0.0) return f;
-      const Vec3 dir = Variant == MeiVariant::cfdem_public ? rot.cross(in.u_r) : in.u_r.cross(rot);
+      const Vec3 dir = Variant == MeiVariant::cfdem_public ? cross(rot, in.u_r) : cross(in.u_r, rot);
       const double dn = dir.norm();
       if (dn == 0.0) return f;
       const double w_star = w * in.d / u;

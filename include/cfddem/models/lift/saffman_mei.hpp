@@ -39,7 +39,7 @@ struct SaffmanMeiT {
     const double re_p = in.d * u / in.nu;
     const double beta = 0.5 * in.d * w / u;
     const double mu = in.rho_f * in.nu;
-    return (1.615 * mu * in.d * in.d / std::sqrt(in.nu * w) * mei_factor(re_p, beta)) * in.u_r.cross(in.vorticity);
+    return (1.615 * mu * in.d * in.d / std::sqrt(in.nu * w) * mei_factor(re_p, beta)) * cross(in.u_r, in.vorticity);
   }
 };
 using SaffmanMei = SaffmanMeiT<true>;
