@@ -86,6 +86,31 @@ DragChoice drag_by_name(const std::string& n) {
   return out;
 }
 
+/// The drag law chosen at run time (drag_law, and each row of the drag table) as ONE drag-law type:
+/// every coupler of the program is then instantiated once for all six laws instead of once per law
+/// (six times fewer Coupler types, most of the compile time: docs/compile_time.md). beta() and
+/// validity() are the chosen law's own; the only run-time cost is one switch per particle evaluation.
+struct ChosenDrag {
+  static constexpr std::string_view name = "chosen_drag";
+  DragChoice law;
+  [[nodiscard]] double beta(const drag::DragInput& in) const noexcept {
+    return std::visit([&](const auto& l) { return static_cast<double>(l.beta(in)); }, law);
+  }
+  [[nodiscard]] unsigned validity(const drag::DragInput& in) const noexcept {
+    return std::visit(
+        [&](const auto& l) -> unsigned {
+          if constexpr (models::HasValidity<std::decay_t<decltype(l)>, drag::DragInput>) return l.validity(in);
+          else return models::within_range;
+        },
+        law);
+  }
+};
+static_assert(drag::DragLaw<ChosenDrag>);
+
+std::string_view law_name(const DragChoice& law) {
+  return std::visit([](const auto& l) { return std::string_view(std::decay_t<decltype(l)>::name); }, law);
+}
+
 /// One configuration's result.
 struct Result {
   std::string name, drag_law;
@@ -163,25 +188,27 @@ coupling::FallMeasures fall(C& c, double height, const std::string& label) {
   return coupling::fall_measures(t, dist, speed, height);
 }
 
-template <class D, bool VM>
-using QuiescentForces = std::conditional_t<VM, coupling::ForceSet<D, force::PressureGradient<true>, force::VirtualMass>,
-                                           coupling::ForceSet<D, force::PressureGradient<true>>>;
-template <class D, bool VM>
-using ColumnForces = std::conditional_t<VM, coupling::ForceSet<D, force::Buoyancy, force::PressureGradient<false>, force::VirtualMass>,
-                                        coupling::ForceSet<D, force::Buoyancy, force::PressureGradient<false>>>;
+template <bool VM>
+using QuiescentForces =
+    std::conditional_t<VM, coupling::ForceSet<ChosenDrag, force::PressureGradient<true>, force::VirtualMass>,
+                       coupling::ForceSet<ChosenDrag, force::PressureGradient<true>>>;
+template <bool VM>
+using ColumnForces =
+    std::conditional_t<VM, coupling::ForceSet<ChosenDrag, force::Buoyancy, force::PressureGradient<false>, force::VirtualMass>,
+                       coupling::ForceSet<ChosenDrag, force::Buoyancy, force::PressureGradient<false>>>;
 
-template <class D, bool VM>
-Result run_ode(const Setup& s, bool history) {
-  Result r = make_result("ode", D::name, VM, history);
+template <bool VM>
+Result run_ode(const Setup& s, const DragChoice& law, bool history) {
+  Result r = make_result("ode", law_name(law), VM, history);
   const auto t0 = std::chrono::steady_clock::now();
-  r.m = coupling::settle_isolated(QuiescentForces<D, VM>{}, ode_setup(s, history));
+  r.m = coupling::settle_isolated(QuiescentForces<VM>(ChosenDrag{law}), ode_setup(s, history));
   r.wall = seconds_since(t0);
   return r;
 }
 
-template <class D, bool VM>
-Result run_quiescent(const Setup& s, bool history) {
-  Result r = make_result("quiescent", D::name, VM, history);
+template <bool VM>
+Result run_quiescent(const Setup& s, const DragChoice& law, bool history) {
+  Result r = make_result("quiescent", law_name(law), VM, history);
   const double h = 4.0 * s.d;
   const auto sc = column(h, 4, s.height);
   const auto t0 = std::chrono::steady_clock::now();
@@ -197,7 +224,7 @@ Result run_quiescent(const Setup& s, bool history) {
   cp.history = history;
   cp.expected_slip = 0.2;
   cp.override_advice = true;
-  coupling::Coupler<fluid::Quiescent, dem::Engine<>, QuiescentForces<D, VM>> c(fl, eng, cp);
+  coupling::Coupler<fluid::Quiescent, dem::Engine<>, QuiescentForces<VM>> c(fl, eng, cp, QuiescentForces<VM>(ChosenDrag{law}));
   r.m = fall(c, s.height, "quiescent " + r.drag_law);
   r.wall = seconds_since(t0);
   r.dpdx = s.d / h;
@@ -205,10 +232,10 @@ Result run_quiescent(const Setup& s, bool history) {
   return r;
 }
 
-template <class D, bool VM, class Correction>
-Result run_two_way(const Setup& s, double dpdx, bool history) {
+template <bool VM, class Correction>
+Result run_two_way(const Setup& s, const DragChoice& law, double dpdx, bool history) {
   Result r = make_result(std::is_same_v<Correction, correction::None> ? "two_way_uncorrected" : "two_way_corrected",
-                         D::name, VM, history);
+                         law_name(law), VM, history);
   const double h = s.d / dpdx;
   const int n = std::max(4, static_cast<int>(std::lround(s.width / h)));
   const auto sc = column(h, n, s.height);
@@ -228,10 +255,10 @@ Result run_two_way(const Setup& s, double dpdx, bool history) {
   cp.override_advice = true;  // V_cell / V_p < 3 at d/dx > 0.8 is only warned by CFDEMcoupling's rule; shown in the table
   force::Buoyancy::Params bp;
   bp.gravity = s.gravity();
-  using FS = ColumnForces<D, VM>;
+  using FS = ColumnForces<VM>;
   FS forces = [&] {
-    if constexpr (VM) return FS(D{}, force::Buoyancy(bp), {}, force::VirtualMass{});
-    else return FS(D{}, force::Buoyancy(bp), {});
+    if constexpr (VM) return FS(ChosenDrag{law}, force::Buoyancy(bp), {}, force::VirtualMass{});
+    else return FS(ChosenDrag{law}, force::Buoyancy(bp), {});
   }();
   Correction corr = [&] {
     if constexpr (std::is_same_v<Correction, correction::RegularisedStokeslet>) {
@@ -356,23 +383,18 @@ int main(int argc, char** argv) {
 
     std::vector<Result> results;
     // The main configurations with the chosen law.
-    std::visit(
-        [&](const auto& law) {
-          using D = std::decay_t<decltype(law)>;
-          auto go = [&]<bool VM>() {
-            results.push_back(run_ode<D, VM>(s, hist));
-            results.push_back(run_quiescent<D, VM>(s, hist));
-            if (cfg["two_way"].get<bool>())
-              for (double r : cfg["dpdx"].get<std::vector<double>>()) {
-                results.push_back(run_two_way<D, VM, correction::None>(s, r, hist));
-                if (cfg["corrected"].get<bool>())
-                  results.push_back(run_two_way<D, VM, correction::RegularisedStokeslet>(s, r, hist));
-              }
-          };
-          if (vm) go.template operator()<true>();
-          else go.template operator()<false>();
-        },
-        chosen);
+    auto go = [&]<bool VM>() {
+      results.push_back(run_ode<VM>(s, chosen, hist));
+      results.push_back(run_quiescent<VM>(s, chosen, hist));
+      if (cfg["two_way"].get<bool>())
+        for (double r : cfg["dpdx"].get<std::vector<double>>()) {
+          results.push_back(run_two_way<VM, correction::None>(s, chosen, r, hist));
+          if (cfg["corrected"].get<bool>())
+            results.push_back(run_two_way<VM, correction::RegularisedStokeslet>(s, chosen, r, hist));
+        }
+    };
+    if (vm) go.template operator()<true>();
+    else go.template operator()<false>();
     const double ode_fall = results.front().m.fall_time;
 
     json summary;
@@ -403,15 +425,15 @@ int main(int argc, char** argv) {
       std::printf("\n%-18s %4s %4s %12s %12s %9s %12s %9s\n", "drag_law", "vm", "hist", "ode_fall_s", "terminal_m_s",
                   "t99_s", "quiescent_s", "err_%");
       summary["drag_table"] = json::array();
-      auto row = [&]<class D, bool VM>(bool h) {
-        const Result o = run_ode<D, VM>(s, h);
+      auto row = [&]<bool VM>(const DragChoice& law, bool h) {
+        const Result o = run_ode<VM>(s, law, h);
         Result q;
-        if (with_q) q = run_quiescent<D, VM>(s, h);
+        if (with_q) q = run_quiescent<VM>(s, law, h);
         const double qe = with_q ? 100.0 * (q.m.fall_time / o.m.fall_time - 1.0) : NAN;
-        std::printf("%-18s %4s %4s %12.4f %12.4f %9.4f %12.4f %+9.3f\n", std::string(D::name).c_str(), VM ? "yes" : "no",
+        std::printf("%-18s %4s %4s %12.4f %12.4f %9.4f %12.4f %+9.3f\n", o.drag_law.c_str(), VM ? "yes" : "no",
                     h ? "yes" : "no", o.m.fall_time, o.m.terminal_velocity, o.m.time_to_99pct,
                     with_q ? q.m.fall_time : NAN, qe);
-        dt << D::name << ',' << VM << ',' << h << ',' << o.m.fall_time << ',' << o.m.terminal_velocity << ','
+        dt << o.drag_law << ',' << VM << ',' << h << ',' << o.m.fall_time << ',' << o.m.terminal_velocity << ','
            << o.m.time_to_99pct << ',' << (with_q ? q.m.fall_time : NAN) << ',' << qe << ',' << (with_q ? q.wall : NAN)
            << '\n';
         json j = to_json(o, o.m.fall_time);
@@ -419,13 +441,13 @@ int main(int argc, char** argv) {
         summary["drag_table"].push_back(j);
       };
       [&]<std::size_t... I>(std::index_sequence<I...>) {
-        auto law = [&]<class D>() {
-          row.template operator()<D, false>(false);
-          row.template operator()<D, true>(false);
-          row.template operator()<D, false>(true);
-          row.template operator()<D, true>(true);
+        auto law = [&](const DragChoice& d) {
+          row.template operator()<false>(d, false);
+          row.template operator()<true>(d, false);
+          row.template operator()<false>(d, true);
+          row.template operator()<true>(d, true);
         };
-        (law.template operator()<std::variant_alternative_t<I, DragChoice>>(), ...);
+        (law(DragChoice(std::in_place_index<I>)), ...);
       }(std::make_index_sequence<std::variant_size_v<DragChoice>>{});
     }
     std::ofstream(out + "/summary.json") << summary.dump(2) << '\n';
