@@ -43,33 +43,46 @@ fi
 set -e
 root=$(cd "$(dirname "$0")/.." && pwd)
 self="$root/bench/compile_time.sh"
-build=${1:-$root/build/compile_time}
-shift || true
-jobs=${JOBS:-2}
-rm -rf "$build"
-mkdir -p "$build"
-build=$(cd "$build" && pwd)
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DCFDDEM_TEST_ASSERTS=ON \
-  "-DCMAKE_CXX_COMPILER_LAUNCHER=bash;$self;--record" >"$build/configure.log" 2>&1 ||
-  { cat "$build/configure.log"; exit 1; }
+if [[ ${1-} == --report ]]; then
+  # `compile_time.sh --report <build-dir>`: the table of an earlier run again, from its log.
+  build=$(cd "${2:?usage: compile_time.sh --report <build-dir>}" && pwd)
+  wall=$(cat "$build/build_wall_seconds" 2>/dev/null || echo nan)
+  jobs=$(cat "$build/build_jobs" 2>/dev/null || echo "?")
+else
+  build=${1:-$root/build/compile_time}
+  shift || true
+  jobs=${JOBS:-2}
+  rm -rf "$build"
+  mkdir -p "$build"
+  build=$(cd "$build" && pwd)
+  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DCFDDEM_TEST_ASSERTS=ON \
+    "-DCMAKE_CXX_COMPILER_LAUNCHER=bash;$self;--record" >"$build/configure.log" 2>&1 ||
+    { cat "$build/configure.log"; exit 1; }
+  : >"$build/compile_times.tsv"
+  targets=()
+  for t in "$@"; do targets+=(--target "$t"); done
+  start=$(date +%s.%N)
+  CFDDEM_COMPILE_TIME_LOG=$build/compile_times.tsv cmake --build "$build" -j "$jobs" "${targets[@]}" \
+    >"$build/build.log" 2>&1 || { tail -40 "$build/build.log"; exit 1; }
+  end=$(date +%s.%N)
+  wall=$(echo "$end - $start" | bc)
+  echo "$wall" >"$build/build_wall_seconds"
+  echo "$jobs" >"$build/build_jobs"
+fi
 log="$build/compile_times.tsv"
-: >"$log"
-
-targets=()
-for t in "$@"; do targets+=(--target "$t"); done
-start=$(date +%s.%N)
-CFDDEM_COMPILE_TIME_LOG=$log cmake --build "$build" -j "$jobs" "${targets[@]}" >"$build/build.log" 2>&1 ||
-  { tail -40 "$build/build.log"; exit 1; }
-end=$(date +%s.%N)
+src_root=$(grep -m1 '^CMAKE_HOME_DIRECTORY:' "$build/CMakeCache.txt" | cut -d= -f2)
 
 compiler=$(grep -m1 '^CMAKE_CXX_COMPILER:' "$build/CMakeCache.txt" | cut -d= -f2)
-echo "cfddem compile time, $(date -u '+%Y-%m-%d %H:%M UTC'), $("$compiler" --version | head -1)"
+echo "cfddem compile time, $(date -u -r "$log" '+%Y-%m-%d %H:%M UTC'), $("$compiler" --version | head -1)"
 echo "Release, CFDDEM_TEST_ASSERTS=ON, -j$jobs, $(nproc) cores; CPU = user+sys seconds of the compiler"
 echo "(robust on a shared machine); wall = elapsed time of the whole build (depends on the load)."
-awk -F'\t' -v root="$root/" -v wall="$(echo "$end - $start" | bc)" '
+awk -F'\t' -v root="$src_root/" -v build="$build/" -v wall="$wall" '
   function secs(v,  m) { sub(/s$/, "", v); m = index(v, "m"); return substr(v, 1, m - 1) * 60 + substr(v, m + 1) }
   {
-    cpu = secs($1) + secs($2); src = $3; sub("^" root, "", src)
+    cpu = secs($1) + secs($2); src = $3
+    # generated sources (the header checks) under <build>/, the others relative to the source tree
+    if (index(src, build) == 1) src = "<build>/" substr(src, length(build) + 1)
+    else if (index(src, root) == 1) src = substr(src, length(root) + 1)
     t[src] += cpu; total += cpu; n++
     split(src, part, "/"); group[part[1]] += cpu; count[part[1]]++
   }
@@ -78,7 +91,7 @@ awk -F'\t' -v root="$root/" -v wall="$(echo "$end - $start" | bc)" '
     split("examples/minimal/minimal.cpp examples/settling_sphere/settling_sphere.cpp examples/duct_cavity/duct_cavity.cpp", key, " ")
     for (i = 1; i <= 3; i++) printf "%-52s %8s\n", key[i], (key[i] in t) ? sprintf("%.1f", t[key[i]]) : "not built"
     printf "\n%-52s %8s %6s\n", "group", "CPU s", "TUs"
-    for (g in group) printf "%-52s %8.1f %6d\n", g "/", group[g], count[g]
+    for (g in group) printf "%-52s %8.1f %6d\n", (g == "<build>" ? "<build>/tests/headers (one TU per public header)" : g "/"), group[g], count[g]
     printf "%-52s %8.1f %6d\n", "all TUs", total, n
     printf "%-52s %8.1f\n", "wall time of the build (incl. linking)", wall
     printf "\nten most expensive translation units\n"
