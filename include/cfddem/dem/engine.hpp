@@ -130,10 +130,10 @@ class Engine {
   }
 
   /// Adds x.cols() spheres of material @p type at once (one resize instead of one per particle; use
-  /// it for large insertions). @p v / @p omega may be empty. Returns the first new id (the ids are
-  /// consecutive). Same checks as add_particle, done before anything is added.
+  /// it for large insertions). @p v / @p omega may be empty. Returns the first new id (consecutive ids,
+  /// or @p ids: ParticleSet::add_many). Same checks as add_particle, done before anything is added.
   std::int64_t add_particles(int type, const ScalarField& radius, const Vec3Field& x, const Vec3Field& v = Vec3Field(),
-                             const Vec3Field& omega = Vec3Field()) {
+                             const Vec3Field& omega = Vec3Field(), std::span<const std::int64_t> ids = {}) {
     materials_.check_type(type, "Engine::add_particles");
     require(radius.size() == x.cols(), "Engine::add_particles", "radius and position counts differ");
     if (radius.size() == 0) return p_.next_id();
@@ -143,7 +143,7 @@ class Engine {
                     "Engine::add_particles");
     admit_radius_(type, r_min);
     const Index n0 = p_.size();
-    const std::int64_t first = p_.add_many(type, radius, materials_.material(type).density, x, v, omega);
+    const std::int64_t first = p_.add_many(type, radius, materials_.material(type).density, x, v, omega, ids);
     for (Index i = n0; i < p_.size(); ++i) p_.force.col(i) = p_.mass[i] * params_.gravity;
     invalidate_();
     return first;

@@ -8,7 +8,9 @@
 #include <cfddem/core/types.hpp>
 #include <cfddem/core/validate.hpp>
 
+#include <algorithm>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -86,11 +88,15 @@ struct ParticleSet {
 
   /// Appends x0.cols() spheres of one type in one resize (add() resizes per particle, O(size())
   /// each); @p v0 / @p omega0 may be empty (zero) or have x0.cols() columns. Returns the first new
-  /// id; the ids are consecutive. Validates everything before changing the set.
+  /// id; the ids are consecutive, unless @p ids gives them (a bed read back keeps its ids): then
+  /// each must be >= next_id() (ids are never reused), no two alike, and below next_id() +
+  /// max_id_gap (the id table is dense, 8 bytes per id). Validates everything before changing the set.
   std::int64_t add_many(int type_index, const ScalarField& r, double density, const Vec3Field& x0,
-                        const Vec3Field& v0 = Vec3Field(), const Vec3Field& omega0 = Vec3Field()) {
+                        const Vec3Field& v0 = Vec3Field(), const Vec3Field& omega0 = Vec3Field(),
+                        std::span<const std::int64_t> ids = {}) {
     const Index k = x0.cols();
     require(r.size() == k, "ParticleSet::add_many", "radius and position counts differ");
+    if (!ids.empty()) check_new_ids_(ids, k);
     require(v0.cols() == 0 || v0.cols() == k, "ParticleSet::add_many", "velocity count differs from position count");
     require(omega0.cols() == 0 || omega0.cols() == k, "ParticleSet::add_many", "omega count differs from position count");
     require_positive("ParticleSet::add_many", "density", density, "kg/m^3");
@@ -112,16 +118,21 @@ struct ParticleSet {
       mass[i] = m;
       inertia[i] = 0.4 * m * r[q] * r[q];
       type.push_back(type_index);
-      id.push_back(first + q);
-      index_of_id_.push_back(i);
+      const std::int64_t pid = ids.empty() ? first + q : ids[static_cast<std::size_t>(q)];
+      id.push_back(pid);
+      if (pid >= next_id()) index_of_id_.resize(static_cast<std::size_t>(pid) + 1, -1);
+      index_of_id_[static_cast<std::size_t>(pid)] = i;
       beta[i] = 0.0;
       fluid_velocity.col(i).setZero();
       coupling_force.col(i).setZero();
       coupling_torque.col(i).setZero();
       added_mass[i] = 0.0;
     }
-    return first;
+    return ids.empty() ? first : ids.front();
   }
+
+  /// Largest accepted distance of a given id above next_id() (add_many).
+  static constexpr std::int64_t max_id_gap = std::int64_t{1} << 26;
 
   /// Removes the particle at index @p i: the last particle moves into its slot (its id stays
   /// valid, its index becomes i). Pre: 0 <= i < size().
@@ -177,6 +188,24 @@ struct ParticleSet {
 
  private:
   std::vector<Index> index_of_id_;  // by id; -1 once removed
+
+  /// Given ids for add_many: in [next_id(), next_id() + max_id_gap), no duplicates.
+  void check_new_ids_(std::span<const std::int64_t> ids, Index k) const {
+    require(static_cast<Index>(ids.size()) == k, "ParticleSet::add_many", "id and position counts differ");
+    const std::int64_t lo = next_id(), hi = next_id() + max_id_gap;
+    std::vector<std::int64_t> sorted(ids.begin(), ids.end());
+    std::sort(sorted.begin(), sorted.end());
+    for (std::size_t q = 0; q < sorted.size(); ++q) {
+      const std::int64_t v = sorted[q];
+      if (v < lo || v >= hi)
+        throw InvalidArgument("ParticleSet::add_many: id " + std::to_string(v) + " out of range [" + std::to_string(lo) +
+                              ", " + std::to_string(hi) +
+                              "): ids are never reused, so a given id must exceed every id handed out so far, "
+                              "and ids are stored densely; renumber the ids");
+      if (q > 0 && sorted[q - 1] == v)
+        throw InvalidArgument("ParticleSet::add_many: id " + std::to_string(v) + " given twice; ids must be unique");
+    }
+  }
 
   void resize_(Index n) {
     x.conservativeResize(3, n);

@@ -27,6 +27,9 @@ struct ParticleTable {
   Vec3Field v;             ///< [m/s] (empty when has_velocity is false)
   Vec3Field omega;         ///< [rad/s] (empty when has_velocity is false)
   std::vector<int> type;   ///< material type (empty when has_type is false)
+  /// Where each row came from in its file (read_particles_csv: the line, 1 = the header), for error
+  /// messages; empty for a table not read from a file.
+  std::vector<std::int64_t> line;
   bool has_velocity = false;
   bool has_type = false;
   [[nodiscard]] Index size() const noexcept { return static_cast<Index>(id.size()); }
@@ -75,9 +78,11 @@ inline void write_particles_csv(const std::string& path, const dem::ParticleSet&
   write_particles_csv(path, to_table(ps));
 }
 
-/// Reads a particle CSV. Columns are found by their header names (any order); id, x, y, z, radius
-/// are required; vx..omegaz (all six) and type are optional. Throws InvalidArgument naming the file,
-/// the line and the column for a missing file, missing columns, or a malformed value.
+/// Reads a particle CSV. Columns are found by their header names (any order; other columns are
+/// ignored); id, x, y, z, radius are required; vx..omegaz (all six) and type are optional. Throws
+/// InvalidArgument naming the file, the line and the column for a missing file, missing columns, a
+/// malformed value, a value that is not finite (nan, inf) or a radius that is not positive.
+/// (Geometric checks against a scene, duplicate ids and overlaps: io::check_bed, load_bed.hpp.)
 [[nodiscard]] inline ParticleTable read_particles_csv(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InvalidArgument("read_particles_csv: cannot open '" + path + "'");
@@ -144,10 +149,13 @@ inline void write_particles_csv(const std::string& path, const dem::ParticleSet&
         const double v = std::strtod(s.c_str(), &end);
         // underflow to a subnormal (ERANGE with a finite result) is fine: LIGGGHTS writes such values
         if (s.empty() || *end != '\0' || (errno == ERANGE && std::isinf(v))) throw bad("'" + s + "' is not a number");
+        if (!std::isfinite(v)) throw bad("'" + s + "' is not finite");
+        if (k == 4 && !(v > 0.0)) throw bad("radius " + s + " m is not positive");
         row[k - 1] = v;
       }
     }
     rows.push_back(row);
+    t.line.push_back(static_cast<std::int64_t>(lineno));
   }
   const auto n = static_cast<Index>(rows.size());
   t.x.resize(3, n);
