@@ -39,7 +39,7 @@ struct SettleParams {
 };
 
 struct FillParams {
-  InsertParams insert;         ///< region, count, radius, type, seed, clearance (require_all is ignored)
+  InsertParams insert;         ///< region, count, radius or radii, type, seed, clearance (require_all is ignored)
   int rounds = 3;              ///< insertion rounds, >= 1
   SettleParams settle;         ///< after each round
   SettleParams final_settle{0.06, 0.06, 1e-11, 500};  ///< after the late solid was put in
@@ -65,6 +65,7 @@ struct FillReport {
   std::vector<SettleReport> settles;
   Index requested = 0, inserted = 0;
   Index removed_for_solid = 0;   ///< particles the late solid overlapped
+  std::vector<double> inserted_diameters;  ///< of every inserted sphere [m] (dem::size_stats summarises them)
   long long steps = 0;           ///< DEM steps over all phases
   double simulated_time = 0.0;   ///< [s], over all phases
 };
@@ -125,6 +126,7 @@ FillReport fill_bed(Engine& fill, Engine* final, const std::optional<geometry::B
   };
   rep.rounds = inserter.insert_in_rounds(fill, p.insert, p.rounds, settle_round);
   rep.inserted = inserter.counts().inserted;
+  rep.inserted_diameters = inserter.inserted_diameters();
   rep.steps = fill.step_count();
   rep.simulated_time = fill.time();
   if (!late_solid) return rep;

@@ -11,6 +11,16 @@
 
 namespace cfddem::dem {
 
+/// A seed for a second, independent stream of the same user seed (positions and diameters drawn
+/// with one seed would otherwise share their sequence): the splitmix64 finaliser of seed + stream
+/// times the golden-ratio constant (Steele, Lea and Flood, OOPSLA 2014).
+[[nodiscard]] constexpr std::uint64_t derived_seed(std::uint64_t seed, std::uint64_t stream) noexcept {
+  std::uint64_t z = seed + (stream + 1) * 0x9E3779B97F4A7C15ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
 /// Uniform random numbers in [0, 1) and in boxes, identical on every platform for a given seed.
 class Random {
  public:

@@ -33,7 +33,10 @@ namespace cfddem::dem {
 struct InsertParams {
   geometry::Box region;          ///< box the spheres must lie in (wholly) [m]
   Index count = 0;               ///< number of spheres N
-  double radius = 0.0;           ///< sphere radius [m]
+  double radius = 0.0;           ///< sphere radius [m] (every sphere, when `radii` is empty)
+  /// Per-sphere radii [m], `count` entries in insertion order (sample_radii in size_distribution.hpp
+  /// draws them from a diameter distribution); empty: every sphere has `radius`.
+  std::vector<double> radii;
   int type = 0;                  ///< material type index of the new spheres
   Vec3 velocity = Vec3::Zero();  ///< initial velocity [m/s]
   std::uint64_t seed = 1;        ///< random seed (same seed + same state = same positions)
@@ -47,15 +50,39 @@ struct InsertParams {
     region.validate("InsertParams::region");
     require_in_range("InsertParams", "count", static_cast<double>(count), "", 0.0, Bound::closed, INFINITY,
                      Bound::open);
-    require_positive("InsertParams", "radius", radius, "m");
+    if (radii.empty()) {
+      require_positive("InsertParams", "radius", radius, "m");
+    } else {
+      require(static_cast<Index>(radii.size()) == count, "InsertParams",
+              "radii has " + std::to_string(radii.size()) + " entries for count = " + std::to_string(count) +
+                  "; give one radius per sphere or leave radii empty");
+      for (std::size_t k = 0; k < radii.size(); ++k)
+        require_positive("InsertParams", "radii[" + std::to_string(k) + "]", radii[k], "m");
+    }
+    const double r_big = max_radius();
     require_non_negative("InsertParams", "clearance", clearance, "m");
     require_non_negative("InsertParams", "max_attempts", static_cast<double>(max_attempts), "");
     require(velocity.allFinite(), "InsertParams", "velocity must be finite");
     for (int k = 0; k < 3; ++k)
-      require(region.hi[k] - region.lo[k] > 2.0 * radius, "InsertParams",
+      require(region.hi[k] - region.lo[k] > 2.0 * r_big, "InsertParams",
               "region is " + cfddem::detail::format_value(region.hi[k] - region.lo[k]) + " m wide along axis " +
-                  std::to_string(k) + ", less than one diameter " + cfddem::detail::format_value(2.0 * radius) +
+                  std::to_string(k) + ", less than one diameter " + cfddem::detail::format_value(2.0 * r_big) +
                   " m; enlarge the region");
+  }
+  /// Radius of the k-th sphere inserted [m].
+  [[nodiscard]] double radius_of(Index k) const noexcept {
+    return radii.empty() ? radius : radii[static_cast<std::size_t>(k)];
+  }
+  /// Largest radius of the request [m].
+  [[nodiscard]] double max_radius() const noexcept {
+    return radii.empty() ? radius : *std::max_element(radii.begin(), radii.end());
+  }
+  /// The request without its first @p k spheres (the ones already placed).
+  [[nodiscard]] InsertParams without_first(Index k) const {
+    InsertParams q = *this;
+    q.count = count - k;
+    if (!radii.empty()) q.radii.assign(radii.begin() + k, radii.end());
+    return q;
   }
   [[nodiscard]] std::int64_t attempt_limit() const noexcept {
     return max_attempts > 0 ? max_attempts : 1000 * static_cast<std::int64_t>(count) + 10000;
@@ -65,6 +92,7 @@ struct InsertParams {
 /// Result of a position search.
 struct InsertResult {
   std::vector<Vec3> positions;  ///< accepted centres, in acceptance order
+  std::vector<double> radii;    ///< their radii [m] (the request's first positions.size() radii)
   std::int64_t attempts = 0;    ///< candidate draws used
 };
 
@@ -89,20 +117,19 @@ struct InsertResult {
   require(x.cols() == radius.size(), "find_insertion_positions", "x and radius must have the same length");
   InsertResult res;
   if (p.count == 0) return res;
-  const double r = p.radius;
-  const double reff = r + p.clearance;
+  const double r_big = p.max_radius();
   // Draw only where a sphere can lie: the region clipped to the domain, shrunk by the radius.
-  const Vec3 lo = p.region.lo.cwiseMax(scene.domain.lo).array() + reff;
-  const Vec3 hi = p.region.hi.cwiseMin(scene.domain.hi).array() - reff;
-  require((lo.array() < hi.array()).all(), "find_insertion_positions",
+  const Vec3 clip_lo = p.region.lo.cwiseMax(scene.domain.lo), clip_hi = p.region.hi.cwiseMin(scene.domain.hi);
+  require(((clip_lo.array() + r_big + p.clearance) < (clip_hi.array() - r_big - p.clearance)).all(),
+          "find_insertion_positions",
           "the insertion region clipped to the domain leaves no room for a sphere of radius " +
-              cfddem::detail::format_value(r) + " m; move or enlarge the region");
+              cfddem::detail::format_value(r_big) + " m; move or enlarge the region");
 
   // Grid over the region grown by the largest interaction reach. Cell edge >= the largest
   // (r_new + r_other + clearance), so only the 27 cells around a candidate need checking.
-  double r_other = r;
+  double r_other = r_big;
   for (Index i = 0; i < radius.size(); ++i) r_other = std::max(r_other, radius[i]);
-  double h = r + r_other + p.clearance;
+  double h = r_big + r_other + p.clearance;
   const Vec3 glo = p.region.lo.array() - h, ghi = p.region.hi.array() + h;
   // keep the grid to a few million cells at most
   while (((ghi - glo) / h).array().floor().prod() > 4.0e6) h *= 1.5;
@@ -132,7 +159,9 @@ struct InsertResult {
   const std::int64_t limit = p.attempt_limit();
   while (static_cast<Index>(res.positions.size()) < p.count && res.attempts < limit) {
     ++res.attempts;
-    const Vec3 q = rng.uniform(lo, hi);
+    const double r = p.radius_of(static_cast<Index>(res.positions.size()));
+    const double reff = r + p.clearance;
+    const Vec3 q = rng.uniform(Vec3(clip_lo.array() + reff), Vec3(clip_hi.array() - reff));
     if (!sphere_clear_of_scene(scene, q, reff)) continue;
     const Index cx = cell_coord(q, 0), cy = cell_coord(q, 1), cz = cell_coord(q, 2);
     bool ok = true;
@@ -150,15 +179,17 @@ struct InsertResult {
     if (!ok) continue;
     add(q, r);
     res.positions.push_back(q);
+    res.radii.push_back(r);
   }
   if (p.require_all && static_cast<Index>(res.positions.size()) < p.count) {
     std::ostringstream m;
     m.precision(6);
+    double volume = 0.0;
+    for (Index k = 0; k < p.count; ++k) volume += 4.0 / 3.0 * 3.141592653589793 * std::pow(p.radius_of(k), 3);
     m << "RandomInsertion: placed only " << res.positions.size() << " of " << p.count << " spheres of radius "
-      << p.radius << " m in region [" << p.region.lo.transpose() << "] .. [" << p.region.hi.transpose()
-      << "] m after " << res.attempts << " attempts (solid fraction requested of the region within the domain: "
-      << static_cast<double>(p.count) * 4.0 / 3.0 * 3.141592653589793 * r * r * r /
-             (hi - lo + Vec3::Constant(2.0 * reff)).prod()
+      << (p.radii.empty() ? "" : "up to ") << r_big << " m in region [" << p.region.lo.transpose() << "] .. ["
+      << p.region.hi.transpose() << "] m after " << res.attempts
+      << " attempts (solid fraction requested of the region within the domain: " << volume / (clip_hi - clip_lo).prod()
       << "; random sequential insertion reaches about 0.3); enlarge the region, insert fewer per round, or set "
          "require_all = false";
     throw InvalidArgument(m.str());
@@ -195,15 +226,20 @@ class Inserter {
     if constexpr (requires(Vec3Field f, ScalarField s) { engine.add_particles(p.type, s, f, f); }) {
       // one resize for the whole batch (dem::Engine::add_particles) instead of one per sphere
       Vec3Field x(3, n), v(3, n);
+      ScalarField rad(n);
       for (Index i = 0; i < n; ++i) {
         x.col(i) = r.positions[static_cast<std::size_t>(i)];
         v.col(i) = p.velocity;
+        rad[i] = r.radii[static_cast<std::size_t>(i)];
       }
-      if (n > 0) engine.add_particles(p.type, ScalarField::Constant(n, p.radius), x, v);
+      if (n > 0) engine.add_particles(p.type, rad, x, v);
     } else {
-      for (const Vec3& q : r.positions) engine.add_particle(p.type, p.radius, q, p.velocity);
+      for (Index i = 0; i < n; ++i)
+        engine.add_particle(p.type, r.radii[static_cast<std::size_t>(i)], r.positions[static_cast<std::size_t>(i)],
+                            p.velocity);
     }
     counts_.inserted += static_cast<Index>(r.positions.size());
+    for (double q : r.radii) inserted_diameters_.push_back(2.0 * q);
     last_attempts_ = r.attempts;
     return static_cast<Index>(r.positions.size());
   }
@@ -218,8 +254,7 @@ class Inserter {
     std::vector<RoundReport> out;
     Index missing = p.count;
     for (int k = 0; k < rounds && missing > 0; ++k) {
-      InsertParams pk = p;
-      pk.count = missing;
+      InsertParams pk = p.without_first(p.count - missing);  // the next radii of the list
       pk.seed = p.seed + static_cast<std::uint64_t>(k);
       pk.require_all = false;
       RoundReport rr;
@@ -251,11 +286,14 @@ class Inserter {
   }
 
   [[nodiscard]] const InsertionCounts& counts() const noexcept { return counts_; }
+  /// Diameters of every sphere inserted so far [m], in insertion order (size_stats() summarises them).
+  [[nodiscard]] const std::vector<double>& inserted_diameters() const noexcept { return inserted_diameters_; }
   [[nodiscard]] const geometry::Scene& scene() const noexcept { return scene_; }
 
  private:
   geometry::Scene scene_;
   InsertionCounts counts_;
+  std::vector<double> inserted_diameters_;
   std::int64_t last_attempts_ = 0;
 };
 
