@@ -7,6 +7,7 @@
 #include "configuration.hpp"
 
 #include <cfddem/dem/insert/bed_fill.hpp>
+#include <cfddem/dem/insert/size_distribution.hpp>
 #include <cfddem/geometry/box.hpp>
 
 #include <algorithm>
@@ -29,6 +30,16 @@ inline dem::FillParams fill_params(const Configuration& c, const geometry::Box& 
   fp.rounds = c.int_value("fill_rounds");
   fp.settle.max_time = c.num("fill_settle_time");
   fp.settle.min_time = std::min(fp.settle.min_time, fp.settle.max_time);
+  return fp;
+}
+
+/// The same with diameters drawn from @p diameters (one per bead in insertion order, from a stream
+/// of `seed` independent of the positions'); the clearance is 2 % of the mean radius.
+inline dem::FillParams fill_params(const Configuration& c, const geometry::Box& region,
+                                   const dem::SizeDistribution& diameters) {
+  const double r_mean = 0.5 * dem::mean_of(diameters);
+  dem::FillParams fp = fill_params(c, region, r_mean);
+  fp.insert.radii = dem::sample_radii(diameters, fp.insert.count, dem::derived_seed(fp.insert.seed, 1));
   return fp;
 }
 

@@ -28,6 +28,15 @@ ${Python3_EXECUTABLE} ${dc}/check_run.py run_bed"
 fill_rounds=1 fill_settle_time=0.1 max_time=0.1 ${reduced} 2>/dev/null || exit 1; done && \
 ${Python3_EXECUTABLE} ${dc}/check_run.py run_fill_1 --same-as run_fill_2 --allow-null-incline"
              WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    # The fill with the study's real bead sizes, uniform 1.25-1.55 mm (a DEM step of 4e-6 s for the
+    # smallest beads' Rayleigh limit, the same coupling time 4.3e-3 s): the bed's diameters follow
+    # the distribution.
+    add_test(NAME example_duct_cavity_fill_uniform
+             COMMAND sh -c "$<TARGET_FILE:duct_cavity> --out run_fill_uniform particles=600 fill_rounds=1 \
+fill_settle_time=0.1 max_time=0.05 diameter_distribution=uniform dt_dem=4e-6 coupling_interval=1075 ${reduced} \
+2>/dev/null && ${Python3_EXECUTABLE} ${dc}/check_run.py run_fill_uniform --allow-null-incline \
+--uniform-diameters 1.25e-3 1.55e-3"
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     # The parametric driver on a tiny configuration (100 beads, 4 cells per Dh, 0.02 s per case):
     # nine case folders, the summary table with nine rows and the four plots.
     add_test(NAME example_duct_cavity_parametric

@@ -37,11 +37,19 @@ cases = [
     (["--config", cfg_bad], "unknown configuration entry 'reynolds'"),
     (["--run", "re=1000"], "is not validation, parametric or re=R,chi=X"),
     (["--bed", bed("malformed.csv", good[:2] + ["3,0.0,abc,0.01,0.0007"])], "line 4"),
-    (["--bed", bed("outside.csv", good[:2] + [f"3,0.0,-0.0092,0.2,{r}"])], "line 4 (bead id 3): centre outside the fluid domain"),
+    (["--bed", bed("outside.csv", good[:2] + [f"3,0.0,-0.0092,0.2,{r}"])], "line 4 (bead id 3): centre outside the domain box"),
     (["--bed", bed("solid.csv", good[:2] + [f"3,0.0,0.005,0.04,{r}"])], "line 4 (bead id 3): centre inside a solid"),
     (["--bed", bed("wall.csv", good[:2] + [f"3,0.0,-0.0098,0.01,{r}"])], "line 4 (bead id 3): penetrates the wall"),
-    (["--bed", bed("overlap.csv", good[:2] + [f"3,{-0.008 + 0.0015 + 0.0004},-0.0092,0.01,{r}"])], "overlap by"),
+    (["--bed", bed("overlap.csv", good[:2] + [f"3,{-0.008 + 0.0015 + 0.0004},-0.0092,0.01,{r}"])], "line 4 (bead id 3): overlaps line 3 (bead id 2) by"),
     (["--bed", bed("empty.csv", [])], "holds no bead"),
+    (["--bed", bed("nan.csv", good[:2] + [f"3,nan,-0.0092,0.01,{r}"])], "line 4 column 'x': 'nan' is not finite"),
+    (["--bed", bed("negative.csv", good[:2] + ["3,0.0,-0.0092,0.01,-1"])], "line 4 column 'radius': radius -1 m is not positive"),
+    (["--bed", bed("twice.csv", good[:2] + [f"2,0.0,-0.0092,0.01,{r}"])], "line 4 (bead id 2): id also used at"),
+    (["--bed", bed("type.csv", [g + ",0" for g in good[:2]] + [f"3,0.0,-0.0092,0.01,{r},7"], "id,x,y,z,radius,type")],
+     "line 4 (bead id 3): type 7 is not a material type"),
+    (["--bed", bed("bed.txt", good)], "is not a bed file this library reads"),
+    (["diameter_distribution=uniform", "diameter_min=0.002", "diameter_max=0.001"], "UniformSize: d_max = 0.001 m"),
+    (["diameter_distribution=lognormal"], "is not one of: single, uniform, truncated_normal"),
 ]
 failed = 0
 for k, (args, expect) in enumerate(cases):

@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: MIT
 """Checks a duct_cavity run folder (ctest example_duct_cavity_*).
 
-  check_run.py DIR [--same-as DIR2] [--momentum-tol TOL] [--allow-null-incline]
+  check_run.py DIR [--same-as DIR2] [--momentum-tol TOL] [--allow-null-incline] [--uniform-diameters LO HI]
 
 DIR: summary.json has exactly the documented fields, all finite; no bead lost except through the
 outlet (beads at the end + left = inserted); no bead centre outside the fluid domain or inside a
@@ -10,6 +10,9 @@ solid; the largest momentum error of the coupling bookkeeping (diagnostics.csv) 
 outputs (CSV, ParaView series, PNG plots) exist. --same-as: the start beds are the same bytes and
 the summaries agree in every field but the wall times. --allow-null-incline: a bed without a rising
 flank behind the block (a flat partial fill) has no incline; summary.json then holds null for it.
+--uniform-diameters LO HI: the start bed's diameters [m] lie in [LO, HI], their mean is within 5
+standard errors of (LO + HI) / 2 and their standard deviation within 15 % of (HI - LO) / sqrt(12)
+(the uniform distribution's; the sample's sd has a relative standard error of about 1 / sqrt(2.5 n)).
 """
 import csv
 import json
@@ -100,6 +103,20 @@ def main():
     tol = float(args[args.index("--momentum-tol") + 1]) if "--momentum-tol" in args else 1e-12
     allow = "--allow-null-incline" in args
     s = check(d, tol, allow)
+    if "--uniform-diameters" in args:
+        k = args.index("--uniform-diameters")
+        lo, hi = float(args[k + 1]), float(args[k + 2])
+        with open(os.path.join(d, "bed.csv")) as f:
+            dd = [2.0 * float(b["radius"]) for b in csv.DictReader(f)]
+        n = len(dd)
+        mean = sum(dd) / n
+        sd = math.sqrt(sum((x - mean) ** 2 for x in dd) / (n - 1))
+        sd0 = (hi - lo) / math.sqrt(12.0)
+        if min(dd) < lo or max(dd) > hi:
+            fail(f"bed diameters {min(dd)} to {max(dd)} m outside [{lo}, {hi}]")
+        if abs(mean - 0.5 * (lo + hi)) > 5.0 * sd0 / math.sqrt(n) or abs(sd / sd0 - 1.0) > 0.15:
+            fail(f"bed diameters: mean {mean} m, sd {sd} m, not those of uniform [{lo}, {hi}]")
+        print(f"check_run: {n} bed diameters in [{lo}, {hi}] m, mean {mean:.5g} m, sd {sd:.4g} m (uniform: {sd0:.4g})")
     if other:
         t = check(other, tol, allow)
         if open(os.path.join(d, "bed.csv"), "rb").read() != open(os.path.join(other, "bed.csv"), "rb").read():

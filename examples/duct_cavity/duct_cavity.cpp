@@ -12,7 +12,6 @@
 // run_case); every other switch of the scene (start, smoothing, friction, restitution, ...) is a
 // value of the configuration.
 #include "../common/fill_settings.hpp"
-#include "bed_input.hpp"
 #include "settings.hpp"
 #include "setup.hpp"
 
@@ -27,6 +26,7 @@
 #include <cfddem/fluid/cartesian/piso.hpp>
 #include <cfddem/geometry/duct_cavity.hpp>
 #include <cfddem/io/grid_vtk.hpp>
+#include <cfddem/io/load_bed.hpp>
 #include <cfddem/io/omp_wait.hpp>
 #include <cfddem/io/particles_csv.hpp>
 #include <cfddem/io/particles_vtk.hpp>
@@ -58,6 +58,12 @@ using cfddem::examples::json;
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+/// A --bed file, read and checked (io::read_checked_bed) before anything runs.
+struct BedIn {
+  io::ParticleTable table;
+  std::string path;
+};
 
 /// One run of the study: a preset name and the effective configuration.
 struct Case {
@@ -128,7 +134,7 @@ void write_plots(const std::string& dir, const SceneFacts& s, bool run_gnuplot) 
 
 /// One coupled run into @p dir. Returns the summary (also written as summary.json).
 template <class Fluid, class Rolling>
-json run_case(const Case& cs, const std::optional<io::ParticleTable>& bed_in, const std::string& dir) {
+json run_case(const Case& cs, const std::optional<BedIn>& bed_in, const std::string& dir) {
   const Configuration& c = cs.cfg;
   const auto wall0 = Clock::now();
   std::filesystem::create_directories(dir);
@@ -136,7 +142,6 @@ json run_case(const Case& cs, const std::optional<io::ParticleTable>& bed_in, co
 
   const SceneFacts s = scene_facts(c);
   const geometry::Scene& scene = s.scene;
-  const double r = 0.5 * c.num("particle_diameter");
   const dem::MaterialTable mats = materials(c);
   const dem::EngineParams ep = engine_params(c);
   using Engine = dem::Engine<dem::contact::HertzMindlin, Rolling>;
@@ -149,15 +154,20 @@ json run_case(const Case& cs, const std::optional<io::ParticleTable>& bed_in, co
 
   double fill_wall = 0.0;
   if (bed_in) {
-    const io::ParticleTable& t = *bed_in;
-    engine.add_particles(0, t.radius, t.x);  // at rest
-    std::fprintf(stderr, "duct_cavity: bed of %lld beads read\n", static_cast<long long>(engine.particle_count()));
+    io::BedLoadParams bp;
+    bp.check = bed_check(c);
+    bp.keep_velocities = false;  // the coupled run starts from the bed at rest, as after a fill
+    const io::BedLoadReport br = io::add_bed(engine, bed_in->table, bed_in->path, bp);  // ids, types, radii kept
+    std::fprintf(stderr, "duct_cavity: bed of %lld beads read (ids %lld to %lld, radii %.4g to %.4g m)\n",
+                 static_cast<long long>(br.beads), static_cast<long long>(br.min_id),
+                 static_cast<long long>(br.max_id), br.r_min, br.r_max);
   } else {
     geometry::DuctCavityParams open = s.geo;
     open.block_length = 0.0;
     Engine fill(geometry::duct_cavity(open), mats, ep);
+    const dem::SizeDistribution diameters = fill_diameters(c);
     const dem::FillParams fp = fill_params(
-        c, geometry::Box{Vec3(-0.5 * s.dh, 0.0, 0.0), Vec3(0.5 * s.dh, s.dh, s.geo.cavity_length * s.dh)}, r);
+        c, geometry::Box{Vec3(-0.5 * s.dh, 0.0, 0.0), Vec3(0.5 * s.dh, s.dh, s.geo.cavity_length * s.dh)}, diameters);
     // Progress over the phases' time budgets: rounds x max_time, then the settling with the block.
     const double budget = fp.rounds * fp.settle.max_time + fp.final_settle.max_time;
     double done_before = 0.0;
@@ -182,6 +192,11 @@ json run_case(const Case& cs, const std::optional<io::ParticleTable>& bed_in, co
     std::fprintf(stderr, "duct_cavity: filled %lld of %lld beads (%lld removed under the block) in %.1f s\n",
                  static_cast<long long>(engine.particle_count()), static_cast<long long>(rep.requested),
                  static_cast<long long>(rep.removed_for_solid), fill_wall);
+    std::vector<double> d_bed(static_cast<std::size_t>(engine.particle_count()));
+    for (Index p = 0; p < engine.particle_count(); ++p) d_bed[static_cast<std::size_t>(p)] = 2.0 * engine.radii()[p];
+    std::fprintf(stderr, "duct_cavity: inserted %s\nduct_cavity: bed %s\n",
+                 dem::describe(diameters, dem::size_stats(rep.inserted_diameters)).c_str(),
+                 dem::describe(diameters, dem::size_stats(d_bed)).c_str());
   }
   io::write_particles_csv(dir + "/bed.csv", engine.particles());  // the start bed (--bed reruns from it)
   const Index n_start = engine.particle_count();
@@ -412,7 +427,7 @@ json run_case(const Case& cs, const std::optional<io::ParticleTable>& bed_in, co
 }
 
 /// Picks the instantiation for the configuration's fluid and rolling law (once, at the edge).
-json run_case_any(const Case& cs, const std::optional<io::ParticleTable>& bed, const std::string& dir) {
+json run_case_any(const Case& cs, const std::optional<BedIn>& bed, const std::string& dir) {
   const bool collocated = cs.cfg.str("fluid") == "collocated", cdt = cs.cfg.str("rolling") == "cdt";
   if (collocated && cdt) return run_case<fluid::CollocatedPiso, dem::rolling::Cdt>(cs, bed, dir);
   if (collocated) return run_case<fluid::CollocatedPiso, dem::rolling::Epsd>(cs, bed, dir);
@@ -498,7 +513,8 @@ void usage(const Configuration& c) {
       "                  parametric: Re {600, 800, 1000} x chi {1.5, 2, 2.5} with the parametric contact\n"
       "                  configuration, each from its own filled bed; re=R,chi=X: one parametric case\n"
       "  --config FILE   JSON object of entries (applied after the built-in defaults and the preset)\n"
-      "  --bed FILE      start from this settled bed (shared CSV format) instead of filling\n"
+      "  --bed FILE      start from this settled bed (shared CSV format) instead of filling; its ids,\n"
+      "                  types and radii are kept, the beads start at rest\n"
       "  --threads T     OpenMP threads (same as threads=T)\n"
       "  key=value       any entry below (applied last; value as JSON, e.g. start=sudden smoothing=false)\n\n"
       "Entries (the defaults are the validation configuration):\n%s",
@@ -572,12 +588,14 @@ int main_(int argc, char** argv) {
     for (const auto& o : overrides) c.apply_override(o);
     cases.push_back(Case{sp.name, preset, std::move(c)});
   }
-  // Check the bed before anything is written.
-  std::optional<io::ParticleTable> bed_table;
+  // Check the bed and the fill's diameter distribution before anything is written.
+  if (bed.empty())
+    for (const Case& cs : cases) check_fill_time_step(cs.cfg);
+  std::optional<BedIn> bed_table;
   if (!bed.empty()) {
     geometry::DuctCavityParams g;
     g.dh = cases.front().cfg.num("dh");
-    bed_table = read_checked_bed(bed, geometry::duct_cavity(g), cases.front().cfg.num("bed_overlap_max"));
+    bed_table = BedIn{io::read_checked_bed(bed, geometry::duct_cavity(g), bed_check(cases.front().cfg)), bed};
   }
 #ifdef _OPENMP
   if (const int t = cases.front().cfg.int_value("threads"); t > 0) omp_set_num_threads(t);

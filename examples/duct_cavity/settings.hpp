@@ -23,7 +23,17 @@ inline Configuration schema() {
   c.number("nu", 1.002e-6, "m^2/s", "kinematic viscosity", 0.0, Bound::open);
   c.number("gravity", 9.81, "m/s^2", "gravity, along -y", 0.0, Bound::closed, 100.0);
   c.number("dh", 0.02, "m", "hydraulic diameter = duct side", 0.0, Bound::open);
-  c.number("particle_diameter", 1.4e-3, "m", "bead diameter (scene: 0.07 Dh)", 0.0, Bound::open);
+  c.number("particle_diameter", 1.4e-3, "m",
+           "bead diameter (scene: 0.07 Dh); with diameter_distribution = truncated_normal the normal's mean", 0.0,
+           Bound::open);
+  c.choice("diameter_distribution", "single", {"single", "uniform", "truncated_normal"},
+           "diameters of the filled beads: all particle_diameter; uniform in [diameter_min, diameter_max] (the "
+           "study's real beads: 1.25-1.55 mm); or normal (mean particle_diameter, sd diameter_sigma) truncated "
+           "to [diameter_min, diameter_max]. Not used with --bed (the file's radii are kept)");
+  c.number("diameter_min", 1.25e-3, "m", "smallest filled bead diameter (uniform, truncated_normal)", 0.0, Bound::open);
+  c.number("diameter_max", 1.55e-3, "m", "largest filled bead diameter (uniform, truncated_normal)", 0.0, Bound::open);
+  c.number("diameter_sigma", 0.1e-3, "m", "standard deviation of the normal before truncation (truncated_normal)",
+           0.0, Bound::open);
   c.integer("particles", 7000, "-", "beads to insert when filling the cavity", 1, 200000);
   c.integer("seed", 1, "-", "random seed of the insertion (same seed, same bed for a thread count)", 0, 4e18);
   c.integer("fill_rounds", 3, "-", "insertion rounds of the fill", 1, 100);

@@ -9,8 +9,10 @@
 #include <cfddem/core/material.hpp>
 #include <cfddem/coupling.hpp>
 #include <cfddem/dem/engine.hpp>
+#include <cfddem/dem/insert/size_distribution.hpp>
 #include <cfddem/fluid/boundary.hpp>
 #include <cfddem/geometry/duct_cavity.hpp>
+#include <cfddem/io/load_bed.hpp>
 #include <cfddem/models.hpp>
 
 #include <string>
@@ -73,6 +75,46 @@ inline dem::EngineParams engine_params(const Configuration& c) {
   ep.max_dt_fraction = 0.6;        // the study's 4.3e-6 s is 0.57 of the Rayleigh time
   ep.wall_type = 1;
   return ep;
+}
+
+/// The fill's diameter distribution (entries diameter_distribution, particle_diameter, diameter_min,
+/// diameter_max, diameter_sigma); validated, so a bad range is refused before anything runs.
+inline dem::SizeDistribution fill_diameters(const Configuration& c) {
+  const std::string k = c.str("diameter_distribution");
+  dem::SizeDistribution d;
+  if (k == "uniform") d = dem::UniformSize{c.num("diameter_min"), c.num("diameter_max")};
+  else if (k == "truncated_normal")
+    d = dem::TruncatedNormalSize{c.num("particle_diameter"), c.num("diameter_sigma"), c.num("diameter_min"),
+                                 c.num("diameter_max")};
+  else d = dem::FixedSize{c.num("particle_diameter")};
+  dem::validate(d);
+  return d;
+}
+
+/// Refuses, before anything runs, a fill whose smallest bead (diameter_distribution) makes dt_dem
+/// exceed the DEM's time-step limit (the engine checks its reference radius at construction).
+inline void check_fill_time_step(const Configuration& c) {
+  const dem::SizeDistribution d = fill_diameters(c);
+  dem::EngineParams ep = engine_params(c);
+  ep.reference_radius = 0.5 * dem::min_of(d);
+  try {
+    const dem::Engine<> probe(scene_facts(c).scene, materials(c), ep);
+  } catch (const InvalidArgument& e) {
+    throw InvalidArgument("duct_cavity: the fill's smallest beads (diameter " +
+                          cfddem::detail::format_value(dem::min_of(d)) + " m, diameter_distribution = " +
+                          c.str("diameter_distribution") + ") need a shorter DEM step: " + e.what() +
+                          " (set dt_dem, and coupling_interval to keep dt_dem x coupling_interval)");
+  }
+}
+
+/// What a --bed file must satisfy (io::check_bed, named after the configuration entry in messages):
+/// pair and wall overlaps up to bed_overlap_max, the material types of materials().
+inline io::BedCheckParams bed_check(const Configuration& c) {
+  io::BedCheckParams p;
+  p.type_count = materials(c).type_count();
+  p.overlap_max = c.num("bed_overlap_max");
+  p.overlap_name = "bed_overlap_max";
+  return p;
 }
 
 inline fluid::Inlet inlet_of(const Configuration& c, const SceneFacts& s) {
