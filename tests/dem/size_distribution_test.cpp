@@ -84,6 +84,12 @@ TEST_CASE("definitions' mean and standard deviation against hand values", "[dem]
   CHECK_THAT(disc.stddev(), WithinRel(std::sqrt(0.02) * 1e-3, 1e-12));
   CHECK(mean_of(SizeDistribution(FixedSize{1.4e-3})) == 1.4e-3);
   CHECK(stddev_of(SizeDistribution(FixedSize{1.4e-3})) == 0.0);
+  CHECK(min_of(SizeDistribution(UniformSize{1.25e-3, 1.55e-3})) == 1.25e-3);
+  CHECK(max_of(SizeDistribution(disc)) == 1.6e-3);
+  CHECK(min_of(SizeDistribution(disc)) == 1.2e-3);
+  // untruncated log-normal: the 1e-12 quantiles, exp(ln 1.4 mm -+ 7.03 * 0.1)
+  CHECK_THAT(min_of(SizeDistribution(ln)), WithinRel(1.4e-3 * std::exp(-0.703), 1e-12));
+  CHECK_THAT(max_of(SizeDistribution(ln)), WithinRel(1.4e-3 * std::exp(0.703), 1e-12));
 }
 
 TEST_CASE("draws follow the definitions", "[dem][insert][size]") {

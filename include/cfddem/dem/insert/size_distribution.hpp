@@ -78,6 +78,7 @@ struct FixedSize {
   [[nodiscard]] double sample(Random&) const { return d; }
   [[nodiscard]] double mean() const { return d; }
   [[nodiscard]] double stddev() const { return 0.0; }
+  [[nodiscard]] double min() const { return d; }
   [[nodiscard]] double max() const { return d; }
 };
 
@@ -94,6 +95,7 @@ struct UniformSize {
   [[nodiscard]] double sample(Random& rng) const { return rng.uniform(d_min, d_max); }
   [[nodiscard]] double mean() const { return 0.5 * (d_min + d_max); }
   [[nodiscard]] double stddev() const { return (d_max - d_min) / std::sqrt(12.0); }
+  [[nodiscard]] double min() const { return d_min; }
   [[nodiscard]] double max() const { return d_max; }
 };
 
@@ -126,6 +128,7 @@ struct TruncatedNormalSize {
     const double q = (size_detail::phi(a()) - size_detail::phi(b())) / p;
     return sigma * std::sqrt(1.0 + (size_detail::z_phi(a()) - size_detail::z_phi(b())) / p - q * q);
   }
+  [[nodiscard]] double min() const { return d_min; }
   [[nodiscard]] double max() const { return d_max; }
 };
 
@@ -162,7 +165,9 @@ struct LogNormalSize {
     const double m = moment(1);
     return std::sqrt(std::max(0.0, moment(2) - m * m));
   }
-  /// Largest possible diameter: d_max, or (untruncated) the 1e-12 quantile's mirror, z = 7.03.
+  /// Smallest and largest diameters to expect: the bounds, or where there is none the 1e-12 and
+  /// 1 - 1e-12 quantiles (z = -+7.03): a draw beyond them has probability 1e-12.
+  [[nodiscard]] double min() const { return d_min > 0.0 ? d_min : std::exp(mean_ln_d - 7.03 * sigma_ln_d); }
   [[nodiscard]] double max() const { return std::isfinite(d_max) ? d_max : std::exp(mean_ln_d + 7.03 * sigma_ln_d); }
 };
 
@@ -213,6 +218,7 @@ struct DiscreteSize {
     for (std::size_t k = 0; k < diameters.size(); ++k) v += probability(k) * (diameters[k] - m) * (diameters[k] - m);
     return std::sqrt(v);
   }
+  [[nodiscard]] double min() const { return *std::min_element(diameters.begin(), diameters.end()); }
   [[nodiscard]] double max() const { return *std::max_element(diameters.begin(), diameters.end()); }
 };
 
@@ -228,6 +234,13 @@ using SizeDistribution = std::variant<FixedSize, UniformSize, TruncatedNormalSiz
 }
 [[nodiscard]] inline double stddev_of(const SizeDistribution& s) {
   return std::visit([](const auto& d) { return d.stddev(); }, s);
+}
+/// Smallest and largest diameter a draw gives [m] (the time-step limit needs the smallest bead).
+[[nodiscard]] inline double min_of(const SizeDistribution& s) {
+  return std::visit([](const auto& d) { return d.min(); }, s);
+}
+[[nodiscard]] inline double max_of(const SizeDistribution& s) {
+  return std::visit([](const auto& d) { return d.max(); }, s);
 }
 inline void validate(const SizeDistribution& s) {
   std::visit([](const auto& d) { d.validate(); }, s);
