@@ -379,10 +379,20 @@ class Coupler {
   [[nodiscard]] const Vec3Field& self_velocity() const noexcept { return u_self_; }        ///< correction estimate [m/s]
   [[nodiscard]] const Vec3Field& explicit_force() const noexcept { return f_exp_; }        ///< [N]
   [[nodiscard]] const ScalarField& particle_void_fraction() const noexcept { return eps_p_; }
+  /// Whether particle @p p lies in a fluid cell at the last coupling (uncoupled ones have zero data).
+  [[nodiscard]] bool coupled(Index p) const { return vff_.weights().coupled(p); }
+  /// The force-model input of particle @p p for its current position and velocity and its u_f, eps_f
+  /// of the last coupling, with the fluid's fields now: read-only, for per-model output
+  /// (coupling/force_breakdown.hpp). Between step() calls with refresh_dem_data (the default) it is
+  /// the input the DEM's explicit forces were computed from; without, the fluid has stepped since.
+  [[nodiscard]] force::ForceInput particle_input(Index p) const {
+    return input_(p, dem_.positions().col(p), Vec3(u_f_.col(p) - dem_.velocities().col(p)));
+  }
   /// Cell fields of the last coupling (before the copy into the fluid).
   [[nodiscard]] const ScalarField& void_fraction() const noexcept { return eps_; }
   [[nodiscard]] const ScalarField& exchange_coefficient() const noexcept { return ksl_; }
   [[nodiscard]] const Vec3Field& force_density() const noexcept { return fdens_; }
+  [[nodiscard]] const Vec3Field& cell_particle_velocity() const noexcept { return us_; }  ///< U_s [m/s]
 
  private:
   Fluid& fluid_;

@@ -6,6 +6,7 @@
 #include <cfddem/core/error.hpp>
 #include <cfddem/core/types.hpp>
 #include <cfddem/dem/particle_set.hpp>
+#include <cfddem/io/named_array.hpp>
 
 #include <array>
 #include <cerrno>
@@ -52,13 +53,23 @@ struct ParticleTable {
 }
 
 /// Writes @p t to @p path (columns as in the file comment; velocity and type columns only when the
-/// table has them). Throws InvalidArgument when the file cannot be written.
-inline void write_particles_csv(const std::string& path, const ParticleTable& t) {
+/// table has them), then the columns of each of @p extra (NamedArray::columns(), one tuple per
+/// particle: the same data as the VTK frame, docs/output.md; read_particles_csv ignores them, so
+/// such a file still loads as a bed). Throws InvalidArgument when the file cannot be written or an
+/// extra array has the wrong length.
+inline void write_particles_csv(const std::string& path, const ParticleTable& t,
+                                const std::vector<NamedArray>& extra = {}) {
+  for (const NamedArray& a : extra)
+    if (a.tuples() != t.size() || a.components < 1)
+      throw InvalidArgument("write_particles_csv: array '" + a.name + "' has " + std::to_string(a.tuples()) +
+                            " tuples for " + std::to_string(t.size()) + " particles");
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (f == nullptr) throw InvalidArgument("write_particles_csv: cannot open '" + path + "' for writing");
   std::fputs("id,x,y,z,radius", f);
   if (t.has_velocity) std::fputs(",vx,vy,vz,omegax,omegay,omegaz", f);
   if (t.has_type) std::fputs(",type", f);
+  for (const NamedArray& a : extra)
+    for (const std::string& c : a.columns()) std::fprintf(f, ",%s", c.c_str());
   std::fputc('\n', f);
   for (Index i = 0; i < t.size(); ++i) {
     std::fprintf(f, "%lld,%.16e,%.16e,%.16e,%.16e", static_cast<long long>(t.id[static_cast<std::size_t>(i)]),
@@ -67,6 +78,9 @@ inline void write_particles_csv(const std::string& path, const ParticleTable& t)
       std::fprintf(f, ",%.16e,%.16e,%.16e,%.16e,%.16e,%.16e", t.v(0, i), t.v(1, i), t.v(2, i), t.omega(0, i),
                    t.omega(1, i), t.omega(2, i));
     if (t.has_type) std::fprintf(f, ",%d", t.type[static_cast<std::size_t>(i)]);
+    for (const NamedArray& a : extra)
+      for (int k = 0; k < a.components; ++k)
+        std::fprintf(f, ",%.16e", a.values[static_cast<std::size_t>(i * a.components + k)]);
     std::fputc('\n', f);
   }
   const bool ok = std::ferror(f) == 0;

@@ -1,69 +1,80 @@
 // SPDX-License-Identifier: MIT
 /// @file particles_vtk.hpp  Particles as VTK XML PolyData (.vtp: one vertex per sphere with radius,
-/// velocity, omega, id and type point data, ready for ParaView's Glyph filter scaled by radius) and
-/// a .pvd collection writer for time series.
+/// velocity, omega, id and type point data and any further named arrays, ready for ParaView's Glyph
+/// filter scaled by radius; ASCII or binary, vtk_xml.hpp) and a .pvd collection writer for time
+/// series (docs/output.md).
 #pragma once
 
 #include <cfddem/core/error.hpp>
 #include <cfddem/core/types.hpp>
 #include <cfddem/io/particles_csv.hpp>
+#include <cfddem/io/vtk_xml.hpp>
 
+#include <cstdint>
 #include <cstdio>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace cfddem::io {
 
-/// Writes @p t as ASCII VTK XML PolyData to @p path (17 significant digits). Point data: radius,
-/// velocity and omega (zeros when the table has none), id (Int64), type (Int32, zeros when none).
-/// Throws InvalidArgument when the file cannot be written.
-inline void write_particles_vtp(const std::string& path, const ParticleTable& t) {
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  if (f == nullptr) throw InvalidArgument("write_particles_vtp: cannot open '" + path + "' for writing");
+/// Writes @p t as VTK XML PolyData to @p path in encoding @p enc (vtk_xml.hpp; ASCII with 17
+/// significant digits by default). Point data: radius [m], velocity [m/s] and omega [rad/s] (zeros
+/// when the table has none), id (Int64), type (Int32, zeros when none), then each of @p extra (one
+/// tuple per particle, e.g. the coupling forces of io/coupling_output.hpp). Throws InvalidArgument
+/// when the file cannot be written or an extra array has the wrong length.
+inline void write_particles_vtp(const std::string& path, const ParticleTable& t, const std::vector<NamedArray>& extra,
+                                VtkEncoding enc = VtkEncoding::ascii) {
   const Index n = t.size();
-  const long long nn = static_cast<long long>(n);
-  std::fprintf(f, "<?xml version=\"1.0\"?>\n");
-  std::fprintf(f, "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n");
-  std::fprintf(f, "  <PolyData>\n");
-  std::fprintf(f, "    <Piece NumberOfPoints=\"%lld\" NumberOfVerts=\"%lld\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n", nn, nn);
+  for (const NamedArray& a : extra)
+    if (a.tuples() != n || a.components < 1)
+      throw InvalidArgument("write_particles_vtp: array '" + a.name + "' has " + std::to_string(a.tuples()) +
+                            " tuples for " + std::to_string(n) + " particles");
+  detail::VtkXmlFile f(path, "PolyData", enc, "write_particles_vtp");
+  const std::string nn = std::to_string(n);
+  f.line("  <PolyData>");
+  f.line("    <Piece NumberOfPoints=\"" + nn + "\" NumberOfVerts=\"" + nn +
+         "\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">");
+  const auto nz = static_cast<std::size_t>(n);
   auto vec3 = [&](const char* name, const Vec3Field* a) {
-    std::fprintf(f, "        <DataArray type=\"Float64\" Name=\"%s\" NumberOfComponents=\"3\" format=\"ascii\">\n", name);
-    for (Index i = 0; i < n; ++i) {
-      if (a != nullptr && a->cols() == n)
-        std::fprintf(f, "          %.16e %.16e %.16e\n", (*a)(0, i), (*a)(1, i), (*a)(2, i));
-      else
-        std::fprintf(f, "          0 0 0\n");
+    if (a != nullptr && a->cols() == n) {
+      f.array<double>(name, 3, std::span<const double>(a->data(), 3 * nz));
+    } else {
+      const std::vector<double> zeros(3 * nz, 0.0);
+      f.array<double>(name, 3, zeros);
     }
-    std::fprintf(f, "        </DataArray>\n");
   };
-  std::fprintf(f, "      <PointData Scalars=\"radius\" Vectors=\"velocity\">\n");
-  std::fprintf(f, "        <DataArray type=\"Float64\" Name=\"radius\" format=\"ascii\">\n");
-  for (Index i = 0; i < n; ++i) std::fprintf(f, "          %.16e\n", t.radius[i]);
-  std::fprintf(f, "        </DataArray>\n");
+  f.line("      <PointData Scalars=\"radius\" Vectors=\"velocity\">");
+  f.array<double>("radius", 1, std::span<const double>(t.radius.data(), nz));
   vec3("velocity", t.has_velocity ? &t.v : nullptr);
   vec3("omega", t.has_velocity ? &t.omega : nullptr);
-  std::fprintf(f, "        <DataArray type=\"Int64\" Name=\"id\" format=\"ascii\">\n");
-  for (Index i = 0; i < n; ++i) std::fprintf(f, "          %lld\n", static_cast<long long>(t.id[static_cast<std::size_t>(i)]));
-  std::fprintf(f, "        </DataArray>\n");
-  std::fprintf(f, "        <DataArray type=\"Int32\" Name=\"type\" format=\"ascii\">\n");
-  for (Index i = 0; i < n; ++i) std::fprintf(f, "          %d\n", t.has_type ? t.type[static_cast<std::size_t>(i)] : 0);
-  std::fprintf(f, "        </DataArray>\n");
-  std::fprintf(f, "      </PointData>\n");
-  std::fprintf(f, "      <Points>\n");
+  f.array<std::int64_t>("id", 1, t.id);
+  std::vector<std::int32_t> type(nz, 0);
+  if (t.has_type)
+    for (std::size_t i = 0; i < nz; ++i) type[i] = static_cast<std::int32_t>(t.type[i]);
+  f.array<std::int32_t>("type", 1, type);
+  for (const NamedArray& a : extra) f.array<double>(a.name, a.components, a.values);
+  f.line("      </PointData>");
+  f.line("      <Points>");
   vec3("Points", &t.x);
-  std::fprintf(f, "      </Points>\n");
-  std::fprintf(f, "      <Verts>\n");
-  std::fprintf(f, "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n");
-  for (Index i = 0; i < n; ++i) std::fprintf(f, "          %lld\n", static_cast<long long>(i));
-  std::fprintf(f, "        </DataArray>\n");
-  std::fprintf(f, "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n");
-  for (Index i = 0; i < n; ++i) std::fprintf(f, "          %lld\n", static_cast<long long>(i + 1));
-  std::fprintf(f, "        </DataArray>\n");
-  std::fprintf(f, "      </Verts>\n");
-  std::fprintf(f, "    </Piece>\n  </PolyData>\n</VTKFile>\n");
-  const bool ok = std::ferror(f) == 0;
-  if (std::fclose(f) != 0 || !ok) throw InvalidArgument("write_particles_vtp: error writing '" + path + "'");
+  f.line("      </Points>");
+  f.line("      <Verts>");
+  std::vector<std::int64_t> conn(nz), offs(nz);
+  for (std::size_t i = 0; i < nz; ++i) {
+    conn[i] = static_cast<std::int64_t>(i);
+    offs[i] = static_cast<std::int64_t>(i + 1);
+  }
+  f.array<std::int64_t>("connectivity", 1, conn);
+  f.array<std::int64_t>("offsets", 1, offs);
+  f.line("      </Verts>");
+  f.line("    </Piece>\n  </PolyData>");
+  f.close();
+}
+
+/// Writes @p t as ASCII VTK XML PolyData (the arrays of the overload above, no extra ones).
+inline void write_particles_vtp(const std::string& path, const ParticleTable& t) {
+  write_particles_vtp(path, t, {}, VtkEncoding::ascii);
 }
 
 /// Writes a ParticleSet as .vtp.
