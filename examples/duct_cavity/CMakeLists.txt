@@ -17,10 +17,16 @@ if(nlohmann_json_FOUND AND CFDDEM_BUILD_TESTS)
     # The whole program on a small bed with a rising flank behind the block (1,554 beads, 6 cells per
     # Dh, 0.2 s of sudden start): outputs complete and finite, no bead lost or outside, momentum
     # bookkeeping closed to round-off (stencil interpolation, no smoothing).
+    # The frames (appended binary, and CSV) open in ParaView with the coupling arrays, when
+    # pvpython is installed (Debian: apt-get install paraview); otherwise that check says it is skipped.
+    set(pv_check "if command -v pvpython >/dev/null 2>&1; then pvpython ${PROJECT_SOURCE_DIR}/tests/io/check_paraview.py \
+run_bed --point radius,velocity,id,type,force_drag,force_pressure_gradient,force_virtual_mass,force_lift,force_total \
+--cell p,eps_f,Ksl,U,U_s,f_particles; else echo 'pvpython not found: ParaView check of the frames skipped'; fi")
     add_test(NAME example_duct_cavity_bed
              COMMAND sh -c "${Python3_EXECUTABLE} ${dc}/make_test_bed.py bed_test.csv && \
-$<TARGET_FILE:duct_cavity> --out run_bed --bed bed_test.csv max_time=0.2 ${reduced} 2>/dev/null && \
-${Python3_EXECUTABLE} ${dc}/check_run.py run_bed"
+$<TARGET_FILE:duct_cavity> --out run_bed --bed bed_test.csv max_time=0.2 csv_frames=true ${reduced} 2>/dev/null && \
+${Python3_EXECUTABLE} ${dc}/check_run.py run_bed && test -s run_bed/beads_0000.csv && test -s run_bed/fluid_0000.csv && \
+${pv_check}"
              WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     # The fill path twice with the same seed: the same bed and the same summary (two threads).
     add_test(NAME example_duct_cavity_fill_repro

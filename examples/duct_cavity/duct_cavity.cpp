@@ -25,6 +25,8 @@
 #include <cfddem/fluid/cartesian/collocated_piso.hpp>
 #include <cfddem/fluid/cartesian/piso.hpp>
 #include <cfddem/geometry/duct_cavity.hpp>
+#include <cfddem/io/coupling_output.hpp>
+#include <cfddem/io/grid_csv.hpp>
 #include <cfddem/io/grid_vtk.hpp>
 #include <cfddem/io/load_bed.hpp>
 #include <cfddem/io/omp_wait.hpp>
@@ -226,17 +228,29 @@ json run_case(const Case& cs, const std::optional<BedIn>& bed_in, const std::str
   diag << "time,courant,max_bead_speed,momentum_error,uncoupled,inlet_factor\n";
   diag.precision(6);
   io::PvdSeries beads_pvd(dir + "/beads.pvd"), fluid_pvd(dir + "/fluid.pvd");
+  const io::VtkEncoding vtk_format = io::vtk_encoding(c.str("vtk_format"));
+  const bool csv_frames = c.flag("csv_frames");
   double output_wall = 0.0, next_frame = 0.0;
   int frame = 0;
   auto write_frame = [&] {
     const auto t0 = Clock::now();
     char name[64];
+    // the beads with the fluid force on each split by model, the fluid with the coupler's fields
+    const io::ParticleTable beads = io::to_table(engine.particles());
+    const std::vector<io::NamedArray> bead_arrays = io::coupled_particle_arrays(sim);
+    const std::vector<io::NamedArray> cell_arrays = io::coupled_cell_arrays(sim);
     std::snprintf(name, sizeof name, "beads_%04d.vtp", frame);
-    io::write_particles_vtp(dir + "/" + name, engine.particles());
+    io::write_particles_vtp(dir + "/" + name, beads, bead_arrays, vtk_format);
     beads_pvd.add(sim.time(), name);
     std::snprintf(name, sizeof name, "fluid_%04d.vtr", frame);
-    io::write_grid_vtr(dir + "/" + name, fl);
+    io::write_grid_vtr(dir + "/" + name, fl, vtk_format, cell_arrays);
     fluid_pvd.add(sim.time(), name);
+    if (csv_frames) {
+      std::snprintf(name, sizeof name, "beads_%04d.csv", frame);
+      io::write_particles_csv(dir + "/" + name, beads, bead_arrays);
+      std::snprintf(name, sizeof name, "fluid_%04d.csv", frame);
+      io::write_grid_csv(dir + "/" + name, fl, cell_arrays);
+    }
     ++frame;
     output_wall += seconds_since(t0);
   };

@@ -93,6 +93,11 @@ inline Configuration schema() {
            "steady: mean |change| of the top position line over the window, in Dh", 0.0, Bound::open, 1.0);
   c.number("output_interval", 0.5, "s", "physical time between ParaView frames (0: first and last only)", 0.0,
            Bound::closed, 1e4);
+  c.choice("vtk_format", "appended", {"appended", "base64", "ascii"},
+           "encoding of the ParaView frames: appended raw binary (smallest, fastest), inline base64 binary, or "
+           "ASCII text");
+  c.boolean("csv_frames", false,
+            "also write every frame as CSV (beads_NNNN.csv, fluid_NNNN.csv: the same arrays, docs/output.md)");
   c.integer("top_line_bins", 40, "-", "bins of the top position line over the cavity span", 2, 10000);
   c.number("band_half_width", 0.1, "-", "half width of the central band, in Dh", 0.0, Bound::open, 0.5);
   c.number("bed_overlap_max", 0.05, "-", "--bed: largest accepted overlap, as a fraction of the smaller radius", 0.0,

@@ -6,6 +6,7 @@
 
 #include <cfddem/coupling/coupler.hpp>
 #include <cfddem/coupling/finiteness_check.hpp>
+#include <cfddem/coupling/force_breakdown.hpp>
 #include <cfddem/coupling/force_set.hpp>
 #include <cfddem/coupling/force_sets.hpp>
 #include <cfddem/coupling/isolated_particle.hpp>

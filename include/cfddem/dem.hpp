@@ -8,7 +8,10 @@
 #include <cfddem/dem/engine.hpp>
 #include <cfddem/dem/frozen_bed.hpp>
 #include <cfddem/dem/engine_params.hpp>
+#include <cfddem/dem/insert/bed_fill.hpp>
+#include <cfddem/dem/insert/feeder.hpp>
 #include <cfddem/dem/insert/random_insertion.hpp>
+#include <cfddem/dem/insert/size_distribution.hpp>
 #include <cfddem/dem/integrate/velocity_verlet.hpp>
 #include <cfddem/dem/material_table.hpp>
 #include <cfddem/dem/neighbor.hpp>
