@@ -14,6 +14,7 @@
 #include <catch2/catch.hpp>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -155,6 +156,14 @@ TEST_CASE("observers write their series; the null observer is skipped", "[coupli
   CHECK(std::filesystem::exists(dir / "t_particles.pvd"));
   CHECK(std::filesystem::exists(dir / "t_particles_1.vtp"));
   CHECK(std::filesystem::exists(dir / "t_fluid.pvd"));
-  CHECK(std::filesystem::exists(dir / "t_fluid_2.vtk"));
+  CHECK(std::filesystem::exists(dir / "t_fluid_2.vtr"));
+  // ParaView opens the series with the coupling arrays (when pvpython is installed)
+  if (std::system("command -v pvpython > /dev/null 2>&1") == 0) {
+    const std::string cmd = "pvpython " CFDDEM_SOURCE_DIR "/tests/io/check_paraview.py '" + dir.string() +
+                            "' --point id,radius,force_drag,force_total --cell p,U,U_s > /dev/null";
+    CHECK(std::system(cmd.c_str()) == 0);
+  } else {
+    WARN("pvpython not found: the observer's series were not opened in ParaView");
+  }
   std::filesystem::remove_all(dir);
 }

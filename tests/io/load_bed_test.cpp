@@ -99,7 +99,7 @@ TEST_CASE("a bed written and loaded keeps ids, types, radii and state bitwise", 
   CHECK(c.particles().v.isZero(0.0));
   CHECK(c.particles().omega.isZero(0.0));
   // the same ids into an engine that already handed them out: refused, nothing added
-  REQUIRE_THROWS_WITH(io::load_bed(b, path), Contains("ids are never reused"));
+  REQUIRE_THROWS_WITH(io::load_bed(b, path), Contains("the engine has handed out ids up to 60 already, and ids are never reused"));
   CHECK(b.particle_count() == 58);
   std::remove(path.c_str());
 }

@@ -2,7 +2,8 @@
 /// @file observer.hpp  run(coupler, t_end, observer, stop) and the observers: a null observer that
 /// costs nothing (odeint's null_observer: run() detects it and drops the call), a progress observer
 /// (io::Progress: bar with elapsed time and ETA on a terminal, plain periodic lines otherwise), a CSV
-/// time-series writer and a VTK series writer (.vtp particles, legacy .vtk fluid, .pvd collections).
+/// time-series writer and a VTK series writer (.vtp particles with the coupling forces, .vtr fluid,
+/// .pvd collections).
 ///
 /// An observer is anything callable as obs(const Coupler&) after each coupling step (and once after
 /// initialisation); declare `static constexpr bool is_noop = true` to be skipped at compile time.
@@ -10,6 +11,7 @@
 
 #include <cfddem/core/error.hpp>
 #include <cfddem/core/types.hpp>
+#include <cfddem/io/coupling_output.hpp>
 #include <cfddem/io/grid_vtk.hpp>
 #include <cfddem/io/particles_csv.hpp>
 #include <cfddem/io/particles_vtk.hpp>
@@ -174,30 +176,24 @@ class CsvTimeSeries {
 };
 
 /// VTK series for ParaView: every `every` coupling steps, particles as <dir>/<prefix>_particles_<k>.vtp
-/// (id: the DEM's stable id, radius, velocity, omega) and, when the fluid can be written by io::write_grid_vtk
-/// (grid(), cell_velocity(c), pressure(), ... as fluid::Piso), the fluid as <prefix>_fluid_<k>.vtk;
-/// <prefix>_particles.pvd and <prefix>_fluid.pvd collect them (rewritten after each write).
+/// (id: the DEM's stable id, radius, velocity, omega, type when the DEM has them, and the coupling
+/// arrays of io::coupled_particle_arrays: the fluid force per model, u_f, eps_f, beta) and, when the
+/// fluid can be written by io::write_grid_vtr (grid(), cell_velocity(c), pressure(), ... as
+/// fluid::Piso), the fluid as <prefix>_fluid_<k>.vtr with the coupler's U_s and f_particles;
+/// <prefix>_particles.pvd and <prefix>_fluid.pvd collect them (rewritten after each write). The
+/// files are XML (ParaView's .pvd reader takes no legacy .vtk), in @p encoding (docs/output.md).
 class VtkSeries {
  public:
-  VtkSeries(std::string dir, std::string prefix = "coupled", int every = 100)
-      : dir_(std::move(dir)), prefix_(std::move(prefix)), every_(every < 1 ? 1 : every),
+  VtkSeries(std::string dir, std::string prefix = "coupled", int every = 100,
+            io::VtkEncoding encoding = io::VtkEncoding::ascii)
+      : dir_(std::move(dir)), prefix_(std::move(prefix)), every_(every < 1 ? 1 : every), encoding_(encoding),
         particles_(dir_ + "/" + prefix_ + "_particles.pvd"), fluid_(dir_ + "/" + prefix_ + "_fluid.pvd") {}
   template <class C>
   void operator()(const C& c) {
     if (calls_++ % every_ != 0) return;
-    const auto& d = c.dem();
-    io::ParticleTable t;
-    const Index n = static_cast<Index>(d.particle_count());
-    const std::span<const std::int64_t> ids(d.ids());  // the DEM's stable ids, not the array index
-    t.id.assign(ids.begin(), ids.end());
-    t.x = d.positions();
-    t.radius = d.radii();
-    t.v = d.velocities();
-    t.omega = d.angular_velocities();
-    t.has_velocity = true;
     const std::string k = std::to_string(written_);
     const std::string pf = prefix_ + "_particles_" + k + ".vtp";
-    io::write_particles_vtp(dir_ + "/" + pf, t);
+    io::write_particles_vtp(dir_ + "/" + pf, io::dem_table(c.dem()), io::coupled_particle_arrays(c), encoding_);
     particles_.add(c.time(), pf);
     using F = std::remove_cvref_t<decltype(c.fluid())>;
     if constexpr (requires(const F& f) {
@@ -205,8 +201,8 @@ class VtkSeries {
                     f.pressure();
                     f.cell_velocity(Index{0});
                   }) {
-      const std::string ff = prefix_ + "_fluid_" + k + ".vtk";
-      io::write_grid_vtk(dir_ + "/" + ff, c.fluid());
+      const std::string ff = prefix_ + "_fluid_" + k + ".vtr";
+      io::write_grid_vtr(dir_ + "/" + ff, c.fluid(), encoding_, io::coupled_cell_arrays(c));
       fluid_.add(c.time(), ff);
     }
     ++written_;
@@ -216,6 +212,7 @@ class VtkSeries {
  private:
   std::string dir_, prefix_;
   int every_;
+  io::VtkEncoding encoding_;
   io::PvdSeries particles_, fluid_;
   long calls_ = 0, written_ = 0;
 };
