@@ -7,6 +7,7 @@
 #include <cfddem/coupling.hpp>
 #include <cfddem/coupling/force_breakdown.hpp>
 #include <cfddem/dem/engine.hpp>
+#include <cfddem/dem/insert/feeder.hpp>
 #include <cfddem/fluid/cartesian/piso.hpp>
 #include <cfddem/io/coupling_output.hpp>
 #include <cfddem/io/grid_csv.hpp>
@@ -150,4 +151,28 @@ TEST_CASE("per-particle force breakdown and the coupled frame in every format", 
   std::filesystem::remove(dir + "/bad.vtp");
   std::filesystem::remove(dir + "/bad.csv");
   std::filesystem::remove(dir + "/bad.vtr");
+
+  // feeding during the coupled run: 20000 beads/s over 2 coupling steps of 1e-4 s = 4 new beads,
+  // zeros in the output until the coupler has coupled them, real forces after its next step
+  dem::FeedParams fp;
+  fp.region = geometry::Box{Vec3(1e-3, 9e-3, 1e-3), Vec3(7e-3, 11.5e-3, 7e-3)};
+  fp.rate = 20000.0;
+  fp.diameters = dem::UniformSize{0.8e-3, 1.0e-3};
+  fp.start = eng.time();
+  dem::Feeder feeder(box(), fp);
+  sim.step();
+  sim.step();
+  REQUIRE(feeder.feed(eng) == 4);
+  REQUIRE(eng.particle_count() == 7);
+  const std::vector<io::NamedArray> before = io::coupled_particle_arrays(sim);
+  CHECK(before[0].tuples() == 7);
+  CHECK(before[0].values[3 * 6 + 1] == 0.0);  // the newest bead: not coupled yet
+  sim.step();
+  const coupling::ForceBreakdown after = coupling::force_breakdown(sim);
+  for (Index p = 3; p < 7; ++p) {
+    INFO("fed bead " << p);
+    CHECK(sim.coupled(p));
+    CHECK(after.find("drag")->col(p).norm() > 0.0);
+    CHECK(after.find("buoyancy")->col(p).y() > 0.0);
+  }
 }
