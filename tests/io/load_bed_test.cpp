@@ -184,3 +184,30 @@ TEST_CASE("every bad bed file is refused naming the line and the bead", "[io][be
   bad.overlap_max = 1.0;
   REQUIRE_THROWS_WITH(io::check_bed(io::ParticleTable{}, "x", box_scene(), bad), Contains("overlap_max = 1"));
 }
+
+TEST_CASE("given ids are checked before the engine changes anything", "[io][bed][dem]") {
+  dem::Engine<> e(box_scene(), two_types(), params());
+  e.add_particle(0, 0.4e-3, Vec3(0.005, 0.01, 0.005));  // id 0
+  const double limit = e.limits().smallest;
+  ScalarField r(1);
+  r << 0.2e-3;  // a smaller bead would tighten the time-step limits if admitted
+  Vec3Field x(3, 1);
+  x.col(0) = Vec3(0.01, 0.015, 0.01);
+  const std::vector<std::int64_t> used{0}, gap{1 + dem::ParticleSet::max_id_gap}, fine{100};
+  REQUIRE_THROWS_WITH(e.add_particles(0, r, x, {}, {}, used), Contains("id 0 out of range [1, "));
+  REQUIRE_THROWS_WITH(e.add_particles(0, r, x, {}, {}, gap), Contains("ids are stored densely"));
+  const std::vector<std::int64_t> two{5, 5};
+  ScalarField r2(2);
+  r2 << 0.2e-3, 0.2e-3;
+  Vec3Field x2(3, 2);
+  x2.col(0) = Vec3(0.01, 0.015, 0.01);
+  x2.col(1) = Vec3(0.005, 0.015, 0.01);
+  REQUIRE_THROWS_WITH(e.add_particles(0, r2, x2, {}, {}, two), Contains("id 5 given twice"));
+  REQUIRE_THROWS_WITH(e.add_particles(0, r2, x2, {}, {}, fine), Contains("id and position counts differ"));
+  CHECK(e.limits().smallest == limit);  // unchanged by the refusals
+  CHECK(e.particle_count() == 1);
+  CHECK(e.add_particles(0, r, x, {}, {}, fine) == 100);
+  CHECK(e.particles().index_of(100) == 1);
+  CHECK(e.particles().index_of(50) == -1);
+  CHECK(e.add_particle(0, 0.4e-3, Vec3(0.015, 0.015, 0.015)) == 101);
+}

@@ -136,7 +136,7 @@ class Engine {
                              const Vec3Field& omega = Vec3Field(), std::span<const std::int64_t> ids = {}) {
     materials_.check_type(type, "Engine::add_particles");
     require(radius.size() == x.cols(), "Engine::add_particles", "radius and position counts differ");
-    if (radius.size() == 0) return p_.next_id();
+    if (p_.check_new_ids(ids, x.cols()); radius.size() == 0) return p_.next_id();  // ids before any change
     const double r_min = radius.minCoeff();
     require_positive("Engine::add_particles", "radius", r_min, "m");
     check_placement(scene_, walls_, p_, radius, x, v, omega, params_.max_placement_overlap, p_.next_id(),

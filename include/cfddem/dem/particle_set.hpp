@@ -96,7 +96,7 @@ struct ParticleSet {
                         std::span<const std::int64_t> ids = {}) {
     const Index k = x0.cols();
     require(r.size() == k, "ParticleSet::add_many", "radius and position counts differ");
-    if (!ids.empty()) check_new_ids_(ids, k);
+    check_new_ids(ids, k);
     require(v0.cols() == 0 || v0.cols() == k, "ParticleSet::add_many", "velocity count differs from position count");
     require(omega0.cols() == 0 || omega0.cols() == k, "ParticleSet::add_many", "omega count differs from position count");
     require_positive("ParticleSet::add_many", "density", density, "kg/m^3");
@@ -133,6 +133,26 @@ struct ParticleSet {
 
   /// Largest accepted distance of a given id above next_id() (add_many).
   static constexpr std::int64_t max_id_gap = std::int64_t{1} << 26;
+
+  /// Refuses (InvalidArgument) @p ids for @p k new particles unless they are k ids in [next_id(),
+  /// next_id() + max_id_gap) with no duplicates; empty @p ids (consecutive new ids) always pass.
+  void check_new_ids(std::span<const std::int64_t> ids, Index k) const {
+    if (ids.empty()) return;
+    require(static_cast<Index>(ids.size()) == k, "ParticleSet::add_many", "id and position counts differ");
+    const std::int64_t lo = next_id(), hi = next_id() + max_id_gap;
+    std::vector<std::int64_t> sorted(ids.begin(), ids.end());
+    std::sort(sorted.begin(), sorted.end());
+    for (std::size_t q = 0; q < sorted.size(); ++q) {
+      const std::int64_t v = sorted[q];
+      if (v < lo || v >= hi)
+        throw InvalidArgument("ParticleSet::add_many: id " + std::to_string(v) + " out of range [" + std::to_string(lo) +
+                              ", " + std::to_string(hi) +
+                              "): ids are never reused, so a given id must exceed every id handed out so far, "
+                              "and ids are stored densely; renumber the ids");
+      if (q > 0 && sorted[q - 1] == v)
+        throw InvalidArgument("ParticleSet::add_many: id " + std::to_string(v) + " given twice; ids must be unique");
+    }
+  }
 
   /// Removes the particle at index @p i: the last particle moves into its slot (its id stays
   /// valid, its index becomes i). Pre: 0 <= i < size().
@@ -188,24 +208,6 @@ struct ParticleSet {
 
  private:
   std::vector<Index> index_of_id_;  // by id; -1 once removed
-
-  /// Given ids for add_many: in [next_id(), next_id() + max_id_gap), no duplicates.
-  void check_new_ids_(std::span<const std::int64_t> ids, Index k) const {
-    require(static_cast<Index>(ids.size()) == k, "ParticleSet::add_many", "id and position counts differ");
-    const std::int64_t lo = next_id(), hi = next_id() + max_id_gap;
-    std::vector<std::int64_t> sorted(ids.begin(), ids.end());
-    std::sort(sorted.begin(), sorted.end());
-    for (std::size_t q = 0; q < sorted.size(); ++q) {
-      const std::int64_t v = sorted[q];
-      if (v < lo || v >= hi)
-        throw InvalidArgument("ParticleSet::add_many: id " + std::to_string(v) + " out of range [" + std::to_string(lo) +
-                              ", " + std::to_string(hi) +
-                              "): ids are never reused, so a given id must exceed every id handed out so far, "
-                              "and ids are stored densely; renumber the ids");
-      if (q > 0 && sorted[q - 1] == v)
-        throw InvalidArgument("ParticleSet::add_many: id " + std::to_string(v) + " given twice; ids must be unique");
-    }
-  }
 
   void resize_(Index n) {
     x.conservativeResize(3, n);
