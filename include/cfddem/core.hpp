@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cfddem/core/arithmetic.hpp>
+#include <cfddem/core/checkpoint_archive.hpp>
 #include <cfddem/core/constants.hpp>
 #include <cfddem/core/error.hpp>
 #include <cfddem/core/gravity.hpp>
@@ -11,3 +12,4 @@
 #include <cfddem/core/type_list.hpp>
 #include <cfddem/core/types.hpp>
 #include <cfddem/core/validate.hpp>
+#include <cfddem/core/version.hpp>

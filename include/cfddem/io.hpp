@@ -3,6 +3,7 @@
 /// progress, the programs' OpenMP wait policy.
 #pragma once
 
+#include <cfddem/io/checkpoint.hpp>
 #include <cfddem/io/grid_vtk.hpp>
 #include <cfddem/io/omp_wait.hpp>
 #include <cfddem/io/particles_csv.hpp>

@@ -36,3 +36,6 @@ cfddem_add_compile_fail_test(compile_fail_pressure_meaning_undeclared pressure_m
 # An optional fluid query a force model needs and the fluid lacks is named.
 cfddem_add_compile_fail_test(compile_fail_missing_fluid_query missing_fluid_query.cpp
                              "reads the vorticity .* but the fluid has no vorticity_at\\(x\\)")
+# Checkpointing a composition with a part that cannot save its state names the part.
+cfddem_add_compile_fail_test(compile_fail_checkpoint_part_without_state checkpoint_part_without_state.cpp
+                             "the DEM engine has no save_state")

@@ -39,6 +39,7 @@
 /// a new particle starts without history.
 #pragma once
 
+#include <cfddem/core/checkpoint_archive.hpp>
 #include <cfddem/core/error.hpp>
 #include <cfddem/core/gravity.hpp>
 #include <cfddem/core/types.hpp>
@@ -383,6 +384,17 @@ class Coupler {
   [[nodiscard]] const ScalarField& void_fraction() const noexcept { return eps_; }
   [[nodiscard]] const ScalarField& exchange_coefficient() const noexcept { return ksl_; }
   [[nodiscard]] const Vec3Field& force_density() const noexcept { return fdens_; }
+
+  // ---- checkpoint (coupler_state_io.hpp, docs/checkpoint.md) ----
+  /// Writes the fluid's, the DEM's, the correction's and the coupler's sections (the complete state).
+  void save_state(checkpoint::Writer& w) const;
+  /// Reads them back into parts built with the same configuration (throws InvalidArgument naming
+  /// any mismatch; after a failed load the parts must be rebuilt).
+  void load_state(checkpoint::Reader& r);
+  /// The composition's policy names (the kind of section "coupler").
+  [[nodiscard]] static std::string checkpoint_kind();
+  /// The coupler's parameters a saved state is valid with.
+  [[nodiscard]] std::uint64_t config_hash() const;
 
  private:
   Fluid& fluid_;
@@ -787,3 +799,5 @@ class Coupler {
 };
 
 }  // namespace cfddem::coupling
+
+#include <cfddem/coupling/coupler_state_io.hpp>  // the definitions of save_state / load_state

@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 namespace cfddem::coupling {
@@ -43,6 +44,14 @@ class IdTracker {
   }
   /// For each current index, the index the same particle had at the previous update(), or -1.
   [[nodiscard]] std::span<const Index> old_index_of_new() const noexcept { return old_; }
+  /// Whether update() was called, and the ids it saw last (what a checkpoint keeps).
+  [[nodiscard]] bool initialised() const noexcept { return initialised_; }
+  [[nodiscard]] const std::vector<std::int64_t>& last() const noexcept { return last_; }
+  /// Restores the state of initialised() and last() (checkpoint load).
+  void restore(bool initialised, std::vector<std::int64_t> last) {
+    initialised_ = initialised;
+    last_ = std::move(last);
+  }
 
  private:
   bool initialised_ = false;

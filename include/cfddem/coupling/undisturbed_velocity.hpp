@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cfddem/core/constants.hpp>
+#include <cfddem/core/checkpoint_archive.hpp>
 #include <cfddem/core/remap_blocks.hpp>
 #include <cfddem/core/types.hpp>
 #include <cfddem/core/validate.hpp>
@@ -226,6 +227,48 @@ class RegularisedStokeslet {
     for (int a = 0; a < 3; ++a) f_last_[static_cast<std::size_t>(3 * p + a)] = J[a] / ctx_.dt;
     tk_[q] = ctx_.time + 0.5 * ctx_.dt;
     h = (h + 1) % m_;
+  }
+  /// The per-particle memory to / from checkpoint section "correction" (docs/checkpoint.md).
+  void save_state(checkpoint::Writer& w) const {
+    w.begin_section("correction", "correction::RegularisedStokeslet", config_hash());
+    w.put("sizes", std::vector<std::int64_t>{n_, m_});
+    w.put("context", std::vector<double>{ctx_.rho_f, ctx_.nu, ctx_.h, ctx_.dt, ctx_.time});
+    w.put("impulses", j_);
+    w.put("impulse_positions", xk_);
+    w.put("impulse_times", tk_);
+    w.put("positions", x_);
+    w.put("last_force", f_last_);
+    w.put("ring_head", head_);
+    w.end_section();
+  }
+  void load_state(checkpoint::Reader& r) {
+    r.open_section("correction", "correction::RegularisedStokeslet", config_hash());
+    const std::vector<std::int64_t> sz = r.get_vector<std::int64_t>("sizes");
+    std::vector<double> ctx(5);
+    r.get_into("context", std::span<double>(ctx));
+    RegularisedStokeslet s = *this;
+    s.j_ = r.get_vector<double>("impulses");
+    s.xk_ = r.get_vector<double>("impulse_positions");
+    s.tk_ = r.get_vector<double>("impulse_times");
+    s.x_ = r.get_vector<double>("positions");
+    s.f_last_ = r.get_vector<double>("last_force");
+    s.head_ = r.get_vector<Index>("ring_head");
+    r.close_section();
+    require(sz.size() == 2, "checkpoint '" + r.source() + "'", "correction sizes must hold 2 values");
+    s.n_ = sz[0];
+    s.m_ = sz[1];
+    const auto n = static_cast<std::size_t>(std::max<Index>(s.n_, 0)), m = static_cast<std::size_t>(s.m_);
+    require(s.j_.size() == 3 * n * m && s.xk_.size() == 3 * n * m && s.tk_.size() == n * m && s.x_.size() == 3 * n &&
+                s.f_last_.size() == 3 * n && s.head_.size() == n,
+            "checkpoint '" + r.source() + "'", "the correction's arrays do not match its sizes");
+    s.ctx_ = Context{ctx[0], ctx[1], ctx[2], ctx[3], ctx[4]};
+    *this = std::move(s);
+  }
+  /// The parameters (what a saved memory is valid with).
+  [[nodiscard]] std::uint64_t config_hash() const {
+    checkpoint::ConfigHash h;
+    h.add(p_.sigma_over_h).add(p_.memory).add(p_.displacement).add(p_.pressure_gradient).add(p_.pressure_sigma_over_h);
+    return h.value();
   }
 
  private:

@@ -15,6 +15,7 @@
 /// (no atomics, static schedules only).
 #pragma once
 
+#include <cfddem/core/checkpoint_archive.hpp>
 #include <cfddem/core/error.hpp>
 #include <cfddem/core/material.hpp>
 #include <cfddem/core/types.hpp>
@@ -242,6 +243,9 @@ class Engine {
     deleted_ += k;
     return k;
   }
+
+  void save_state(checkpoint::Writer& w) const;  ///< complete state to / from section "dem" (engine_state_io.hpp)
+  void load_state(checkpoint::Reader& r);
 
   // ---- diagnostics ----
   [[nodiscard]] double kinetic_energy() const noexcept { return p_.kinetic_energy(); }
@@ -1005,3 +1009,4 @@ static_assert(DemEngine<Engine<contact::HertzMindlin, rolling::Cdt>>);
 static_assert(DemEngine<Engine<contact::HertzMindlin, rolling::Epsd>>);
 
 }  // namespace cfddem::dem
+#include <cfddem/dem/engine_state_io.hpp>  // the definitions of save_state / load_state

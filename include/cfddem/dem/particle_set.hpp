@@ -167,6 +167,20 @@ struct ParticleSet {
     for (Index i = 0; i < size(); ++i) index_of_id_[static_cast<std::size_t>(id[static_cast<std::size_t>(i)])] = i;
   }
 
+  /// Rebuilds the id -> index map from `id` after the arrays were filled directly (a checkpoint
+  /// load): ids [0, @p next) were handed out, those not in `id` were removed. Throws InvalidArgument
+  /// on an id outside [0, next) or a repeated id.
+  void reindex(std::int64_t next) {
+    require(next >= 0, "ParticleSet::reindex", "next id must be >= 0");
+    index_of_id_.assign(static_cast<std::size_t>(next), -1);
+    for (Index i = 0; i < size(); ++i) {
+      const std::int64_t pid = id[static_cast<std::size_t>(i)];
+      require(pid >= 0 && pid < next && index_of_id_[static_cast<std::size_t>(pid)] < 0, "ParticleSet::reindex",
+              "id " + std::to_string(pid) + " at index " + std::to_string(i) + " is out of range [0, " +
+                  std::to_string(next) + ") or repeated");
+      index_of_id_[static_cast<std::size_t>(pid)] = i;
+    }
+  }
   /// Kinetic energy sum 1/2 m v^2 + 1/2 I omega^2 [J].
   [[nodiscard]] double kinetic_energy() const noexcept {
     double e = 0.0;

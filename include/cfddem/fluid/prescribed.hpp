@@ -12,11 +12,13 @@
 ///   static constexpr bool pressure_includes_hydrostatic = false;  // dynamic pressure, no gravity
 #pragma once
 
+#include <cfddem/core/checkpoint_archive.hpp>
 #include <cfddem/core/types.hpp>
 #include <cfddem/core/validate.hpp>
 #include <cfddem/fluid/concepts.hpp>
 #include <cfddem/fluid/grid.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <span>
 #include <string_view>
@@ -94,6 +96,39 @@ class Prescribed : public detail::PrescribedPressureMeaning<Field> {
   [[nodiscard]] double max_dt() const noexcept { return INFINITY; }
   [[nodiscard]] double time() const noexcept { return t_; }
   [[nodiscard]] const Field& field() const noexcept { return field_; }
+  /// The clock and the coupling fields to / from checkpoint section "fluid" (docs/checkpoint.md).
+  void save_state(checkpoint::Writer& w) const {
+    w.begin_section("fluid", "fluid::Prescribed", config_hash());
+    w.put("time", t_);
+    w.put("eps", eps_);
+    w.put("ksl", ksl_);
+    w.put("us", us_);
+    w.put("force_density", force_);
+    w.end_section();
+  }
+  void load_state(checkpoint::Reader& r) {
+    r.open_section("fluid", "fluid::Prescribed", config_hash());
+    const double t = r.get<double>("time");
+    std::vector<double> eps(eps_.size()), ksl(ksl_.size());
+    Vec3Field us(3, us_.cols()), force(3, force_.cols());
+    r.get_into("eps", std::span<double>(eps));
+    r.get_into("ksl", std::span<double>(ksl));
+    r.get_into("us", std::span<double>(us.data(), static_cast<std::size_t>(us.size())));
+    r.get_into("force_density", std::span<double>(force.data(), static_cast<std::size_t>(force.size())));
+    r.close_section();
+    t_ = t;
+    std::copy(eps.begin(), eps.end(), eps_.begin());  // in place: the coupler holds spans of them
+    std::copy(ksl.begin(), ksl.end(), ksl_.begin());
+    us_ = us;
+    force_ = force;
+  }
+  /// Grid, viscosity and density (what a saved state is valid with).
+  [[nodiscard]] std::uint64_t config_hash() const {
+    checkpoint::ConfigHash h;
+    for (const Index n : grid_.counts()) h.add(static_cast<std::int64_t>(n));
+    h.add(grid_.origin()).add(grid_.cell_size()).add(prm_.nu).add(prm_.rho);
+    return h.value();
+  }
 
  private:
   /// g(i, j) = dU_i/dx_j by central differences.

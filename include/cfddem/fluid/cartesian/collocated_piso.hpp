@@ -61,6 +61,7 @@
 /// fields are the same bit for bit for any thread count (tests/fluid/collocated_piso_test.cpp).
 #pragma once
 
+#include <cfddem/core/checkpoint_archive.hpp>
 #include <cfddem/core/error.hpp>
 #include <cfddem/core/types.hpp>
 #include <cfddem/core/validate.hpp>
@@ -327,6 +328,9 @@ class CollocatedPiso {
   [[nodiscard]] double ramp_time() const noexcept { return ramp_time_; }
   [[nodiscard]] double inlet_width() const noexcept { return inlet_width_; }
   [[nodiscard]] const Params& params() const noexcept { return prm_; }
+  void save_state(checkpoint::Writer& w) const;  ///< the state to / from section "fluid" (collocated_piso_state_io.hpp)
+  void load_state(checkpoint::Reader& r);
+  [[nodiscard]] std::uint64_t config_hash() const;  ///< what a saved state is valid with (grid, inlet, parameters)
   /// Volumetric flow into the domain through the inlet faces at the current time [m^3/s].
   [[nodiscard]] double inlet_flow() const noexcept {
     double s = 0.0;
@@ -1234,3 +1238,4 @@ class CollocatedPiso {
 static_assert(FluidSolver<CollocatedPiso> && PressureGradientQuery<CollocatedPiso> && ViscousStressQuery<CollocatedPiso> && PressureMeaning<CollocatedPiso>);
 
 }  // namespace cfddem::fluid
+#include <cfddem/fluid/cartesian/collocated_piso_state_io.hpp>  // the definitions of save_state / load_state

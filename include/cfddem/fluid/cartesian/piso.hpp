@@ -25,6 +25,7 @@
 /// No allocation inside step(); OpenMP over faces and cells.
 #pragma once
 
+#include <cfddem/core/checkpoint_archive.hpp>
 #include <cfddem/core/error.hpp>
 #include <cfddem/core/types.hpp>
 #include <cfddem/core/validate.hpp>
@@ -265,6 +266,9 @@ class Piso {
   [[nodiscard]] double ramp_time() const noexcept { return ramp_time_; }
   [[nodiscard]] double inlet_width() const noexcept { return inlet_width_; }
   [[nodiscard]] const Params& params() const noexcept { return prm_; }
+  void save_state(checkpoint::Writer& w) const;  ///< the state to / from section "fluid" (piso_state_io.hpp)
+  void load_state(checkpoint::Reader& r);
+  [[nodiscard]] std::uint64_t config_hash() const;  ///< what a saved state is valid with (grid, inlet, parameters)
   /// Volumetric flow through the inlet faces at the current time [m^3/s].
   [[nodiscard]] double inlet_flow() const noexcept {
     double q = 0.0;
@@ -1033,3 +1037,4 @@ class Piso {
 static_assert(FluidSolver<Piso> && PressureGradientQuery<Piso> && ViscousStressQuery<Piso> && PressureMeaning<Piso>);
 
 }  // namespace cfddem::fluid
+#include <cfddem/fluid/cartesian/piso_state_io.hpp>  // the definitions of save_state / load_state

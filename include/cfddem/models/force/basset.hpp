@@ -5,6 +5,7 @@
 
 #include <cfddem/core/constants.hpp>
 #include <cfddem/core/error.hpp>
+#include <cfddem/core/checkpoint_archive.hpp>
 #include <cfddem/core/remap_blocks.hpp>
 #include <cfddem/core/types.hpp>
 #include <cfddem/core/validate.hpp>
@@ -71,6 +72,38 @@ class BassetHistory {
       remap_blocks(u_prev_, 3, old_index_of_new, 0.0);
       remap_blocks(steps_, 1, old_index_of_new, 0LL);
       n_ = static_cast<Index>(old_index_of_new.size());
+    }
+
+    /// Writes the histories as records of the open checkpoint section (the coupler's).
+    void save(checkpoint::Writer& w) const {
+      w.put("basset_sizes", std::vector<std::int64_t>{n_, nw_, m_});
+      w.put("basset_rate_ring", g_);
+      w.put("basset_tail_modes", y_);
+      w.put("basset_last_slip", u_prev_);
+      w.put("basset_steps", steps_);
+    }
+    /// Reads what save() wrote for the model @p law. Throws InvalidArgument when its window or tail
+    /// modes differ from the file's (another history_window or dt_fluid than the run that wrote it).
+    void load(checkpoint::Reader& r, const BassetHistory& law) {
+      const std::vector<std::int64_t> sz = r.get_vector<std::int64_t>("basset_sizes");
+      require(sz.size() == 3, "checkpoint '" + r.source() + "'", "basset_sizes must hold 3 values");
+      require(sz[0] == 0 || (sz[1] == law.window_steps() && sz[2] == law.tail_modes()), "checkpoint '" + r.source() + "'",
+              "Basset history with " + std::to_string(sz[1]) + " window steps and " + std::to_string(sz[2]) +
+                  " tail modes in the file, " + std::to_string(law.window_steps()) + " and " +
+                  std::to_string(law.tail_modes()) + " in this program");
+      State s;
+      s.n_ = sz[0];
+      s.nw_ = sz[1];
+      s.m_ = sz[2];
+      s.g_ = r.get_vector<double>("basset_rate_ring");
+      s.y_ = r.get_vector<double>("basset_tail_modes");
+      s.u_prev_ = r.get_vector<double>("basset_last_slip");
+      s.steps_ = r.get_vector<long long>("basset_steps");
+      const auto n = static_cast<std::size_t>(s.n_);
+      require(s.g_.size() == 3 * n * static_cast<std::size_t>(s.nw_) && s.y_.size() == 3 * n * static_cast<std::size_t>(s.m_) &&
+                  s.u_prev_.size() == 3 * n && s.steps_.size() == n,
+              "checkpoint '" + r.source() + "'", "the Basset history arrays do not match their sizes");
+      *this = std::move(s);
     }
 
    private:
