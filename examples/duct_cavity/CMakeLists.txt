@@ -35,6 +35,13 @@ ${Python3_EXECUTABLE} ${dc}/check_run.py run_fill_1 --same-as run_fill_2 --allow
 particles=100 fill_rounds=1 fill_settle_time=0.05 cells_per_dh=4 max_time=0.02 output_interval=0 threads=2 \
 2>/dev/null >/dev/null && ${Python3_EXECUTABLE} ${dc}/check_parametric.py run_param"
              WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    # Checkpoint and restart (docs/checkpoint.md): 6 coupling steps against 3 + --restart + 3 (byte-
+    # identical end checkpoints), refused restarts (another grid, a damaged file), and SIGTERM in the
+    # coupled loop (the step finished, the checkpoint written, exit 143, the checkpoint restarts).
+    add_test(NAME example_duct_cavity_checkpoint
+             COMMAND sh -c "${Python3_EXECUTABLE} ${dc}/make_test_bed.py bed_ck.csv && \
+${Python3_EXECUTABLE} ${dc}/check_checkpoint.py $<TARGET_FILE:duct_cavity> bed_ck.csv run_ck ${reduced} plots=false smoothing=true"
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     add_test(NAME example_duct_cavity_bad_input
              COMMAND ${Python3_EXECUTABLE} ${dc}/check_bad_input.py $<TARGET_FILE:duct_cavity> bad_input
              WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -19,9 +19,10 @@ import sys
 
 FIELDS = ["configuration", "re", "chi", "H_star_floor", "H_star_cavity_bottom", "peak_z_over_dh", "incline_deg",
           "n_res", "n_p0", "n_res_over_n0", "f_over_f0", "f0_re", "particles_inserted", "particles_left",
-          "physical_time_s", "wall_time_s", "wall_time_share", "steady", "ended_by", "model_validity"]
+          "physical_time_s", "wall_time_s", "wall_time_share", "steady", "ended_by", "model_validity",
+          "restarted_from", "checkpoint"]
 SHARES = ["dem", "void_fraction", "forces", "fluid", "output"]
-OUTPUTS = ["summary.json", "configuration.json", "top_position_line.csv", "time_series.csv", "beads.pvd", "fluid.pvd",
+OUTPUTS = ["checkpoint.ckpt", "summary.json", "configuration.json", "top_position_line.csv", "time_series.csv", "beads.pvd", "fluid.pvd",
            "top_position_line.png", "centre_plane_velocity.png", "time_series.png", "bed.csv", "bed_end.csv"]
 
 
@@ -52,6 +53,12 @@ def check(d, momentum_tol, allow_null_incline=False):
             for m in v:
                 if not (0 <= m["clamped"] <= m["evaluations"] and 0 <= m["extrapolated"] <= m["evaluations"]):
                     fail(f"model_validity entry {m} is inconsistent")
+            continue
+        elif k == "restarted_from":  # null, or the checkpoint the run continued
+            continue
+        elif k == "checkpoint":  # written at the end of the run at least
+            if not (isinstance(v["bytes"], int) and v["bytes"] > 0 and v["writes"] >= 1 and v["write_time_s"] >= 0):
+                fail(f"checkpoint entry {v} is inconsistent")
             continue
         elif isinstance(v, (bool, str)):
             continue
@@ -107,7 +114,7 @@ def main():
         if open(os.path.join(d, "bed_end.csv"), "rb").read() != open(os.path.join(other, "bed_end.csv"), "rb").read():
             fail("the end beds differ for the same seed")
         for k in FIELDS:
-            if k in ("wall_time_s", "wall_time_share"):
+            if k in ("wall_time_s", "wall_time_share", "checkpoint"):
                 continue
             if s[k] != t[k]:
                 fail(f"summary field {k} differs: {s[k]} vs {t[k]}")

@@ -6,7 +6,13 @@
 // the analyses, plots and a summary.
 //
 // Usage: duct_cavity --out DIR [--run validation|parametric|re=R,chi=X] [--config FILE.json]
-//                    [--bed FILE.csv] [--threads T] [key=value ...]       (--help lists every key)
+//                    [--bed FILE.csv] [--threads T] [--checkpoint-every T] [--restart FILE]
+//                    [key=value ...]                                       (--help lists every key)
+//
+// Checkpoints (docs/checkpoint.md): DIR/checkpoint.ckpt is written every T simulated seconds with
+// --checkpoint-every T, at the end of the run, and when the run is interrupted (SIGINT, SIGTERM: the
+// current coupling step is finished, the checkpoint written, and the program exits with 128 + the
+// signal number). --restart FILE continues a run from its checkpoint with the same configuration.
 //
 // Model choices are types chosen once here (fluid arrangement x rolling law: four instantiations of
 // run_case); every other switch of the scene (start, smoothing, friction, restitution, ...) is a
@@ -26,6 +32,7 @@
 #include <cfddem/fluid/cartesian/collocated_piso.hpp>
 #include <cfddem/fluid/cartesian/piso.hpp>
 #include <cfddem/geometry/duct_cavity.hpp>
+#include <cfddem/io/checkpoint.hpp>
 #include <cfddem/io/grid_vtk.hpp>
 #include <cfddem/io/omp_wait.hpp>
 #include <cfddem/io/particles_csv.hpp>
@@ -36,6 +43,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <deque>
@@ -64,6 +72,18 @@ struct Case {
   std::string name;    ///< folder name below --out ("" = --out itself)
   std::string preset;  ///< validation | parametric
   Configuration cfg;
+  double checkpoint_every = 0.0;  ///< --checkpoint-every [s] (0: only at the end and when interrupted)
+  std::string restart;            ///< --restart FILE ("" = a new run)
+};
+
+/// The signal that asked the run to stop (SIGINT, SIGTERM), 0 while none did. The handler only sets
+/// it; the loop finishes the coupling step, writes the checkpoint and stops.
+volatile std::sig_atomic_t g_stop_signal = 0;
+extern "C" void request_stop(int sig) { g_stop_signal = sig; }
+
+/// Thrown after the checkpoint of an interrupted run is written (main exits with 128 + signal).
+struct Interrupted {
+  int signal;
 };
 
 /// Time series kept for the steady-state test and the plots.
@@ -148,7 +168,9 @@ json run_case(const Case& cs, const std::optional<io::ParticleTable>& bed_in, co
   };
 
   double fill_wall = 0.0;
-  if (bed_in) {
+  if (!cs.restart.empty()) {
+    // the particles come with the checkpoint (read below, once the fluid and the coupler exist)
+  } else if (bed_in) {
     const io::ParticleTable& t = *bed_in;
     engine.add_particles(0, t.radius, t.x);  // at rest
     std::fprintf(stderr, "duct_cavity: bed of %lld beads read\n", static_cast<long long>(engine.particle_count()));
@@ -183,9 +205,7 @@ json run_case(const Case& cs, const std::optional<io::ParticleTable>& bed_in, co
                  static_cast<long long>(engine.particle_count()), static_cast<long long>(rep.requested),
                  static_cast<long long>(rep.removed_for_solid), fill_wall);
   }
-  io::write_particles_csv(dir + "/bed.csv", engine.particles());  // the start bed (--bed reruns from it)
-  const Index n_start = engine.particle_count();
-  lim_check();
+  if (cs.restart.empty()) io::write_particles_csv(dir + "/bed.csv", engine.particles());  // the start bed (--bed reruns from it)
 
   // ---- fluid and coupler ----
   const fluid::Inlet inlet = inlet_of(c, s);
@@ -193,7 +213,28 @@ json run_case(const Case& cs, const std::optional<io::ParticleTable>& bed_in, co
   const Smoothing::Params sp = smoothing_params(c);
   Coupled<Fluid, Engine> sim(fl, engine, coupler_params(c), forces(c), {}, Smoothing(sp));
   configure(sim, c);
-  sim.initialize();
+  const std::string ckpt_path = dir + "/checkpoint.ckpt";
+  double ckpt_wall = 0.0, ckpt_last_wall = 0.0;
+  long ckpt_count = 0;
+  auto write_checkpoint = [&] {
+    const auto t0 = Clock::now();
+    io::write_checkpoint(ckpt_path, sim);
+    ckpt_last_wall = seconds_since(t0);
+    ckpt_wall += ckpt_last_wall;
+    ++ckpt_count;
+  };
+  if (!cs.restart.empty()) {
+    const auto t0 = Clock::now();
+    io::read_checkpoint(cs.restart, sim);  // throws naming any mismatch of composition or configuration
+    std::fprintf(stderr, "duct_cavity: restarted from %s at t = %.6g s (%ld coupling steps, %lld beads) in %.2f s\n",
+                 cs.restart.c_str(), sim.time(), sim.steps(), static_cast<long long>(engine.particle_count()),
+                 seconds_since(t0));
+    io::write_particles_csv(dir + "/bed.csv", engine.particles());  // the bed at the restart
+  } else {
+    sim.initialize();
+  }
+  const Index n_start = engine.particle_count();
+  lim_check();
 
   // ---- the run ----
   analysis::TopLineParams tl;
@@ -281,7 +322,8 @@ json run_case(const Case& cs, const std::optional<io::ParticleTable>& bed_in, co
                c.flag("smoothing") ? ("L = " + std::to_string(sp.length) + " m").c_str() : "off", max_time);
   io::Progress progress("duct_cavity", max_time, stderr, 2.0);
   write_frame();
-  next_frame = c.num("output_interval");
+  next_frame = sim.time() + c.num("output_interval");
+  double next_ckpt = sim.time() + cs.checkpoint_every;
   std::string ended_by = "max_time", failure;
   bool steady = false;
   const auto run0 = Clock::now();
@@ -304,6 +346,14 @@ json run_case(const Case& cs, const std::optional<io::ParticleTable>& bed_in, co
         write_frame();
         next_frame += c.num("output_interval");
       }
+      if (g_stop_signal != 0) {  // the coupling step is complete: write the checkpoint below and stop
+        ended_by = "interrupted";
+        break;
+      }
+      if (cs.checkpoint_every > 0.0 && q.t >= next_ckpt - 0.5 * sim.dt()) {
+        write_checkpoint();
+        next_ckpt += cs.checkpoint_every;
+      }
       const bool st = steady_now(q);
       hist.push_back(std::move(q));
       while (hist.size() > 2 && hist.back().t - hist[1].t >= window - 0.5 * sim.dt()) hist.pop_front();
@@ -320,6 +370,16 @@ json run_case(const Case& cs, const std::optional<io::ParticleTable>& bed_in, co
   }
   ts.flush();
   diag.flush();
+  if (failure.empty()) {  // at the end, and when interrupted (not over a broken-down state)
+    write_checkpoint();
+    std::fprintf(stderr, "duct_cavity: checkpoint %s at t = %.6g s: %.3g MB, written in %.3f s\n", ckpt_path.c_str(),
+                 sim.time(), static_cast<double>(std::filesystem::file_size(ckpt_path)) / 1e6, ckpt_last_wall);
+  }
+  if (ended_by == "interrupted") {
+    std::fprintf(stderr, "duct_cavity: interrupted by signal %d at t = %.6g s; the state is in %s (continue with --restart %s)\n",
+                 static_cast<int>(g_stop_signal), sim.time(), ckpt_path.c_str(), ckpt_path.c_str());
+    throw Interrupted{static_cast<int>(g_stop_signal)};
+  }
   const double run_wall = seconds_since(run0);
   if (frame == 0 || beads_pvd.size() == 0 || std::abs(sim.time() - (next_frame - c.num("output_interval"))) > 0.5 * sim.dt())
     write_frame();
@@ -389,6 +449,11 @@ json run_case(const Case& cs, const std::optional<io::ParticleTable>& bed_in, co
                                 {"output", output_wall / wall}};
   sum["steady"] = steady;
   sum["ended_by"] = ended_by;
+  sum["restarted_from"] = cs.restart.empty() ? json(nullptr) : json(cs.restart);
+  sum["checkpoint"] = json{{"file", ckpt_path},
+                           {"bytes", std::filesystem::exists(ckpt_path) ? json(std::filesystem::file_size(ckpt_path)) : json(nullptr)},
+                           {"writes", ckpt_count},
+                           {"write_time_s", ckpt_wall}};
   {  // force-model evaluations outside their stated ranges (docs/stability.md "Counts")
     json v = json::array();
     for (const auto& m : sim.validity().counts())
@@ -500,13 +565,17 @@ void usage(const Configuration& c) {
       "  --config FILE   JSON object of entries (applied after the built-in defaults and the preset)\n"
       "  --bed FILE      start from this settled bed (shared CSV format) instead of filling\n"
       "  --threads T     OpenMP threads (same as threads=T)\n"
+      "  --checkpoint-every T  also write DIR/checkpoint.ckpt every T simulated seconds (it is always\n"
+      "                  written at the end and on SIGINT/SIGTERM, after the current coupling step)\n"
+      "  --restart FILE  continue from a checkpoint of a run with the same configuration (one case)\n"
       "  key=value       any entry below (applied last; value as JSON, e.g. start=sudden smoothing=false)\n\n"
       "Entries (the defaults are the validation configuration):\n%s",
       c.help_table().c_str());
 }
 
 int main_(int argc, char** argv) {
-  std::string out, run = "validation", config, bed;
+  std::string out, run = "validation", config, bed, restart;
+  double checkpoint_every = 0.0;
   std::vector<std::string> overrides;
   bool help = false;
   for (int a = 1; a < argc; ++a) {
@@ -521,6 +590,15 @@ int main_(int argc, char** argv) {
     else if (arg == "--config") config = value();
     else if (arg == "--bed") bed = value();
     else if (arg == "--threads") overrides.push_back("threads=" + value());
+    else if (arg == "--restart") restart = value();
+    else if (arg == "--checkpoint-every") {
+      const std::string v = value();
+      char* end = nullptr;
+      checkpoint_every = std::strtod(v.c_str(), &end);
+      if (end == v.c_str() || *end != '\0' || !(checkpoint_every > 0.0) || !std::isfinite(checkpoint_every))
+        throw InvalidArgument("duct_cavity: --checkpoint-every = " + v + " s out of range (0, inf); give the simulated "
+                              "time between checkpoints in seconds");
+    }
     else if (arg.rfind("--", 0) == 0) throw InvalidArgument("duct_cavity: unknown option " + arg + " (see --help)");
     else overrides.push_back(arg);
   }
@@ -570,8 +648,12 @@ int main_(int argc, char** argv) {
     }
     if (!config.empty()) c.merge_file(config);
     for (const auto& o : overrides) c.apply_override(o);
-    cases.push_back(Case{sp.name, preset, std::move(c)});
+    cases.push_back(Case{sp.name, preset, std::move(c), checkpoint_every, restart});
   }
+  if (!restart.empty() && cases.size() != 1)
+    throw InvalidArgument("duct_cavity: --restart continues one run; --run parametric has " + std::to_string(cases.size()) +
+                          " (restart each case with --run re=R,chi=X and its folder's checkpoint)");
+  if (!restart.empty() && !bed.empty()) throw InvalidArgument("duct_cavity: --restart and --bed exclude each other (the checkpoint holds the bed)");
   // Check the bed before anything is written.
   std::optional<io::ParticleTable> bed_table;
   if (!bed.empty()) {
@@ -583,6 +665,8 @@ int main_(int argc, char** argv) {
   if (const int t = cases.front().cfg.int_value("threads"); t > 0) omp_set_num_threads(t);
 #endif
   std::filesystem::create_directories(out);
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
   std::vector<std::pair<std::string, json>> rows;
   bool all_ok = true;
   for (const Case& cs : cases) {
@@ -603,6 +687,8 @@ int main(int argc, char** argv) {
   cfddem::io::prefer_polite_omp_wait(argv);
   try {
     return duct_cavity::main_(argc, argv);
+  } catch (const duct_cavity::Interrupted& i) {
+    return 128 + i.signal;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 1;
