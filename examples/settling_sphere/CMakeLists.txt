@@ -10,3 +10,13 @@ if(CLI11_FOUND AND nlohmann_json_FOUND)
 else()
   message(STATUS "settling_sphere: CLI11 or nlohmann_json not found, example skipped (bash scripts/install-deps.sh)")
 endif()
+if(CLI11_FOUND AND nlohmann_json_FOUND AND CFDDEM_BUILD_TESTS)
+  find_package(Python3 COMPONENTS Interpreter QUIET)
+  if(Python3_FOUND)
+    # --checkpoint-every / --restart (docs/checkpoint.md): a 1 cm fall restarted from its last
+    # checkpoint gives the uninterrupted run's fall time exactly; another configuration is refused.
+    add_test(NAME example_settling_sphere_restart
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_restart.py $<TARGET_FILE:settling_sphere>
+                     ${CMAKE_CURRENT_BINARY_DIR}/restart_check)
+  endif()
+endif()

@@ -7,13 +7,19 @@
 //   two_way_corrected    the same with correction::RegularisedStokeslet
 // plus a table of every drag law with and without virtual mass and history force (ODE and quiescent).
 //
-// Usage: settling_sphere [--out DIR] [--config FILE.json] [key=value ...]   (--help lists the keys)
+// Usage: settling_sphere [--out DIR] [--config FILE.json] [--checkpoint-every T] [--restart FILE]
+//                        [key=value ...]                                   (--help lists the keys)
+// Checkpoints (docs/checkpoint.md): with --checkpoint-every T each coupled run writes DIR/<tag>.ckpt
+// every T simulated seconds (its coupler state plus the fall record so far, a section of this
+// program's own); --restart DIR/<tag>.ckpt continues that one coupled run (same configuration),
+// next to the ODE reference, and skips the other coupled runs and the drag table.
 // Outputs in DIR: summary.json, drag_table.csv, velocity_<name>.csv (time, distance, speed, 100 ms mean
 // speed), velocity.png and velocity_zoom.png (gnuplot), plot.gp.
 #include <cfddem/coupling.hpp>
 #include <cfddem/dem/engine.hpp>
 #include <cfddem/fluid/cartesian/piso.hpp>
 #include <cfddem/fluid/quiescent.hpp>
+#include <cfddem/io/checkpoint.hpp>
 #include <cfddem/models.hpp>
 
 #include <CLI/CLI.hpp>
@@ -21,6 +27,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -94,7 +101,22 @@ struct Result {
   std::array<Index, 3> cells{0, 0, 0};
   coupling::FallMeasures m;
   double wall = 0.0;
+  bool skipped = false;  ///< not run: --restart continues another configuration
 };
+
+/// --checkpoint-every and --restart (docs/checkpoint.md).
+struct CheckpointControl {
+  std::string dir;       ///< where DIR/<tag>.ckpt go
+  double every = 0.0;    ///< simulated seconds between checkpoints (0: none)
+  std::string restart;   ///< the checkpoint to continue ("" = every run from the start)
+  bool restarted = false;  ///< a run matched --restart
+};
+CheckpointControl g_ckpt;
+
+/// Whether the coupled run @p tag is to run (all of them, or the one --restart continues).
+bool selected(const std::string& tag) {
+  return g_ckpt.restart.empty() || std::filesystem::path(g_ckpt.restart).stem().string() == tag;
+}
 
 Result make_result(std::string name, std::string_view law, bool vm, bool history) {
   Result r;
@@ -145,23 +167,56 @@ dem::Engine<> make_engine(const Setup& s, const geometry::Scene& sc, double h) {
   return e;
 }
 
-/// Runs a coupler until the sphere has fallen the timed height.
+/// Runs a coupler until the sphere has fallen the timed height (from the --restart checkpoint when
+/// it is this run's, @p tag), writing DIR/<tag>.ckpt every --checkpoint-every seconds.
 template <class C>
-coupling::FallMeasures fall(C& c, double height, const std::string& label) {
-  const double y0 = c.dem().positions()(1, 0);
+coupling::FallMeasures fall(C& c, double height, const std::string& label, const std::string& tag) {
+  double y0 = c.dem().positions()(1, 0);
   std::vector<double> t{0.0}, dist{0.0}, speed{0.0};
+  // The fall record is this program's own state: a section next to the library's.
+  const std::uint64_t record_hash = checkpoint::ConfigHash().add(height).add(tag).value();
+  if (!g_ckpt.restart.empty()) {
+    checkpoint::Reader r(g_ckpt.restart);
+    c.load_state(r);
+    r.open_section("fall_record", "settling_sphere::fall", record_hash);
+    y0 = r.get<double>("release_height");
+    t = r.get_vector<double>("time");
+    dist = r.get_vector<double>("distance");
+    speed = r.get_vector<double>("speed");
+    r.close_section();
+    r.finish();
+    g_ckpt.restarted = true;
+    std::fprintf(stderr, "settling_sphere: %s restarted from %s at t = %.4f s\n", label.c_str(), g_ckpt.restart.c_str(), c.time());
+  } else {
+    c.initialize();  // prints the time-step advice table
+  }
+  const std::filesystem::path ckpt = std::filesystem::path(g_ckpt.dir) / (tag + ".ckpt");
+  double next = c.time() + g_ckpt.every;
   coupling::ProgressObserver progress(label, 1.1 * std::sqrt(2.0 * height / 9.81) + height / 0.15, 20.0);
   auto obs = [&](const auto& cc) {
     t.push_back(cc.time());
     dist.push_back(y0 - cc.dem().positions()(1, 0));
     speed.push_back(-cc.dem().velocities()(1, 0));
     progress(cc);
+    if (g_ckpt.every > 0.0 && cc.time() >= next - 0.5 * cc.dt()) {
+      checkpoint::Writer w;
+      cc.save_state(w);
+      w.begin_section("fall_record", "settling_sphere::fall", record_hash);
+      w.put("release_height", y0);
+      w.put("time", t);
+      w.put("distance", dist);
+      w.put("speed", speed);
+      w.end_section();
+      w.write_file(ckpt);
+      next += g_ckpt.every;
+    }
   };
   auto stop = [&](const auto& cc) { return y0 - cc.dem().positions()(1, 0) > height; };
-  c.initialize();  // prints the time-step advice table
   coupling::run(c, 100.0, obs, stop);
   return coupling::fall_measures(t, dist, speed, height);
 }
+
+std::string tag(const Result& r);  // (below)
 
 template <class D, bool VM>
 using QuiescentForces = std::conditional_t<VM, coupling::ForceSet<D, force::PressureGradient<true>, force::VirtualMass>,
@@ -183,6 +238,11 @@ template <class D, bool VM>
 Result run_quiescent(const Setup& s, bool history) {
   Result r = make_result("quiescent", D::name, VM, history);
   const double h = 4.0 * s.d;
+  const std::string tg = tag(r);
+  if (!selected(tg)) {
+    r.skipped = true;
+    return r;
+  }
   const auto sc = column(h, 4, s.height);
   const auto t0 = std::chrono::steady_clock::now();
   fluid::Quiescent::Params qp;
@@ -198,7 +258,7 @@ Result run_quiescent(const Setup& s, bool history) {
   cp.expected_slip = 0.2;
   cp.override_advice = true;
   coupling::Coupler<fluid::Quiescent, dem::Engine<>, QuiescentForces<D, VM>> c(fl, eng, cp);
-  r.m = fall(c, s.height, "quiescent " + r.drag_law);
+  r.m = fall(c, s.height, "quiescent " + r.drag_law, tg);
   r.wall = seconds_since(t0);
   r.dpdx = s.d / h;
   r.dx = h;
@@ -209,6 +269,12 @@ template <class D, bool VM, class Correction>
 Result run_two_way(const Setup& s, double dpdx, bool history) {
   Result r = make_result(std::is_same_v<Correction, correction::None> ? "two_way_uncorrected" : "two_way_corrected",
                          D::name, VM, history);
+  r.dpdx = dpdx;
+  const std::string tg = tag(r);
+  if (!selected(tg)) {
+    r.skipped = true;
+    return r;
+  }
   const double h = s.d / dpdx;
   const int n = std::max(4, static_cast<int>(std::lround(s.width / h)));
   const auto sc = column(h, n, s.height);
@@ -248,7 +314,7 @@ Result run_two_way(const Setup& s, double dpdx, bool history) {
       c(fl, eng, cp, forces, {}, {}, corr);
   char label[64];
   std::snprintf(label, sizeof label, "%s d/dx %.2f", r.name.c_str(), dpdx);
-  r.m = fall(c, s.height, label);
+  r.m = fall(c, s.height, label, tg);
   r.wall = seconds_since(t0);
   r.dpdx = dpdx;
   r.dx = h;
@@ -332,6 +398,10 @@ int main(int argc, char** argv) {
   std::vector<std::string> overrides;
   app.add_option("--out", out, "output folder (created)");
   app.add_option("--config", config, "JSON file with any of the keys below")->check(CLI::ExistingFile);
+  app.add_option("--checkpoint-every", g_ckpt.every, "write DIR/<tag>.ckpt every T simulated seconds in each coupled run")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--restart", g_ckpt.restart, "continue the coupled run of this checkpoint (DIR/<tag>.ckpt)")
+      ->check(CLI::ExistingFile);
   app.add_option("overrides", overrides, "key=value overrides (value as JSON: dpdx=[0.3,0.9] two_way=false)");
   app.footer("Keys and defaults:\n" + defaults().dump(2));
   CLI11_PARSE(app, argc, argv);
@@ -348,6 +418,8 @@ int main(int argc, char** argv) {
     }
     for (const auto& o : overrides) apply_override(cfg, o);
     std::filesystem::create_directories(out);
+    g_ckpt.dir = out;
+    if (!g_ckpt.restart.empty()) cfg["drag_table"] = false;  // only the restarted run (and its ODE reference)
     const Setup s{cfg["d"], cfg["rho_p"], cfg["rho_f"], cfg["nu"], cfg["g"], cfg["fall_height"], cfg["dt_dem"],
                   cfg["dt_fluid"], cfg["column_width"], cfg["sigma_over_h"], cfg["pressure_tol"], cfg["momentum_tol"],
                   cfg["correct_pressure_gradient"]};
@@ -373,6 +445,11 @@ int main(int argc, char** argv) {
           else go.template operator()<false>();
         },
         chosen);
+    if (!g_ckpt.restart.empty() && !g_ckpt.restarted)
+      throw InvalidArgument("settling_sphere: --restart " + g_ckpt.restart + " matches no coupled run of this configuration "
+                            "(its file name must be the run's tag, e.g. two_way_corrected_schiller_naumann_dpdx0.50.ckpt, and "
+                            "the configuration the one that wrote it)");
+    std::erase_if(results, [](const Result& r) { return r.skipped; });
     const double ode_fall = results.front().m.fall_time;
 
     json summary;

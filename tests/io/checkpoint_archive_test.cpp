@@ -67,6 +67,27 @@ TEST_CASE("crc32 is the IEEE 802.3 CRC (zlib's)", "[io][checkpoint]") {
   const char* s = "123456789";
   CHECK(checkpoint::crc32(std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(s), 9)) == 0xCBF43926u);
   CHECK(checkpoint::crc32(std::span<const std::uint8_t>()) == 0u);
+  // The eight-byte slicing against the bit-by-bit definition (shift register, polynomial 0xEDB88320)
+  // for every length 0..99 and a running checksum continued over two pieces.
+  auto bitwise = [](const std::vector<std::uint8_t>& d) {
+    std::uint32_t c = 0xFFFFFFFFu;
+    for (const std::uint8_t b : d) {
+      c ^= b;
+      for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1u)));
+    }
+    return ~c;
+  };
+  std::vector<std::uint8_t> d;
+  std::uint32_t x = 12345;
+  for (int n = 0; n < 100; ++n) {
+    INFO("length " << n);
+    CHECK(checkpoint::crc32(d) == bitwise(d));
+    const std::size_t half = d.size() / 2;
+    CHECK(checkpoint::crc32(std::span<const std::uint8_t>(d).subspan(half),
+                            checkpoint::crc32(std::span<const std::uint8_t>(d).first(half))) == bitwise(d));
+    x = x * 1103515245u + 12345u;
+    d.push_back(static_cast<std::uint8_t>(x >> 16));
+  }
 }
 
 TEST_CASE("records round-trip exactly and are checked by name, type and size", "[io][checkpoint]") {

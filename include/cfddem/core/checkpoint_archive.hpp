@@ -20,6 +20,7 @@
 #include <cfddem/core/validate.hpp>
 #include <cfddem/core/version.hpp>
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cstdint>
@@ -45,19 +46,32 @@ inline constexpr std::uint32_t format_version = 1;
 inline constexpr std::array<char, 8> magic = {'C', 'F', 'D', 'D', 'E', 'M', 'C', 'K'};
 
 /// CRC-32 (IEEE 802.3, reflected polynomial 0xEDB88320, as zlib's crc32): check value
-/// crc32("123456789") = 0xCBF43926. @p crc continues a running checksum (0 to start).
+/// crc32("123456789") = 0xCBF43926. @p crc continues a running checksum (0 to start). Slicing by 8
+/// (eight tables, eight bytes per step; Intel's "slicing-by-8", Kounavis & Berry 2005): about 1 GB/s.
 [[nodiscard]] inline std::uint32_t crc32(std::span<const std::uint8_t> data, std::uint32_t crc = 0) noexcept {
-  static constexpr auto table = [] {
-    std::array<std::uint32_t, 256> t{};
+  static constexpr auto t = [] {
+    std::array<std::array<std::uint32_t, 256>, 8> tab{};
     for (std::uint32_t i = 0; i < 256; ++i) {
       std::uint32_t c = i;
       for (int k = 0; k < 8; ++k) c = (c & 1u) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-      t[i] = c;
+      tab[0][i] = c;
     }
-    return t;
+    for (std::size_t k = 1; k < 8; ++k)
+      for (std::size_t i = 0; i < 256; ++i) tab[k][i] = (tab[k - 1][i] >> 8) ^ tab[0][tab[k - 1][i] & 0xFFu];
+    return tab;
   }();
   crc = ~crc;
-  for (const std::uint8_t b : data) crc = table[(crc ^ b) & 0xFFu] ^ (crc >> 8);
+  const std::uint8_t* p = data.data();
+  std::size_t n = data.size();
+  for (; n >= 8; p += 8, n -= 8) {
+    std::uint32_t a, b;
+    std::memcpy(&a, p, 4);  // little-endian host (static_assert below)
+    std::memcpy(&b, p + 4, 4);
+    a ^= crc;
+    crc = t[7][a & 0xFFu] ^ t[6][(a >> 8) & 0xFFu] ^ t[5][(a >> 16) & 0xFFu] ^ t[4][a >> 24] ^ t[3][b & 0xFFu] ^
+          t[2][(b >> 8) & 0xFFu] ^ t[1][(b >> 16) & 0xFFu] ^ t[0][b >> 24];
+  }
+  for (; n > 0; ++p, --n) crc = t[0][(crc ^ *p) & 0xFFu] ^ (crc >> 8);
   return ~crc;
 }
 
@@ -186,22 +200,9 @@ class Writer {
   void put(std::string_view name, const Vec3& v) { put(name, std::span<const double>(v.data(), 3)); }
   void put_text(std::string_view name, std::string_view s) { record_(name, RecordType::text, 1, s.size(), s.data()); }
 
-  /// The whole file image.
+  /// The whole file image (tests; write_file streams the same bytes without this copy).
   [[nodiscard]] std::vector<std::uint8_t> bytes() const {
-    require(!open_, "checkpoint::Writer", "section '" + (sections_.empty() ? std::string() : sections_.back().name) +
-                                              "' not ended");
-    std::vector<std::uint8_t> out;
-    detail::append(out, magic.data(), magic.size());
-    detail::append_value(out, format_version);
-    detail::append_string(out, library_version);
-    detail::append_value(out, static_cast<std::uint32_t>(sections_.size()));
-    for (const auto& s : sections_) {
-      detail::append_string(out, s.name);
-      detail::append_string(out, s.kind);
-      detail::append_value(out, s.config_hash);
-      detail::append_value(out, static_cast<std::uint64_t>(s.payload.size()));
-      detail::append_value(out, crc32(s.payload));
-    }
+    std::vector<std::uint8_t> out = header_();
     for (const auto& s : sections_) detail::append(out, s.payload.data(), s.payload.size());
     detail::append_value(out, crc32(out));
     return out;
@@ -210,12 +211,18 @@ class Writer {
   /// crash during the write leaves the previous checkpoint in place. Throws InvalidArgument when the
   /// file cannot be written (naming the path).
   void write_file(const std::filesystem::path& path) const {
-    const std::vector<std::uint8_t> b = bytes();
+    const std::vector<std::uint8_t> head = header_();
     std::filesystem::path tmp = path;
     tmp += ".tmp";
     std::FILE* f = std::fopen(tmp.c_str(), "wb");
     if (!f) throw InvalidArgument("checkpoint: cannot open '" + tmp.string() + "' for writing");
-    bool ok = std::fwrite(b.data(), 1, b.size(), f) == b.size() && std::fflush(f) == 0;
+    std::uint32_t crc = crc32(head);
+    bool ok = std::fwrite(head.data(), 1, head.size(), f) == head.size();
+    for (const auto& s : sections_) {
+      crc = crc32(s.payload, crc);
+      ok = ok && std::fwrite(s.payload.data(), 1, s.payload.size(), f) == s.payload.size();
+    }
+    ok = ok && std::fwrite(&crc, 1, 4, f) == 4 && std::fflush(f) == 0;
 #if defined(__unix__) || defined(__APPLE__)
     ok = ok && ::fsync(::fileno(f)) == 0;
 #endif
@@ -239,6 +246,25 @@ class Writer {
   std::vector<Section> sections_;
   bool open_ = false;
 
+  /// Magic, versions and the section table (with each payload's CRC).
+  std::vector<std::uint8_t> header_() const {
+    require(!open_, "checkpoint::Writer", "section '" + (sections_.empty() ? std::string() : sections_.back().name) +
+                                              "' not ended");
+    std::vector<std::uint8_t> out;
+    detail::append(out, magic.data(), magic.size());
+    detail::append_value(out, format_version);
+    detail::append_string(out, library_version);
+    detail::append_value(out, static_cast<std::uint32_t>(sections_.size()));
+    for (const auto& s : sections_) {
+      detail::append_string(out, s.name);
+      detail::append_string(out, s.kind);
+      detail::append_value(out, s.config_hash);
+      detail::append_value(out, static_cast<std::uint64_t>(s.payload.size()));
+      detail::append_value(out, crc32(s.payload));
+    }
+    return out;
+  }
+
   void record_(std::string_view name, RecordType type, std::size_t elem, std::size_t count, const void* data) {
     require(open_, "checkpoint::Writer", "record '" + std::string(name) + "' outside a section");
     auto& p = sections_.back().payload;
@@ -257,9 +283,13 @@ class Reader {
  public:
   /// Reads and checks @p path. Throws InvalidArgument naming the path and the defect.
   explicit Reader(const std::filesystem::path& path) : source_(path.string()) {
-    std::ifstream in(path, std::ios::binary);
+    std::ifstream in(path, std::ios::binary | std::ios::ate);
     if (!in) throw InvalidArgument("checkpoint '" + source_ + "': cannot open the file");
-    data_.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    const std::streamoff size = in.tellg();
+    data_.resize(static_cast<std::size_t>(std::max<std::streamoff>(size, 0)));
+    in.seekg(0);
+    if (!in.read(reinterpret_cast<char*>(data_.data()), static_cast<std::streamsize>(data_.size())))
+      throw InvalidArgument("checkpoint '" + source_ + "': reading the file failed");
     parse_();
   }
   /// Checks an in-memory image (tests); @p source names it in messages.
