@@ -1,3 +1,5 @@
 cfddem_add_test(core_validate_test validate_test.cpp)
 cfddem_add_test(core_material_test material_test.cpp)
 cfddem_add_test(core_time_step_test time_step_test.cpp)
+cfddem_add_test(core_version_test version_test.cpp)
+target_compile_definitions(core_version_test PRIVATE CFDDEM_PROJECT_VERSION="${PROJECT_VERSION}")
