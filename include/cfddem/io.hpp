@@ -5,6 +5,7 @@
 
 #include <cfddem/io/coupling_output.hpp>
 #include <cfddem/io/grid_csv.hpp>
+#include <cfddem/io/checkpoint.hpp>
 #include <cfddem/io/grid_vtk.hpp>
 #include <cfddem/io/load_bed.hpp>
 #include <cfddem/io/named_array.hpp>

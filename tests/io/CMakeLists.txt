@@ -19,3 +19,20 @@ pvpython ${CMAKE_CURRENT_SOURCE_DIR}/check_paraview.py coupled_frames \
 --point radius,velocity,omega,id,type,force_drag,force_pressure_gradient,force_virtual_mass,force_lift,force_total,u_f,eps_f,beta \
 --cell solid,p,eps_f,Ksl,U,U_s,f_particles")
 set_tests_properties(io_paraview_load_test PROPERTIES FIXTURES_REQUIRED coupled_frames SKIP_RETURN_CODE 77)
+
+# Checkpoint and restart (docs/checkpoint.md): the bad-file cases, and the bitwise restart in new
+# processes: per case a full run and a first half (fixtures), then the restarted second half, which
+# compares its end state with the full run's byte by byte. Two threads, as the guarantee is per thread count.
+cfddem_add_test(io_checkpoint_archive_test checkpoint_archive_test.cpp)
+add_executable(io_checkpoint_restart checkpoint_restart.cpp)
+cfddem_target(io_checkpoint_restart)
+foreach(case dem dem_epsd piso piso_tvd collocated coupled)
+  set(_dir ${CMAKE_CURRENT_BINARY_DIR}/checkpoint_restart)
+  add_test(NAME io_checkpoint_restart_${case}_full COMMAND io_checkpoint_restart ${case} full ${_dir})
+  add_test(NAME io_checkpoint_restart_${case}_first COMMAND io_checkpoint_restart ${case} first ${_dir})
+  add_test(NAME io_checkpoint_restart_${case} COMMAND io_checkpoint_restart ${case} second ${_dir})
+  set_tests_properties(io_checkpoint_restart_${case}_full io_checkpoint_restart_${case}_first PROPERTIES
+                       FIXTURES_SETUP checkpoint_${case} ENVIRONMENT OMP_NUM_THREADS=2)
+  set_tests_properties(io_checkpoint_restart_${case} PROPERTIES FIXTURES_REQUIRED checkpoint_${case}
+                       ENVIRONMENT OMP_NUM_THREADS=2 PASS_REGULAR_EXPRESSION "bitwise identical")
+endforeach()
