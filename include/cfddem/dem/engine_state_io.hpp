@@ -76,6 +76,13 @@ void Engine<Contact, Rolling>::save_state(checkpoint::Writer& w) const {
   w.put("coupling_force", p_.coupling_force);
   w.put("coupling_torque", p_.coupling_torque);
   w.put("added_mass", p_.added_mass);
+  w.put("asleep", p_.asleep);
+  w.put("sleep_reference", p_.sleep_reference);
+  w.put("sweep_x", p_.sweep_x);
+  w.put("last_sweep", last_sweep_);
+  w.put("sleep_counts", std::vector<std::int64_t>{sleep_counts_.slept, sleep_counts_.woken_contact,
+                                                  sleep_counts_.woken_fluid, sleep_counts_.woken_moved});
+  w.put("renew_pending", renew_pending_);
   w.put("time", time_);
   w.put("steps", steps_);
   w.put("evaluations", eval_);
@@ -125,11 +132,20 @@ void Engine<Contact, Rolling>::load_state(checkpoint::Reader& r) {
   r.get_field("coupling_force", p.coupling_force);
   r.get_field("coupling_torque", p.coupling_torque);
   r.get_field("added_mass", p.added_mass);
+  p.asleep = r.get_vector<std::uint8_t>("asleep");
+  r.get_field("sleep_reference", p.sleep_reference);
+  r.get_field("sweep_x", p.sweep_x);
+  const auto last_sweep = r.get<std::int64_t>("last_sweep");
+  const std::vector<std::int64_t> sleep_counts = r.get_vector<std::int64_t>("sleep_counts");
+  std::vector<std::int64_t> renew_pending = r.get_vector<std::int64_t>("renew_pending");
+  if (sleep_counts.size() != 4) throw InvalidArgument("checkpoint '" + r.source() + "', section 'dem': sleep_counts holds " +
+                                                      std::to_string(sleep_counts.size()) + " values, not 4");
   const auto un = static_cast<std::size_t>(n);
   const bool sizes_ok = n >= 0 && p.id.size() == un && p.type.size() == un && p.x.cols() == n && p.v.cols() == n &&
                         p.omega.cols() == n && p.force.cols() == n && p.torque.cols() == n && p.radius.size() == n &&
                         p.mass.size() == n && p.inertia.size() == n && p.beta.size() == n && p.fluid_velocity.cols() == n &&
-                        p.coupling_force.cols() == n && p.coupling_torque.cols() == n && p.added_mass.size() == n;
+                        p.coupling_force.cols() == n && p.coupling_torque.cols() == n && p.added_mass.size() == n &&
+                        p.asleep.size() == un && p.sleep_reference.cols() == n && p.sweep_x.cols() == n;
   if (!sizes_ok) throw InvalidArgument(where + ": the per-particle arrays do not all hold particle_count = " + std::to_string(n) + " entries");
   for (const int t : p.type) materials_.check_type(t, where + ": particle type");
   p.reindex(next);
@@ -168,6 +184,11 @@ void Engine<Contact, Rolling>::load_state(checkpoint::Reader& r) {
   reorders_ = reorders;
   last_reorder_ = last_reorder;
   coupled_ = coupled;
+  last_sweep_ = last_sweep;
+  sleep_counts_ = SleepCounts{0, sleep_counts[0], sleep_counts[1], sleep_counts[2], sleep_counts[3]};
+  renew_pending_ = std::move(renew_pending);
+  any_wake_ = 0;
+  std::fill(wake_.begin(), wake_.end(), std::uint8_t{0});
   min_radius_ = std::move(min_radius);
   bool any = false;
   for (const double m : min_radius_) any = any || std::isfinite(m);
@@ -199,6 +220,7 @@ void Engine<Contact, Rolling>::load_state(checkpoint::Reader& r) {
     for (Index k = 0; k < wall_hist_.size(); ++k) wall_hist_[k] = wh[static_cast<std::size_t>(k)];
     x_build_ = std::move(x_build);
     list_valid_ = true;
+    if (params_.sleep.enabled()) build_reverse_();
     const auto& off = list_.offsets();
     Index longest = 1;
     for (std::size_t i = 0; i + 1 < off.size(); ++i) longest = std::max(longest, off[i + 1] - off[i]);
