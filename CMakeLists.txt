@@ -29,6 +29,30 @@ if(CFDDEM_USE_OPENMP AND OpenMP_CXX_FOUND)
   set(CFDDEM_WITH_OPENMP ON)
 endif()
 
+# ---- cfddem::liggghts: dem::Liggghts (include/cfddem/dem/liggghts.hpp) on LIGGGHTS 3.8 and MPI ----
+# Only when both are found (Debian: libliggghts-dev, libopenmpi-dev); cfddem::cfddem never depends on
+# them. One compiled file: the LIGGGHTS error trap (include/cfddem/dem/liggghts/error_trap.hpp).
+option(CFDDEM_WITH_LIGGGHTS "Define cfddem::liggghts when LIGGGHTS and MPI are found" ON)
+set(CFDDEM_HAVE_LIGGGHTS OFF)
+if(CFDDEM_WITH_LIGGGHTS)
+  set(MPI_CXX_SKIP_MPICXX ON)  # the C API only
+  find_package(MPI COMPONENTS CXX QUIET)
+  find_path(LIGGGHTS_INCLUDE_DIR liggghts/library.h)
+  find_library(LIGGGHTS_LIBRARY liggghts)
+  if(MPI_CXX_FOUND AND LIGGGHTS_INCLUDE_DIR AND LIGGGHTS_LIBRARY)
+    add_library(cfddem_liggghts STATIC src/dem/liggghts_error_trap.cpp)
+    add_library(cfddem::liggghts ALIAS cfddem_liggghts)
+    target_link_libraries(cfddem_liggghts PUBLIC cfddem::cfddem MPI::MPI_CXX ${LIGGGHTS_LIBRARY})
+    target_include_directories(cfddem_liggghts SYSTEM PUBLIC ${LIGGGHTS_INCLUDE_DIR})
+    # C bindings only (Open MPI's C++ bindings would need libmpi_cxx)
+    target_compile_definitions(cfddem_liggghts PUBLIC OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+    set(CFDDEM_HAVE_LIGGGHTS ON)
+    message(STATUS "cfddem::liggghts: LIGGGHTS ${LIGGGHTS_LIBRARY}, MPI ${MPI_CXX_VERSION}")
+  else()
+    message(STATUS "cfddem::liggghts: LIGGGHTS or MPI not found, dem::Liggghts not built (bash scripts/install-deps.sh)")
+  endif()
+endif()
+
 # ---- install + export: find_package(cfddem) ----
 install(TARGETS cfddem EXPORT cfddemTargets)
 install(DIRECTORY include/cfddem DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
