@@ -21,3 +21,17 @@ if(TARGET cfddem::liggghts)
   cfddem_add_test(dem_liggghts_test liggghts_test.cpp)
   target_link_libraries(dem_liggghts_test PRIVATE cfddem::liggghts)
 endif()
+if(TARGET cfddem::liggghts AND MPIEXEC_EXECUTABLE)
+  add_executable(dem_liggghts_mpi_test liggghts_mpi_test.cpp)
+  cfddem_target(dem_liggghts_mpi_test)
+  target_link_libraries(dem_liggghts_mpi_test PRIVATE cfddem::liggghts Catch2::Catch2)
+  if(CFDDEM_TEST_ASSERTS)
+    target_compile_definitions(dem_liggghts_mpi_test PRIVATE CFDDEM_ENABLE_ASSERTS)
+  endif()
+  add_test(NAME dem_liggghts_mpi_test
+           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${MPIEXEC_PREFLAGS} $<TARGET_FILE:dem_liggghts_mpi_test>)
+  # Open MPI: allowed as root (CI runs as root), two ranks even on one core, no core binding and no
+  # busy polling (on a shared machine a co-running job otherwise slows 2 ranks 2-30x)
+  set_tests_properties(dem_liggghts_mpi_test PROPERTIES PROCESSORS 2 ENVIRONMENT
+    "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_hwloc_base_binding_policy=none;OMPI_MCA_mpi_yield_when_idle=1")
+endif()

@@ -338,6 +338,8 @@ class Liggghts {
   [[nodiscard]] const WallSet& walls() const noexcept { return walls_; }
   [[nodiscard]] const contact::HertzMindlin& contact_law() const noexcept { return contact_; }
   [[nodiscard]] TimeStepLimits limits() const { return limits_; }
+  /// Particles each rank held at the last gather (LIGGGHTS' domain decomposition; rank 0 only).
+  [[nodiscard]] const std::vector<int>& particles_per_rank() const noexcept { return counts_; }
   /// Particles deleted at outlet faces and by delete_if / remove_particle.
   [[nodiscard]] std::int64_t deleted_count() const noexcept { return deleted_; }
   [[nodiscard]] double kinetic_energy() const noexcept {
