@@ -20,6 +20,9 @@ cfddem_add_test(dem_breakdown_test breakdown_test.cpp)
 if(TARGET cfddem::liggghts)
   cfddem_add_test(dem_liggghts_test liggghts_test.cpp)
   target_link_libraries(dem_liggghts_test PRIVATE cfddem::liggghts)
+  # one thread for the fluid side of the coupled case: on its 4-cell column the idle OpenMP threads'
+  # spinning cost 40x the run time on a loaded machine
+  set_tests_properties(dem_liggghts_test PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
 endif()
 if(TARGET cfddem::liggghts AND MPIEXEC_EXECUTABLE)
   add_executable(dem_liggghts_mpi_test liggghts_mpi_test.cpp)

@@ -247,12 +247,11 @@ TEST_CASE("dem::Liggghts: coupled settling sphere (one-way, still water) as with
   o.d = d;
   o.fall_height = height;
   const auto m_ode = coupling::settle_isolated(Forces{}, o);
-  // The two engines differ only in the first half kick of each coupling interval (LIGGGHTS' run
-  // set-up re-evaluates the drag with the new beta; dem::Engine keeps the last step's force):
-  // a change of dt_dem / 2 in when each new beta acts, O(dt_dem / dt_fluid) = 2 % of the velocity
-  // change per interval, which leaves the terminal velocity alone.
-  CHECK_THAT(m_lg.terminal_velocity, WithinRel(m_en.terminal_velocity, 1e-6));
-  CHECK_THAT(m_lg.fall_time, WithinRel(m_en.fall_time, 1e-4));
-  CHECK_THAT(m_lg.terminal_velocity, WithinRel(m_ode.terminal_velocity, 1e-3));
-  CHECK_THAT(m_lg.fall_time, WithinRel(m_ode.fall_time, 5e-3));
+  // Same drag hook semantics (F = beta (u_f - v) with the velocity of each DEM step, the explicit
+  // force frozen over the interval): measured identical to 10 significant digits.
+  CHECK_THAT(m_lg.terminal_velocity, WithinRel(m_en.terminal_velocity, 1e-9));
+  CHECK_THAT(m_lg.fall_time, WithinRel(m_en.fall_time, 1e-9));
+  // against the isolated-particle ODE (RK4, 1e-5 s; measured: the coupled fall is 1.3e-4 shorter)
+  CHECK_THAT(m_lg.terminal_velocity, WithinRel(m_ode.terminal_velocity, 1e-6));
+  CHECK_THAT(m_lg.fall_time, WithinRel(m_ode.fall_time, 1e-3));
 }

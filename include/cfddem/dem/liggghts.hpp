@@ -26,13 +26,12 @@
 ///   refused) or cfddem::NumericalError (a run failed) with LIGGGHTS' message (liggghts/error_trap.hpp);
 ///   the instance is unusable afterwards and every later call says so.
 ///
-/// Differences from dem::Engine (all measured in tests/dem/liggghts_test.cpp and docs/liggghts.md):
-/// each step(n) is one LIGGGHTS `run n`, whose setup re-evaluates the forces, so the first half kick of
-/// an interval already sees the new coupling data (dem::Engine uses the forces of the last step);
-/// outlet deletion happens after each step(n) call (dem::Engine: every step); the coupling torque and
-/// the added-mass coefficient are not supported (couple/cfd/force/implicit in 3.8 applies neither
-/// outside its Crank-Nicolson mode), so step() refuses non-zero values; scene planes must be
-/// axis-aligned (LIGGGHTS primitives).
+/// Differences from dem::Engine (measured in tests/dem/liggghts_test.cpp and docs/liggghts.md): with
+/// HertzMindlin::Params::liggghts() dem::Engine gives the same collisions, CDT rolling and coupled
+/// settling to round-off. Here outlet deletion happens after each step(n) call (dem::Engine: every
+/// step); the coupling torque and the added-mass coefficient are not supported (couple/cfd/force/
+/// implicit in 3.8 applies neither outside its Crank-Nicolson mode), so step() refuses non-zero
+/// values; scene planes must be axis-aligned (LIGGGHTS primitives).
 #pragma once
 
 #include <cfddem/core/error.hpp>
