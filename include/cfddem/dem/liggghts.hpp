@@ -59,6 +59,7 @@
 #include <liggghts/library.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -291,15 +292,23 @@ class Liggghts {
     check_coupling_supported_();
     const Index before = particle_count();
     guarded_("step", [&] {
+      using Clock = std::chrono::steady_clock;
+      const auto t0 = Clock::now();
       scatter_coupling_();
+      const auto t1 = Clock::now();
       // As CFDEMcoupling's runLiggghts: `pre no` unless the atoms changed since the last run (a full
       // set-up re-neighbours and, measured, perturbs the wall contacts' tangential history)
       command_("run " + std::to_string(n) + (setup_needed_ ? " post no" : " pre no post no"));
       setup_needed_ = false;
+      const auto t2 = Clock::now();
       for (int f = 0; f < 6; ++f)
         if (scene_.faces[static_cast<std::size_t>(f)] == geometry::FaceKind::outlet)
           command_("delete_atoms region " + liggghts::outlet_region(f) + " compress no");
+      const auto t3 = Clock::now();
       gather_();
+      const auto t4 = Clock::now();
+      exchange_seconds_ += std::chrono::duration<double>((t1 - t0) + (t4 - t3)).count();
+      run_seconds_ += std::chrono::duration<double>(t2 - t1).count();
     });
     time_ += n * params_.dt;
     steps_ += n;
@@ -337,6 +346,11 @@ class Liggghts {
   [[nodiscard]] const WallSet& walls() const noexcept { return walls_; }
   [[nodiscard]] const contact::HertzMindlin& contact_law() const noexcept { return contact_; }
   [[nodiscard]] TimeStepLimits limits() const { return limits_; }
+  /// Wall time rank 0 spent gathering the particles and scattering the coupling data so far [s]
+  /// (the exchange cost of keeping the fluid on one rank; docs/liggghts.md has measurements).
+  [[nodiscard]] double exchange_seconds() const noexcept { return exchange_seconds_; }
+  /// Wall time rank 0 spent in LIGGGHTS `run` commands so far [s].
+  [[nodiscard]] double run_seconds() const noexcept { return run_seconds_; }
   /// Particles each rank held at the last gather (LIGGGHTS' domain decomposition; rank 0 only).
   [[nodiscard]] const std::vector<int>& particles_per_rank() const noexcept { return counts_; }
   /// Particles deleted at outlet faces and by delete_if / remove_particle.
@@ -387,6 +401,7 @@ class Liggghts {
   std::string last_command_;
   std::string failure_;
   double time_ = 0.0;
+  double exchange_seconds_ = 0.0, run_seconds_ = 0.0;
   std::int64_t steps_ = 0, deleted_ = 0, next_id_ = 0;
 
   // rank 0: the gathered state, ascending id
