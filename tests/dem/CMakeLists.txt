@@ -16,6 +16,8 @@ cfddem_add_test(dem_time_step_limits_test time_step_limits_test.cpp)
 cfddem_add_test(dem_bed_stability_test bed_stability_test.cpp)
 cfddem_add_test(dem_frozen_bed_test frozen_bed_test.cpp)
 cfddem_add_test(dem_breakdown_test breakdown_test.cpp)
+# The LIGGGHTS set-up commands (string building only: always built).
+cfddem_add_test(dem_liggghts_scene_commands_test liggghts_scene_commands_test.cpp)
 # dem::Liggghts (only with cfddem::liggghts, i.e. LIGGGHTS and MPI installed): serial, then 2 ranks.
 if(TARGET cfddem::liggghts)
   cfddem_add_test(dem_liggghts_test liggghts_test.cpp)
