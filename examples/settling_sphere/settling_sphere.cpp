@@ -6,15 +6,22 @@
 //   two_way_uncorrected  Coupler<fluid::Piso, dem::Engine, ...> in a column, per d/dx
 //   two_way_corrected    the same with correction::RegularisedStokeslet
 // plus a table of every drag law with and without virtual mass and history force (ODE and quiescent).
+// With --dem liggghts the quiescent and two-way runs use dem::Liggghts (LIGGGHTS 3.8, docs/liggghts.md)
+// instead of dem::Engine; the drag table stays on dem::Engine (LIGGGHTS' coupling fix has no added mass).
 //
-// Usage: settling_sphere [--out DIR] [--config FILE.json] [key=value ...]   (--help lists the keys)
+// Usage: settling_sphere [--out DIR] [--config FILE.json] [--dem engine|liggghts] [key=value ...]
+//        (--help lists the keys)
 // Outputs in DIR: summary.json, drag_table.csv, velocity_<name>.csv (time, distance, speed, 100 ms mean
 // speed), velocity.png and velocity_zoom.png (gnuplot), plot.gp.
 #include <cfddem/coupling.hpp>
 #include <cfddem/dem/engine.hpp>
 #include <cfddem/fluid/cartesian/piso.hpp>
 #include <cfddem/fluid/quiescent.hpp>
+#include <cfddem/io/omp_wait.hpp>
 #include <cfddem/models.hpp>
+#ifdef CFDDEM_WITH_LIGGGHTS
+#include <cfddem/dem/liggghts.hpp>
+#endif
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -129,20 +136,24 @@ geometry::Scene column(double h, int n, double height) {
   return sc;
 }
 
-dem::Engine<> make_engine(const Setup& s, const geometry::Scene& sc, double h) {
+dem::EngineParams dem_params(const Setup& s) {
   dem::EngineParams ep;
   ep.dt = s.dt_dem;
   ep.gravity = s.gravity();
   ep.skin = 0.25 * s.d;
-  // Soft glass (5 MPa): nothing touches before the sphere has fallen the timed height; the low
-  // modulus keeps the Rayleigh limit above dt_dem.
-  dem::Engine<> e(sc, dem::MaterialTable({Material{s.rho_p, 5e6, 0.25}}), ep);
-  // near the centre of the middle cell column, at the same place relative to the grid for every
-  // d/dx (the disturbance depends on where the sphere sits in its cell; docs/coupling.md)
+  return ep;
+}
+// Soft glass (5 MPa): nothing touches before the sphere has fallen the timed height; the low
+// modulus keeps the Rayleigh limit above dt_dem.
+dem::MaterialTable dem_materials(const Setup& s) { return dem::MaterialTable({Material{s.rho_p, 5e6, 0.25}}); }
+
+/// Places the sphere near the centre of the middle cell column, at the same place relative to the
+/// grid for every d/dx (the disturbance depends on where the sphere sits in its cell; docs/coupling.md).
+template <class Dem>
+void place_sphere(Dem& e, const Setup& s, const geometry::Scene& sc, double h) {
   const Vec3 hi = sc.domain.hi;
   auto centre = [&](int a, double off) { return (static_cast<double>(std::lround(hi[a] / h) / 2) + 0.5 + off) * h; };
   e.add_particle(0, 0.5 * s.d, Vec3(centre(0, 0.13), hi[1] - 0.01, centre(2, 0.21)));
-  return e;
 }
 
 /// Runs a coupler until the sphere has fallen the timed height.
@@ -179,7 +190,7 @@ Result run_ode(const Setup& s, bool history) {
   return r;
 }
 
-template <class D, bool VM>
+template <class D, bool VM, class Dem = dem::Engine<>>
 Result run_quiescent(const Setup& s, bool history) {
   Result r = make_result("quiescent", D::name, VM, history);
   const double h = 4.0 * s.d;
@@ -191,13 +202,14 @@ Result run_quiescent(const Setup& s, bool history) {
   qp.rho = s.rho_f;
   qp.gravity = s.gravity();
   fluid::Quiescent fl(sc, qp);
-  auto eng = make_engine(s, sc, h);
+  Dem eng(sc, dem_materials(s), dem_params(s));
+  place_sphere(eng, s, sc, h);
   coupling::CouplerParams cp;
   cp.dt_fluid = std::min(s.dt_fluid, 5e-4);
   cp.history = history;
   cp.expected_slip = 0.2;
   cp.override_advice = true;
-  coupling::Coupler<fluid::Quiescent, dem::Engine<>, QuiescentForces<D, VM>> c(fl, eng, cp);
+  coupling::Coupler<fluid::Quiescent, Dem, QuiescentForces<D, VM>> c(fl, eng, cp);
   r.m = fall(c, s.height, "quiescent " + r.drag_law);
   r.wall = seconds_since(t0);
   r.dpdx = s.d / h;
@@ -205,7 +217,7 @@ Result run_quiescent(const Setup& s, bool history) {
   return r;
 }
 
-template <class D, bool VM, class Correction>
+template <class D, bool VM, class Correction, class Dem = dem::Engine<>>
 Result run_two_way(const Setup& s, double dpdx, bool history) {
   Result r = make_result(std::is_same_v<Correction, correction::None> ? "two_way_uncorrected" : "two_way_corrected",
                          D::name, VM, history);
@@ -220,7 +232,8 @@ Result run_two_way(const Setup& s, double dpdx, bool history) {
   pp.pressure_tol = s.ptol;
   pp.momentum_tol = s.mtol;
   fluid::Piso fl(sc, fluid::Inlet{}, pp);
-  auto eng = make_engine(s, sc, h);
+  Dem eng(sc, dem_materials(s), dem_params(s));
+  place_sphere(eng, s, sc, h);
   coupling::CouplerParams cp;
   cp.dt_fluid = s.dt_fluid;
   cp.history = history;
@@ -243,7 +256,7 @@ Result run_two_way(const Setup& s, double dpdx, bool history) {
       return Correction{};
     }
   }();
-  coupling::Coupler<fluid::Piso, dem::Engine<>, FS, void_fraction::Divided, smoothing::None, coupling::ImplicitCoupling,
+  coupling::Coupler<fluid::Piso, Dem, FS, void_fraction::Divided, smoothing::None, coupling::ImplicitCoupling,
                     Correction>
       c(fl, eng, cp, forces, {}, {}, corr);
   char label[64];
@@ -326,12 +339,17 @@ void apply_override(json& cfg, const std::string& kv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // idle OpenMP threads sleep instead of spinning (with --dem liggghts they spin while LIGGGHTS runs)
+  io::prefer_polite_omp_wait(argv);
   CLI::App app{"settling_sphere: a 1.4 mm glass sphere settling 0.4 m in water, as an ODE, a one-way run in still "
                "fluid and two-way coupled runs with and without the undisturbed-velocity correction."};
-  std::string out = "settling_sphere_out", config;
+  std::string out = "settling_sphere_out", config, dem_choice = "engine";
   std::vector<std::string> overrides;
   app.add_option("--out", out, "output folder (created)");
   app.add_option("--config", config, "JSON file with any of the keys below")->check(CLI::ExistingFile);
+  app.add_option("--dem", dem_choice, "DEM of the quiescent and two-way runs: engine (dem::Engine) or liggghts "
+                                      "(dem::Liggghts, when built with LIGGGHTS)")
+      ->check(CLI::IsMember({"engine", "liggghts"}));
   app.add_option("overrides", overrides, "key=value overrides (value as JSON: dpdx=[0.3,0.9] two_way=false)");
   app.footer("Keys and defaults:\n" + defaults().dump(2));
   CLI11_PARSE(app, argc, argv);
@@ -359,15 +377,27 @@ int main(int argc, char** argv) {
     std::visit(
         [&](const auto& law) {
           using D = std::decay_t<decltype(law)>;
-          auto go = [&]<bool VM>() {
-            results.push_back(run_ode<D, VM>(s, hist));
-            results.push_back(run_quiescent<D, VM>(s, hist));
+          auto coupled = [&]<bool VM, class Dem>() {
+            results.push_back(run_quiescent<D, VM, Dem>(s, hist));
             if (cfg["two_way"].get<bool>())
               for (double r : cfg["dpdx"].get<std::vector<double>>()) {
-                results.push_back(run_two_way<D, VM, correction::None>(s, r, hist));
+                results.push_back(run_two_way<D, VM, correction::None, Dem>(s, r, hist));
                 if (cfg["corrected"].get<bool>())
-                  results.push_back(run_two_way<D, VM, correction::RegularisedStokeslet>(s, r, hist));
+                  results.push_back(run_two_way<D, VM, correction::RegularisedStokeslet, Dem>(s, r, hist));
               }
+          };
+          auto go = [&]<bool VM>() {
+            results.push_back(run_ode<D, VM>(s, hist));
+            if (dem_choice == "engine") {
+              coupled.template operator()<VM, dem::Engine<>>();
+            } else {
+#ifdef CFDDEM_WITH_LIGGGHTS
+              coupled.template operator()<VM, dem::Liggghts<>>();
+#else
+              throw InvalidArgument("settling_sphere: --dem liggghts, but this build has no LIGGGHTS (install "
+                                    "libliggghts-dev and libopenmpi-dev, e.g. bash scripts/install-deps.sh, and reconfigure)");
+#endif
+            }
           };
           if (vm) go.template operator()<true>();
           else go.template operator()<false>();
@@ -378,6 +408,7 @@ int main(int argc, char** argv) {
     json summary;
     summary["scene"] = "settling-sphere (scenes/settling-sphere.md)";
     summary["config"] = cfg;
+    summary["dem"] = dem_choice == "engine" ? "dem::Engine" : "dem::Liggghts (LIGGGHTS 3.8)";
     summary["configurations"] = json::array();
     std::printf("%-22s %-18s %6s %12s %12s %10s %9s %9s  %s\n", "name", "drag_law", "d/dx", "fall_time_s", "terminal_m_s",
                 "t99_s", "err_%", "wall_s", "column");

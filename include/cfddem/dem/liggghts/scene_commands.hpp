@@ -150,10 +150,13 @@ inline void write_box_stl(const std::filesystem::path& f, const Vec3& lo, const 
   }
   for (std::size_t k = 0; k < s.planes.size(); ++k) {
     const int a = plane_axis(s.planes[k].normal);
-    require(a >= 0, "Liggghts", "Scene::planes[" + std::to_string(k) + "] has normal " +
-                                    cfddem::detail::format_vec(s.planes[k].normal) +
-                                    "; LIGGGHTS primitive walls are axis-aligned planes only (use dem::Engine for "
-                                    "oblique planes)");
+    if (a < 0) {
+      std::string m = "Scene::planes[" + std::to_string(k) + "] has normal ";  // (appended: g++ 12 -Wrestrict)
+      for (int q = 0; q < 3; ++q) (m += q ? ", " : "(") += cfddem::detail::format_value(s.planes[k].normal[q]);
+      m += ')';
+      m += "; LIGGGHTS primitive walls are axis-aligned planes only (use dem::Engine for oblique planes)";
+      require(false, "Liggghts", m);
+    }
     c.push_back("fix cfddem_plane" + std::to_string(k) + " " + wall + axis_plane[a] + " " + num(s.planes[k].point[a]));
   }
   if (!s.solids.empty()) {
