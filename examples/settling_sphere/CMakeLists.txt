@@ -10,6 +10,11 @@ if(CLI11_FOUND AND nlohmann_json_FOUND)
   if(TARGET cfddem::liggghts)  # --dem liggghts
     target_link_libraries(settling_sphere PRIVATE cfddem::liggghts)
     target_compile_definitions(settling_sphere PRIVATE CFDDEM_WITH_LIGGGHTS)
+    if(CFDDEM_BUILD_TESTS)  # a short one-way fall through dem::Liggghts (about 3 s)
+      add_test(NAME example_settling_sphere_liggghts
+               COMMAND settling_sphere --out ${CMAKE_CURRENT_BINARY_DIR}/test_liggghts --dem liggghts
+                       fall_height=0.1 two_way=false drag_table=false plot=false)
+    endif()
   endif()
 else()
   message(STATUS "settling_sphere: CLI11 or nlohmann_json not found, example skipped (bash scripts/install-deps.sh)")
