@@ -229,6 +229,15 @@ void Engine<Contact, Rolling>::load_state(checkpoint::Reader& r) {
   row_split_ = std::move(row_split);
   split_threads_ = split_threads;
   split_rebuild_ = split_current ? rebuilds_ : -1;
+  // Written with resting beads, read with sleep off: they all wake, their held contacts continuing.
+  if (!params_.sleep.enabled() && std::find(p_.asleep.begin(), p_.asleep.end(), std::uint8_t{1}) != p_.asleep.end()) {
+    if (list_valid_) build_reverse_();
+    for (Index i = 0; i < p_.size(); ++i)
+      if (p_.asleep[static_cast<std::size_t>(i)]) renew_held_stamps_(i);
+    for (Index i = 0; i < p_.size(); ++i)
+      if (p_.asleep[static_cast<std::size_t>(i)]) sleep::wake(p_, i);
+    renew_pending_.clear();
+  }
 }
 
 }  // namespace cfddem::dem
