@@ -211,3 +211,58 @@ TEST_CASE("given ids are checked before the engine changes anything", "[io][bed]
   CHECK(e.particles().index_of(50) == -1);
   CHECK(e.add_particle(0, 0.4e-3, Vec3(0.015, 0.015, 0.015)) == 101);
 }
+
+TEST_CASE("a checkpoint's DEM section loads as a bed: ids, types, radii and state bitwise", "[io][bed][checkpoint]") {
+  dem::Engine<> a(box_scene(), two_types(), params());
+  dem::Random rng(11);
+  for (int i = 0; i < 40; ++i) {
+    const Vec3 x(0.002 + 0.0025 * (i % 5), 0.007 + 0.0025 * ((i / 5) % 4), 0.002 + 0.005 * (i / 20));
+    a.add_particle((i / 3) % 2, 0.3e-3 + 0.15e-3 * rng.uniform(), x, Vec3(rng.uniform(-1, 1), 0.0, 0.1));
+  }
+  a.remove_particle(5);
+  a.step(20);
+  const std::string path = tmp_path("bed.ckpt");
+  checkpoint::Writer w;
+  a.save_state(w);
+  w.write_file(path);
+
+  // into another configuration (a longer DEM step, so the restart's configuration check would refuse it)
+  dem::EngineParams p2 = params();
+  p2.dt = 2e-7;
+  dem::Engine<> b(box_scene(), two_types(), p2);
+  const io::BedLoadReport rep = io::load_bed(b, path);
+  REQUIRE(rep.beads == 39);
+  CHECK(rep.types_from_file);
+  CHECK(rep.velocities_from_file);
+  const dem::ParticleSet& pa = a.particles();
+  const dem::ParticleSet& pb = b.particles();
+  REQUIRE(pb.size() == pa.size());
+  for (Index i = 0; i < pa.size(); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    CHECK(pb.id[k] == pa.id[k]);
+    CHECK(pb.type[k] == pa.type[k]);
+    CHECK(pb.radius[i] == pa.radius[i]);
+    CHECK(pb.x.col(i) == pa.x.col(i));
+    CHECK(pb.v.col(i) == pa.v.col(i));
+    CHECK(pb.omega.col(i) == pa.omega.col(i));
+  }
+  CHECK(pb.index_of(5) == -1);
+
+  // a checkpoint without a DEM section, and a damaged one, are refused by name
+  const std::string nodem = tmp_path("nodem.ckpt");
+  checkpoint::Writer w2;
+  w2.begin_section("fall_record", "test::record", 1);
+  w2.put("time", 0.5);
+  w2.end_section();
+  w2.write_file(nodem);
+  CHECK_THROWS_WITH(io::read_bed(nodem), Contains("no section 'dem'") && Contains("fall_record:test::record"));
+  {
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(200);
+    f.put('\x5a');
+  }
+  CHECK_THROWS_AS(io::read_bed(path), InvalidArgument);
+  CHECK_THROWS_WITH(io::read_bed(tmp_path("bed.dat")), Contains("*.ckpt"));
+  std::remove(path.c_str());
+  std::remove(nodem.c_str());
+}

@@ -331,6 +331,22 @@ class Reader {
     throw InvalidArgument("checkpoint '" + source_ + "': no section '" + std::string(name) + "' (of '" + std::string(kind) +
                           "'); the file holds " + composition() + " (wrong composition)");
   }
+  /// Opens section @p name whatever policy and configuration wrote it (a reader of part of its data,
+  /// such as a bed loader); returns its kind. Throws when the file has no such section.
+  std::string open_section_for_reading(std::string_view name) {
+    for (const auto& e : sections_)
+      if (e.name == name) {
+        open_section(name, e.kind, e.config_hash);
+        return e.kind;
+      }
+    throw InvalidArgument("checkpoint '" + source_ + "': no section '" + std::string(name) + "'; the file holds " +
+                          composition());
+  }
+  /// Leaves the open section without reading its remaining records (see open_section_for_reading).
+  void leave_section() {
+    (void)current_("leave_section");
+    cur_ = -1;
+  }
   /// Closes the open section; throws if records are left (the file has state this program does not read).
   void close_section() {
     Section& s = current_("close_section");

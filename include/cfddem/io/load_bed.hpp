@@ -10,6 +10,7 @@
 /// types, in file order, with the file's ids). load_bed = the three.
 #pragma once
 
+#include <cfddem/core/checkpoint_archive.hpp>
 #include <cfddem/core/error.hpp>
 #include <cfddem/core/types.hpp>
 #include <cfddem/core/validate.hpp>
@@ -73,17 +74,53 @@ inline std::string bed_where(const ParticleTable& t, const std::string& source, 
 inline std::string fraction(double f) { return cfddem::detail::format_value(f); }
 }  // namespace detail
 
+/// The beads of the DEM section of checkpoint @p path (written by a dem::Engine of any contact or
+/// rolling law and any configuration; docs/checkpoint.md): ids, types, radii, positions, velocities
+/// and spins. The file's integrity is checked as for a restart (checksums, truncation, version); the
+/// contact histories are not part of a bed (restart from the checkpoint to keep them). Rows have no
+/// line numbers: messages name the row and the bead id.
+[[nodiscard]] inline ParticleTable read_checkpoint_bed(const std::string& path) {
+  checkpoint::Reader r(path);
+  const std::string kind = r.open_section_for_reading("dem");
+  require(kind.rfind("dem::Engine", 0) == 0, "read_bed",
+          "checkpoint '" + path + "': its DEM section was written by '" + kind + "', not a dem::Engine");
+  ParticleTable t;
+  const auto n = r.get<std::int64_t>("particle_count");
+  (void)r.get<std::int64_t>("next_id");
+  t.id = r.get_vector<std::int64_t>("id");
+  t.type = r.get_vector<int>("type");
+  r.get_field("x", t.x);
+  r.get_field("v", t.v);
+  r.get_field("omega", t.omega);
+  require(n >= 0 && t.size() == n && static_cast<Index>(t.type.size()) == n && t.x.cols() == n && t.v.cols() == n &&
+              t.omega.cols() == n,
+          "read_bed", "checkpoint '" + path + "': the DEM section's particle arrays do not hold particle_count entries");
+  // (the radius follows force and torque in the section)
+  Vec3Field skip;
+  r.get_field("force", skip);
+  r.get_field("torque", skip);
+  r.get_field("radius", t.radius);
+  require(t.radius.size() == n, "read_bed", "checkpoint '" + path + "': " + std::to_string(t.radius.size()) + " radii for " +
+                                                std::to_string(n) + " beads");
+  r.leave_section();
+  t.has_velocity = true;
+  t.has_type = true;
+  return t;
+}
+
 /// Reads the bed at @p path. Sources: the shared particle CSV (*.csv, read_particles_csv: malformed,
-/// non-finite values and non-positive radii are refused there, naming the line). Throws
-/// InvalidArgument for another file name, naming the accepted ones.
+/// non-finite values and non-positive radii are refused there, naming the line) and a checkpoint
+/// (*.ckpt, read_checkpoint_bed). Throws InvalidArgument for another file name, naming the accepted ones.
 [[nodiscard]] inline ParticleTable read_bed(const std::string& path) {
   const auto ends_with = [&](const std::string& e) {
     return path.size() >= e.size() && std::equal(e.rbegin(), e.rend(), path.rbegin(),
                                                  [](char a, char b) { return a == std::tolower(b); });
   };
   if (ends_with(".csv")) return read_particles_csv(path);
+  if (ends_with(".ckpt")) return read_checkpoint_bed(path);
   throw InvalidArgument("read_bed: '" + path + "' is not a bed file this library reads; accepted: the shared " +
-                        "particle CSV (*.csv, columns id,x,y,z,radius[,vx,vy,vz,omegax,omegay,omegaz][,type])");
+                        "particle CSV (*.csv, columns id,x,y,z,radius[,vx,vy,vz,omegax,omegay,omegaz][,type]) and a " +
+                        "checkpoint (*.ckpt, its DEM section)");
 }
 
 /// Checks table @p t (from @p source, named in messages) against @p scene: at least one bead; finite
