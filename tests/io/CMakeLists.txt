@@ -26,7 +26,7 @@ set_tests_properties(io_paraview_load_test PROPERTIES FIXTURES_REQUIRED coupled_
 cfddem_add_test(io_checkpoint_archive_test checkpoint_archive_test.cpp)
 add_executable(io_checkpoint_restart checkpoint_restart.cpp)
 cfddem_target(io_checkpoint_restart)
-foreach(case dem dem_epsd piso piso_tvd collocated coupled)
+foreach(case dem dem_epsd dem_sleep piso piso_tvd collocated coupled)
   set(_dir ${CMAKE_CURRENT_BINARY_DIR}/checkpoint_restart)
   add_test(NAME io_checkpoint_restart_${case}_full COMMAND io_checkpoint_restart ${case} full ${_dir})
   add_test(NAME io_checkpoint_restart_${case}_first COMMAND io_checkpoint_restart ${case} first ${_dir})

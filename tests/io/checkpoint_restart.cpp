@@ -8,7 +8,7 @@
 //                 by byte with the full run's: every saved array (positions, velocities, spins,
 //                 contact histories, fluid fields, coupler memory) must be bitwise the same.
 // Cases: dem (Hertz-Mindlin, AVX2 lane path where available, 2 threads), dem_epsd (rolling
-// history), piso, piso_tvd (limited_linear convection), collocated (fluid::CollocatedPiso), and
+// history), dem_sleep (CDT rolling, resting beads on: the checkpoint holds resting beads), piso, piso_tvd (limited_linear convection), collocated (fluid::CollocatedPiso), and
 // coupled (fluid::Piso + dem::Engine with the Basset history force and the regularised-Stokeslet
 // undisturbed-velocity correction on). Every case crosses neighbour rebuilds and cell-order sorts.
 #include <cfddem/coupling.hpp>
@@ -38,7 +38,7 @@ enum class Mode { full, first, second };
 
 // ---- DEM: 300 soft spheres poured onto the floor of a 10 mm x 30 mm x 10 mm box ----
 template <class Rolling>
-dem::Engine<dem::contact::HertzMindlin, Rolling> make_engine(bool with_particles) {
+dem::Engine<dem::contact::HertzMindlin, Rolling> make_engine(bool with_particles, double sleep_speed = 0.0) {
   geometry::Scene scene;
   scene.domain = geometry::Box{Vec3::Zero(), Vec3(0.01, 0.03, 0.01)};
   const double y_eff = 3.3e7;  // soft spheres: dt = 1e-5 s is 0.41 of the Rayleigh time (tests/dem/bed_settle_test.cpp)
@@ -51,6 +51,8 @@ dem::Engine<dem::contact::HertzMindlin, Rolling> make_engine(bool with_particles
   ep.wall_type = 1;
   ep.reorder_every = 300;
   ep.particles_per_thread = 100;  // 300 particles: the two-thread force loop
+  ep.sleep.speed = sleep_speed;
+  ep.sleep.check_every = 500;
   dem::Engine<dem::contact::HertzMindlin, Rolling> e(scene, mats, ep);
   if (with_particles) {
     dem::Inserter ins(scene);
@@ -65,18 +67,27 @@ dem::Engine<dem::contact::HertzMindlin, Rolling> make_engine(bool with_particles
   return e;
 }
 
+/// With @p sleep, the pour runs until the bed rests (0.24 s; resting beads, dem/sleep.hpp, from
+/// 1e-3 m/s): the checkpoint at the half holds resting beads and the second half wakes some.
 template <class Rolling>
-void run_dem(Mode mode, const fs::path& file_in, const fs::path& file_out) {
-  constexpr int n = 4000;
-  auto e = make_engine<Rolling>(mode != Mode::second);
+void run_dem(Mode mode, const fs::path& file_in, const fs::path& file_out, bool sleep = false) {
+  const int n = sleep ? 24000 : 4000;
+  auto e = make_engine<Rolling>(mode != Mode::second, sleep ? 1e-3 : 0.0);
   if (mode == Mode::second) io::read_checkpoint(file_in, e);
   const std::int64_t r0 = e.rebuild_count(), s0 = e.reorder_count();
+  const dem::SleepCounts c0 = e.sleep_counts();
   if (mode == Mode::full) e.step(n);
   else e.step(n / 2);
-  std::printf("dem: t = %.6f s, %lld rebuilds and %lld sorts in this process, %s path\n", e.time(),
-              static_cast<long long>(e.rebuild_count() - r0), static_cast<long long>(e.reorder_count() - s0),
-              e.uses_simd() ? "AVX2 lane" : "scalar");
+  const dem::SleepCounts c1 = e.sleep_counts();
+  std::printf("dem: t = %.6f s, %lld rebuilds and %lld sorts in this process, %s path; resting %lld at the start, %lld "
+              "at the end, %lld wakes by contact\n",
+              e.time(), static_cast<long long>(e.rebuild_count() - r0), static_cast<long long>(e.reorder_count() - s0),
+              e.uses_simd() ? "AVX2 lane" : "scalar", static_cast<long long>(c0.asleep), static_cast<long long>(c1.asleep),
+              static_cast<long long>(c1.woken_contact - c0.woken_contact));
   if (e.rebuild_count() - r0 < 2 || e.reorder_count() - s0 < 1) throw std::runtime_error("the case must cross rebuilds and sorts");
+  if (sleep && mode == Mode::first && c1.asleep == 0) throw std::runtime_error("the half-way state must hold resting beads");
+  if (sleep && mode == Mode::second && (c0.asleep == 0 || c1.woken_contact == c0.woken_contact))
+    throw std::runtime_error("the second half must start with resting beads and wake some");
   io::write_checkpoint(file_out, e);
 }
 
@@ -253,7 +264,7 @@ bool same_state(const fs::path& a, const fs::path& b) {
 
 int main(int argc, char** argv) {
   if (argc != 4) {
-    std::fprintf(stderr, "usage: %s dem|dem_epsd|piso|piso_tvd|collocated|coupled full|first|second <dir>\n", argv[0]);
+    std::fprintf(stderr, "usage: %s dem|dem_epsd|dem_sleep|piso|piso_tvd|collocated|coupled full|first|second <dir>\n", argv[0]);
     return 2;
   }
   const std::string name = argv[1], m = argv[2];
@@ -266,6 +277,7 @@ int main(int argc, char** argv) {
     fs::create_directories(dir);
     if (name == "dem") run_dem<dem::rolling::None>(mode, half, out);
     else if (name == "dem_epsd") run_dem<dem::rolling::Epsd>(mode, half, out);
+    else if (name == "dem_sleep") run_dem<dem::rolling::Cdt>(mode, half, out, true);
     else if (name == "piso") run_fluid(make_piso(fluid::Convection::upwind), mode, half, out);
     else if (name == "piso_tvd") run_fluid(make_piso(fluid::Convection::limited_linear), mode, half, out);
     else if (name == "collocated") run_fluid(make_collocated(), mode, half, out);

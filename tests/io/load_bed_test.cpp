@@ -228,7 +228,7 @@ TEST_CASE("a checkpoint's DEM section loads as a bed: ids, types, radii and stat
 
   // into another configuration (a longer DEM step, so the restart's configuration check would refuse it)
   dem::EngineParams p2 = params();
-  p2.dt = 2e-7;
+  p2.dt = 1.5e-7;
   dem::Engine<> b(box_scene(), two_types(), p2);
   const io::BedLoadReport rep = io::load_bed(b, path);
   REQUIRE(rep.beads == 39);
