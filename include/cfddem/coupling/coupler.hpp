@@ -381,7 +381,9 @@ class Coupler {
   [[nodiscard]] const Vec3Field& explicit_force() const noexcept { return f_exp_; }        ///< [N]
   [[nodiscard]] const ScalarField& particle_void_fraction() const noexcept { return eps_p_; }
   /// Whether particle @p p lies in a fluid cell at the last coupling (uncoupled ones have zero data).
-  [[nodiscard]] bool coupled(Index p) const { return vff_.weights().coupled(p); }
+  /// Whether particle @p p was coupled at the last coupling step (false for one the coupler has not
+  /// spread yet: after a restart the weights are rebuilt by the first step).
+  [[nodiscard]] bool coupled(Index p) const { return p < vff_.weights().size() && vff_.weights().coupled(p); }
   /// The force-model input of particle @p p for its current position and velocity and its u_f, eps_f
   /// of the last coupling, with the fluid's fields now: read-only, for per-model output
   /// (coupling/force_breakdown.hpp). Between step() calls with refresh_dem_data (the default) it is
