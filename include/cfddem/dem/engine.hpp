@@ -28,6 +28,7 @@
 #include <cfddem/dem/engine_params.hpp>
 #include <cfddem/dem/integrate/velocity_verlet.hpp>
 #include <cfddem/dem/material_table.hpp>
+#include <cfddem/dem/pair_table.hpp>
 #include <cfddem/dem/neighbor/cell_list.hpp>
 #include <cfddem/dem/neighbor/contact_history.hpp>
 #include <cfddem/dem/neighbor/row_balance.hpp>
@@ -99,18 +100,9 @@ class Engine {
     require(materials_.type_count() > 0, "Engine", "the material table is empty");
     materials_.check_type(params_.wall_type, "EngineParams: wall_type");
     const int nt = materials_.type_count();
-    coeff_.resize(static_cast<std::size_t>(nt * nt));
-    for (int a = 0; a < nt; ++a)
-      for (int b = 0; b < nt; ++b)
-        coeff_[static_cast<std::size_t>(a * nt + b)] =
-            contact_.coefficients(materials_.material(a), materials_.material(b), materials_.interaction(a, b));
+    coeff_ = pair_coefficient_table(contact_, materials_);
     min_radius_.assign(static_cast<std::size_t>(nt), INFINITY);
-    if (params_.reference_radius > 0.0) {
-      std::vector<double> r(static_cast<std::size_t>(nt), INFINITY);
-      for (int a = 0; a < nt; ++a)
-        if (a != params_.wall_type || nt == 1) r[static_cast<std::size_t>(a)] = params_.reference_radius;
-      check_dt_(compute_limits_(r));
-    }
+    if (params_.reference_radius > 0.0) check_dt_(compute_limits_(reference_radii(params_, nt)));
   }
 
   // ---- particles ----

@@ -44,6 +44,7 @@
 #include <cfddem/dem/liggghts/error_trap.hpp>
 #include <cfddem/dem/liggghts/scene_commands.hpp>
 #include <cfddem/dem/material_table.hpp>
+#include <cfddem/dem/pair_table.hpp>
 #include <cfddem/dem/particle_set.hpp>
 #include <cfddem/dem/rolling/cdt.hpp>
 #include <cfddem/dem/rolling/epsd.hpp>
@@ -128,18 +129,9 @@ class Liggghts {
     MPI_Comm_rank(comm_, &rank_);
     MPI_Comm_size(comm_, &size_);
     const int nt = materials_.type_count();
-    coeff_.resize(static_cast<std::size_t>(nt * nt));
-    for (int a = 0; a < nt; ++a)
-      for (int b = 0; b < nt; ++b)
-        coeff_[static_cast<std::size_t>(a * nt + b)] =
-            contact_.coefficients(materials_.material(a), materials_.material(b), materials_.interaction(a, b));
+    coeff_ = pair_coefficient_table(contact_, materials_);
     min_radius_.assign(static_cast<std::size_t>(nt), INFINITY);
-    if (params_.reference_radius > 0.0) {
-      std::vector<double> r(static_cast<std::size_t>(nt), INFINITY);
-      for (int a = 0; a < nt; ++a)
-        if (a != params_.wall_type || nt == 1) r[static_cast<std::size_t>(a)] = params_.reference_radius;
-      check_dt_(compute_limits_(r));
-    }
+    if (params_.reference_radius > 0.0) check_dt_(compute_limits_(reference_radii(params_, nt)));
     // Everything that can be refused before LIGGGHTS sees it (named in cfddem's terms).
     long long tag = static_cast<long long>(getpid());  // names the solid-box files, the same on every rank
     MPI_Bcast(&tag, 1, MPI_LONG_LONG, 0, comm_);

@@ -11,6 +11,7 @@
 #include <cfddem/core/validate.hpp>
 #include <cfddem/fluid/concepts.hpp>
 #include <cfddem/fluid/grid.hpp>
+#include <cfddem/fluid/passive_state_io.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -70,37 +71,13 @@ class Quiescent {
   [[nodiscard]] double time() const noexcept { return t_; }
   /// The clock and the coupling fields to / from checkpoint section "fluid" (docs/checkpoint.md).
   void save_state(checkpoint::Writer& w) const {
-    w.begin_section("fluid", "fluid::Quiescent", config_hash());
-    w.put("time", t_);
-    w.put("eps", eps_);
-    w.put("ksl", ksl_);
-    w.put("us", us_);
-    w.put("force_density", force_);
-    w.end_section();
+    detail::save_passive(w, "fluid::Quiescent", config_hash(), t_, eps_, ksl_, us_, force_);
   }
   void load_state(checkpoint::Reader& r) {
-    r.open_section("fluid", "fluid::Quiescent", config_hash());
-    const double t = r.get<double>("time");
-    std::vector<double> eps(eps_.size()), ksl(ksl_.size());
-    Vec3Field us(3, us_.cols()), force(3, force_.cols());
-    r.get_into("eps", std::span<double>(eps));
-    r.get_into("ksl", std::span<double>(ksl));
-    r.get_into("us", std::span<double>(us.data(), static_cast<std::size_t>(us.size())));
-    r.get_into("force_density", std::span<double>(force.data(), static_cast<std::size_t>(force.size())));
-    r.close_section();
-    t_ = t;
-    std::copy(eps.begin(), eps.end(), eps_.begin());  // in place: the coupler holds spans of them
-    std::copy(ksl.begin(), ksl.end(), ksl_.begin());
-    us_ = us;
-    force_ = force;
+    detail::load_passive(r, "fluid::Quiescent", config_hash(), detail::PassiveState{t_, eps_, ksl_, us_, force_});
   }
   /// Grid, viscosity and density (what a saved state is valid with).
-  [[nodiscard]] std::uint64_t config_hash() const {
-    checkpoint::ConfigHash h;
-    for (const Index n : grid_.counts()) h.add(static_cast<std::int64_t>(n));
-    h.add(grid_.origin()).add(grid_.cell_size()).add(prm_.nu).add(prm_.rho);
-    return h.value();
-  }
+  [[nodiscard]] std::uint64_t config_hash() const { return detail::passive_config_hash(grid_, prm_.nu, prm_.rho); }
 
  private:
   Params prm_;
