@@ -366,10 +366,14 @@ json run_case(const Case& cs, const std::optional<BedIn>& bed_in, const std::str
       Sample q = sample();
       record(q);
       char note[200];
-      const dem::SleepCounts sc = engine.sleep_counts();
-      std::snprintf(note, sizeof note, "t %.3f s, %lld beads left, KE %.2e J, f/f0 %.3f, %lld resting (woken by contact %lld, fluid %lld)",
-                    q.t, static_cast<long long>(q.left), q.ke, q.f_over_f0, static_cast<long long>(sc.asleep),
-                    static_cast<long long>(sc.woken_contact), static_cast<long long>(sc.woken_fluid));
+      const int w = std::snprintf(note, sizeof note, "t %.3f s, %lld beads left, KE %.2e J, f/f0 %.3f", q.t,
+                                  static_cast<long long>(q.left), q.ke, q.f_over_f0);
+      if (engine.params().sleep.enabled() && w > 0 && static_cast<std::size_t>(w) < sizeof note) {
+        const dem::SleepCounts sc = engine.sleep_counts();
+        std::snprintf(note + w, sizeof note - static_cast<std::size_t>(w), ", %lld resting (woken by contact %lld, fluid %lld)",
+                      static_cast<long long>(sc.asleep), static_cast<long long>(sc.woken_contact),
+                      static_cast<long long>(sc.woken_fluid));
+      }
       progress.update(q.t, note);
       if (!(std::isfinite(q.ke) && std::isfinite(q.dp)))
         throw NumericalError("duct_cavity: non-finite bed kinetic energy or pressure drop at t = " + std::to_string(q.t) + " s");
