@@ -56,9 +56,9 @@ class Grid {
       const double c = ext[a] / h_;
       const double r = std::round(c);
       if (r < 1.0 || std::abs(c - r) > p.tolerance * std::max(1.0, c)) {
-        throw InvalidArgument("Grid::Params: cell_size = " + detail::format_value(h_) + " m gives " +
-                              detail::format_value(c) + " cells along axis " + std::to_string(a) +
-                              " (extent " + detail::format_value(ext[a]) +
+        throw InvalidArgument("Grid::Params: cell_size = " + cfddem::detail::format_value(h_) + " m gives " +
+                              cfddem::detail::format_value(c) + " cells along axis " + std::to_string(a) +
+                              " (extent " + cfddem::detail::format_value(ext[a]) +
                               " m), not a whole number: the cells would not be cubic; choose h = extent / n");
       }
       n_[a] = static_cast<Index>(r);

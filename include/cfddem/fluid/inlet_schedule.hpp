@@ -31,8 +31,8 @@ class InletSchedule {
       require(std::isfinite(pts_[k].first), "InletSchedule", "breakpoint times must be finite");
       if (k > 0 && !(pts_[k].first > pts_[k - 1].first))
         throw InvalidArgument("InletSchedule: time of breakpoint " + std::to_string(k) + " = " +
-                              detail::format_value(pts_[k].first) + " s is not after the previous one (" +
-                              detail::format_value(pts_[k - 1].first) + " s); times must increase strictly");
+                              cfddem::detail::format_value(pts_[k].first) + " s is not after the previous one (" +
+                              cfddem::detail::format_value(pts_[k - 1].first) + " s); times must increase strictly");
     }
   }
   /// The factor at time @p t [-], in [0, 1].

@@ -14,7 +14,7 @@
 #include <string_view>
 #include <vector>
 
-namespace cfddem::fluid::detail {
+namespace cfddem::fluid::passive_state {
 
 /// The coupling fields of a passive fluid to load into (references to its members).
 struct PassiveState {
@@ -64,4 +64,4 @@ inline void load_passive(checkpoint::Reader& r, std::string_view kind, std::uint
   s.force = force;
 }
 
-}  // namespace cfddem::fluid::detail
+}  // namespace cfddem::fluid::passive_state

@@ -71,13 +71,13 @@ class Quiescent {
   [[nodiscard]] double time() const noexcept { return t_; }
   /// The clock and the coupling fields to / from checkpoint section "fluid" (docs/checkpoint.md).
   void save_state(checkpoint::Writer& w) const {
-    detail::save_passive(w, "fluid::Quiescent", config_hash(), t_, eps_, ksl_, us_, force_);
+    passive_state::save_passive(w, "fluid::Quiescent", config_hash(), t_, eps_, ksl_, us_, force_);
   }
   void load_state(checkpoint::Reader& r) {
-    detail::load_passive(r, "fluid::Quiescent", config_hash(), detail::PassiveState{t_, eps_, ksl_, us_, force_});
+    passive_state::load_passive(r, "fluid::Quiescent", config_hash(), passive_state::PassiveState{t_, eps_, ksl_, us_, force_});
   }
   /// Grid, viscosity and density (what a saved state is valid with).
-  [[nodiscard]] std::uint64_t config_hash() const { return detail::passive_config_hash(grid_, prm_.nu, prm_.rho); }
+  [[nodiscard]] std::uint64_t config_hash() const { return passive_state::passive_config_hash(grid_, prm_.nu, prm_.rho); }
 
  private:
   Params prm_;

@@ -205,9 +205,9 @@ class CollocatedPiso {
     require_positive("CollocatedPiso::step", "dt", dt, "s");
     const double co = dt * std::max(max_cell_rate(), inlet_peak_ * inlet_.ramp_factor(t_ + dt, ramp_time_) / grid_.cell_size());
     if (co > prm_.max_courant)
-      throw InvalidArgument("CollocatedPiso::step: dt = " + detail::format_value(dt) + " s gives Courant number " +
-                            detail::format_value(co) + " above max_courant = " + detail::format_value(prm_.max_courant) +
-                            "; use dt <= " + detail::format_value(dt * prm_.max_courant / co) + " s or raise max_courant");
+      throw InvalidArgument("CollocatedPiso::step: dt = " + cfddem::detail::format_value(dt) + " s gives Courant number " +
+                            cfddem::detail::format_value(co) + " above max_courant = " + cfddem::detail::format_value(prm_.max_courant) +
+                            "; use dt <= " + cfddem::detail::format_value(dt * prm_.max_courant / co) + " s or raise max_courant");
     // eps as in the last three steps (eps = eps^old = eps^oldold, eps_f = eps_f^old, d eps/dt and
     // the consistency term exactly 0.0): the eps work of the step would recompute the same values
     eps_same_steps_ = check_void_fraction() ? eps_same_steps_ + 1 : 0;
@@ -246,7 +246,7 @@ class CollocatedPiso {
     last_div_ = divergence_and_rate(rate);
     if (!std::isfinite(last_div_))
       throw NumericalError("CollocatedPiso::step: non-finite field at step " + std::to_string(steps_ + 1) +
-                           ", t = " + detail::format_value(t_new) + " s");
+                           ", t = " + cfddem::detail::format_value(t_new) + " s");
     if (!eps_steady) {
       eps_oo_.swap(eps_old_);  // eps_ itself stays in place: the user holds spans of it
       std::copy(eps_.begin(), eps_.end(), eps_old_.begin());
@@ -507,8 +507,8 @@ class CollocatedPiso {
       const double w1 = hi[ss][a1] - lo[ss][a1], w2 = hi[ss][a2] - lo[ss][a2];
       const double across = std::min(w1, w2) / h;
       if (across + 1e-9 < prm_.min_cells_across)
-        throw InvalidArgument("CollocatedPiso::Params: cell_size = " + detail::format_value(h) + " m gives " +
-                              detail::format_value(std::round(across)) + " cells across the inlet, fewer than min_cells_across = " +
+        throw InvalidArgument("CollocatedPiso::Params: cell_size = " + cfddem::detail::format_value(h) + " m gives " +
+                              cfddem::detail::format_value(std::round(across)) + " cells across the inlet, fewer than min_cells_across = " +
                               std::to_string(prm_.min_cells_across) + "; use a smaller cell_size");
       if (first) {
         inlet_width_ = std::min(w1, w2);
@@ -592,7 +592,7 @@ class CollocatedPiso {
     }
     if (bad < nc)
       throw InvalidArgument("CollocatedPiso::step: void_fraction()[" + std::to_string(bad) + "] = " +
-                            detail::format_value(eps_[static_cast<std::size_t>(bad)]) +
+                            cfddem::detail::format_value(eps_[static_cast<std::size_t>(bad)]) +
                             " out of range (0, 1]; the fluid fraction of a fluid cell must be positive and at most 1");
     return changed == 0;
   }

@@ -177,10 +177,10 @@ class Piso {
     const double co = dt * std::max(max_cell_speed(), inlet_peak_ * inlet_.ramp_factor(t_ + dt, ramp_time_)) /
                       grid_.cell_size();
     if (co > prm_.max_courant)
-      throw InvalidArgument("Piso::step: dt = " + detail::format_value(dt) + " s gives Courant number " +
-                            detail::format_value(co) + " above max_courant = " +
-                            detail::format_value(prm_.max_courant) + "; use dt <= " +
-                            detail::format_value(dt * prm_.max_courant / co) + " s or raise max_courant");
+      throw InvalidArgument("Piso::step: dt = " + cfddem::detail::format_value(dt) + " s gives Courant number " +
+                            cfddem::detail::format_value(co) + " above max_courant = " +
+                            cfddem::detail::format_value(prm_.max_courant) + "; use dt <= " +
+                            cfddem::detail::format_value(dt * prm_.max_courant / co) + " s or raise max_courant");
     const double t_new = t_ + dt;
     for (int d = 0; d < 3; ++d) std::copy(u_[d].begin(), u_[d].end(), uold_[d].begin());
     apply_inlet(t_new);
@@ -203,7 +203,7 @@ class Piso {
     last_div_ = max_divergence(dt) / (us * grid_.cell_size() * grid_.cell_size());
     if (!std::isfinite(last_div_))
       throw NumericalError("Piso::step: non-finite field at step " + std::to_string(steps_ + 1) +
-                           ", t = " + detail::format_value(t_new) + " s");
+                           ", t = " + cfddem::detail::format_value(t_new) + " s");
     std::copy(eps_.begin(), eps_.end(), eps_old_.begin());
     t_ = t_new;
     ++steps_;
@@ -410,8 +410,8 @@ class Piso {
       const double w1 = hi[ss][a1] - lo[ss][a1], w2 = hi[ss][a2] - lo[ss][a2];
       const double across = std::min(w1, w2) / h;
       if (across + 1e-9 < prm_.min_cells_across)
-        throw InvalidArgument("Piso::Params: cell_size = " + detail::format_value(h) + " m gives " +
-                              detail::format_value(std::round(across)) + " cells across the inlet, fewer than min_cells_across = " +
+        throw InvalidArgument("Piso::Params: cell_size = " + cfddem::detail::format_value(h) + " m gives " +
+                              cfddem::detail::format_value(std::round(across)) + " cells across the inlet, fewer than min_cells_across = " +
                               std::to_string(prm_.min_cells_across) + "; use a smaller cell_size");
       if (first) {
         inlet_width_ = std::min(w1, w2);
