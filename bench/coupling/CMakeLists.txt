@@ -2,7 +2,7 @@
 # Run-time-versus-error study of the settling sphere (plain program, prints a table).
 add_executable(coupling_runtime_vs_error runtime_vs_error.cpp)
 cfddem_target(coupling_runtime_vs_error)
-target_include_directories(coupling_runtime_vs_error PRIVATE ${PROJECT_SOURCE_DIR}/tests/coupling)
+target_include_directories(coupling_runtime_vs_error PRIVATE ${PROJECT_SOURCE_DIR}/tests/coupling ${PROJECT_SOURCE_DIR}/bench)
 # Per-part time of the coupled duct-cavity step beside the same scene's DEM alone and fluid alone.
 find_package(nlohmann_json CONFIG QUIET)
 if(nlohmann_json_FOUND)

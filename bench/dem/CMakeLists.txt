@@ -12,6 +12,7 @@ target_compile_definitions(neighbor_bench PRIVATE CFDDEM_SOURCE_DIR="${PROJECT_S
 # DEM-core: restitution versus time step for the damped-contact treatments (a table, not a timing).
 add_executable(restitution_vs_dt restitution_vs_dt.cpp)
 cfddem_target(restitution_vs_dt)
+target_include_directories(restitution_vs_dt PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 # DEM-core: Google Benchmark of the pair contact kernel (contact evaluations per second).
 add_executable(contact_kernel_bench contact_kernel_bench.cpp)
 cfddem_target(contact_kernel_bench)

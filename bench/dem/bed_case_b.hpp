@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 /// @file bed_case_b.hpp  Shared set-up of the DEM throughput programs: the LIGGGHTS anchor's case B
-/// (anchors/liggghts/RESULTS.md section 5, caseB/common.in) on the settled 7,000-sphere bed.
+/// (the LIGGGHTS anchor's case B, docs/dem_performance.md) on the settled 7,000-sphere bed.
 #pragma once
 
 #include <cfddem/dem/engine.hpp>

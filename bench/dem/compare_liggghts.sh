@@ -1,7 +1,7 @@
 #!/bin/bash
 # SPDX-License-Identifier: MIT
 # Paired throughput comparison of cfddem's dem_throughput against LIGGGHTS 3.8 on the anchor's case B
-# (the settled 7,000-sphere cavity bed, identical contact settings and walls; RESULTS.md section 5).
+# (the settled 7,000-sphere cavity bed, identical contact settings and walls; docs/dem_performance.md).
 #
 # Usage: bench/dem/compare_liggghts.sh [SHARED_DIR] [DEM_THROUGHPUT]
 #   SHARED_DIR      the read-only shared folder (default: ../shared next to the checkout)

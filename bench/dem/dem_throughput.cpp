@@ -43,7 +43,7 @@ void usage() {
       "Usage: dem_throughput [--bed FILE] [--steps N] [--threads T] [--contact liggghts|cfddem]\n"
       "                      [--kernel simd|scalar] [--sleep-speed V]\n"
       "  Times N DEM steps of the settled cavity bed with the LIGGGHTS anchor case-B settings\n"
-      "  (anchors/liggghts/RESULTS.md section 5) and prints one JSON object on the last line.\n"
+      "  (docs/dem_performance.md) and prints one JSON object on the last line.\n"
       "  --bed FILE    particle CSV id,x,y,z,radius[,vx,vy,vz,omegax,omegay,omegaz]\n"
       "                (default: ../shared/data/settled_cavity.csv next to the source tree)\n"
       "  --steps N     timed steps (default 10000, as the anchor's timed runs)\n"

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Reference values: docs/reference.md section 11 and anchors/liggghts/RESULTS.md section 2, recomputed by hand:
+// Reference values: docs/reference.md section 11 (the LIGGGHTS anchor's materials), recomputed by hand:
 //   Y = 2 (1 - 0.23^2) 3.3e8 = 6.25086e8 Pa; Y*pp = Y / (2 (1 - 0.23^2)) = 3.3e8 Pa;
 //   G*pp = 1 / (2 * 2 (2 - 0.23)(1 + 0.23) / Y) = Y / (4 * 1.77 * 1.23) = 7.17797e7 Pa;
 //   wall nu = 0.37, same Y: Y*pw = 1 / ((1 - 0.0529 + 1 - 0.1369) / Y) = Y / 1.8102 = 3.45313e8 Pa;

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Reference values: docs/reference.md section 11 / anchors/liggghts/RESULTS.md (LIGGGHTS anchor spheres:
+// Reference values: docs/reference.md section 11 (the LIGGGHTS anchor spheres:
 // r = 0.7 mm, rho = 2500, Y = 6.25086e8 Pa, nu = 0.23; head-on impact at v = 0.26 m/s):
 //   Rayleigh time 7.546e-6 s (hand: G = Y / 2.46 = 2.54100e8, sqrt(rho/G) = 3.13667e-3,
 //     pi r sqrt(rho/G) = 6.89788e-6, / (0.1631*0.23 + 0.8766 = 0.914113) = 7.54598e-6 s);

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Head-on impacts through dem::Engine: restitution and contact duration.
 // References:
-//  - The damped Hertz law returns the requested e exactly as dt -> 0 (anchors/liggghts RESULTS.md
-//    section 4 and 6: fine RK4 of the law gives e_out = e_in to 2e-7 for e = 0.1 .. 0.9; cfddem's
+//  - The damped Hertz law returns the requested e exactly as dt -> 0 (the LIGGGHTS
+//    anchor's checks: fine RK4 of the law gives e_out = e_in to 2e-7 for e = 0.1 .. 0.9; cfddem's
 //    clipped variant is calibrated to do the same, checked here at fine dt). So the reference is the
 //    input e.
 //  - Undamped Hertz contact time t_c = 2.8683 (m*^2 / (R* Y*^2 v))^(1/5) (Johnson 11.2): 36.318 us for
@@ -67,7 +67,7 @@ TEST_CASE("two-sphere head-on restitution within 1 % at dt = t_c/50", "[dem][con
 }
 
 TEST_CASE("LIGGGHTS treatment reproduces the anchor's measured restitution", "[dem][contact]") {
-  // RESULTS.md section 4 (LIGGGHTS 3.8.0, same set-up): e = 0.0501 -> 0.043633 at dt = 1e-6 and
+  // LIGGGHTS 3.8.0 on the same set-up (docs/dem.md, "e versus dt"): e = 0.0501 -> 0.043633 at dt = 1e-6 and
   // 0.023869 at dt = 4.3e-6; e = 0.69 -> 0.677859 at dt = 4.3e-6.
   const auto lig = contact::HertzMindlin::Params::liggghts();
   CHECK_THAT(two_spheres(0.0501, 1e-6, lig).e, WithinRel(0.043633, 0.01));

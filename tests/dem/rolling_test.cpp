@@ -85,7 +85,7 @@ TEST_CASE("a small spin at rest: EPSD stops it, CDT keeps chattering", "[dem][ro
     }
   }
   CHECK(w_epsd < 1e-4);
-  CHECK(w_cdt > 10.0 * w_epsd);  // CDT has no stick state (RESULTS.md section 4b: residual ~1e-3 rad/s)
+  CHECK(w_cdt > 10.0 * w_epsd);  // CDT has no stick state (LIGGGHTS 3.8 on the same case: residual ~1e-3 rad/s)
   CHECK(epsd.particles().v.col(0).norm() < 1e-6);
 }
 

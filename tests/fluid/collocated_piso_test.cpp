@@ -70,7 +70,7 @@ TEST_CASE("collocated duct: f Re equals the exact discrete developed solution (h
   // The developed flow of the collocated scheme is w = (G / nu) phi with -lap_h phi = 1 (above), so
   // f Re = 2 Dh^2 / mean(phi), mean in units of Dh^2. At 12 cells: mean(phi) = 0.0360744 gives
   // f Re = 55.441, -2.58 % from the continuum 56.908 (python3 SOR of the same 144 equations to
-  // 1e-16: 0.036074365, 55.44103; the anchor's RESULTS.md quotes its own 2-D check: 55.44). The 3-D run starts from that profile (inlet and interior) and is marched to a
+  // 1e-16: 0.036074365, 55.44103; the OpenFOAM anchor's own 2-D check gave 55.44). The 3-D run starts from that profile (inlet and interior) and is marched to a
   // steady state; its interior pressure gradient must give the discrete value to 1e-3. Re = 50
   // keeps the disturbance of the inlet cell (zero-gradient p there) short.
   const int n = 12;

@@ -94,7 +94,7 @@ TEST_CASE("wall closure converges at its order over 8 / 12 / 16 cells per Dh", "
   const double h12 = body_force_f_re(12, fluid::WallClosure::half_cell);
   const double h16 = body_force_f_re(16, fluid::WallClosure::half_cell);
   INFO("half cell: " << h8 << " " << h12 << " " << h16);
-  // cell-centred half-cell closure on the 2-D problem: -2.6 % at 12 cells (anchors/openfoam/RESULTS.md)
+  // cell-centred half-cell closure on the 2-D problem: -2.6 % at 12 cells (the OpenFOAM anchor's 2-D check)
   CHECK_THAT(h12 / ref - 1.0, WithinAbs(-0.026, 0.004));
   const auto gh = analysis::richardson_gci(h8, h12, h16, 1.0 / 8, 1.0 / 12, 1.0 / 16);
   CHECK_THAT(gh.extrapolated, WithinRel(ref, 5e-3));

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Grid over the duct-cavity scene: 9.5 N^3 fluid cells (anchors/openfoam/RESULTS.md: 4864 / 9500 /
+// Grid over the duct-cavity scene: 9.5 N^3 fluid cells (the OpenFOAM anchor's blockMesh: 4864 / 9500 /
 // 16416 for N = 8 / 10 / 12), cell location against a brute-force search over all cells, and the
 // non-cubic-grid error.
 #include <cfddem/fluid/grid.hpp>
