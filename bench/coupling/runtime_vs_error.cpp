@@ -130,19 +130,19 @@ int main(int argc, char** argv) {
   };
   for (double ddem : {2e-5, 1e-5, 5e-6}) {
     const auto [t, w] = timed([&] { return quiescent(height, 1e-3, ddem); }, repeat);
-    row("quiescent, DEM step", ddem, 1e-3, 0.25, t, w, "quiescent one-way (coupling step 1e-3 s)", "dt_dem_s", ddem);
+    row("quiescent, DEM step", ddem, 1e-3, 0.25, t, w, "quiescent one-way | DEM step swept (coupling step 1e-3 s)", "dt_dem_s", ddem);
   }
   for (double dfl : {2e-3, 1e-3, 5e-4, 2.5e-4, 1e-4}) {
     const auto [t, w] = timed([&] { return quiescent(height, dfl, 1e-5); }, repeat);
-    row("quiescent, coupling step", 1e-5, dfl, 0.25, t, w, "quiescent one-way (DEM step 1e-5 s)", "dt_coupling_s", dfl);
+    row("quiescent, coupling step", 1e-5, dfl, 0.25, t, w, "quiescent one-way | coupling step swept (DEM step 1e-5 s)", "dt_coupling_s", dfl);
   }
   if (grid) {
     for (double dpdx : {0.3, 0.5, 0.7, 0.9}) {
       long cells = 0;
       const auto [tu, wu] = timed([&] { return two_way<correction::None>(height, dpdx, 1e-3, &cells); }, 1);
-      row("two-way uncorrected, grid", 1e-5, 1e-3, dpdx, tu, wu, "two-way Piso uncorrected", "dp_over_dx", dpdx);
+      row("two-way uncorrected, grid", 1e-5, 1e-3, dpdx, tu, wu, "two-way Piso | uncorrected", "dp_over_dx", dpdx);
       const auto [tc, wc] = timed([&] { return two_way<correction::RegularisedStokeslet>(height, dpdx, 1e-3, &cells); }, 1);
-      row("two-way corrected, grid", 1e-5, 1e-3, dpdx, tc, wc, "two-way Piso regularised-Stokeslet corrected", "dp_over_dx",
+      row("two-way corrected, grid", 1e-5, 1e-3, dpdx, tc, wc, "two-way Piso | regularised-Stokeslet corrected", "dp_over_dx",
           dpdx);
       std::printf("%-28s %ld cells, 18.7 mm square column\n", "", cells);
     }
