@@ -15,3 +15,8 @@ add_executable(checks_cost_bench checks_cost_bench.cpp)
 cfddem_target(checks_cost_bench)
 target_include_directories(checks_cost_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/coupling)
 target_link_libraries(checks_cost_bench PRIVATE benchmark::benchmark)
+# What a coupled step costs with and without smoothing, and with a fluid at rest (docs/performance.md).
+add_executable(pay_only_bench pay_only_bench.cpp)
+cfddem_target(pay_only_bench)
+target_include_directories(pay_only_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/coupling)
+target_link_libraries(pay_only_bench PRIVATE benchmark::benchmark)

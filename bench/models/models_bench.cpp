@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 // Kernels of the fluid-particle models over 1e5 particles (items_per_second = particles/s):
 // drag laws, lift laws, void-fraction models (stencils + deposit), the Helmholtz smoothing solve,
-// and the zero-cost claim: ForceSet<drag> versus ForceSet<drag, NoOp> (run them side by side with
-// --benchmark_repetitions and --benchmark_enable_random_interleaving, compare medians).
+// and the zero-cost claims: ForceSet<drag> versus ForceSet<drag, NoOp> and versus the same drag loop
+// written by hand (run them side by side with --benchmark_repetitions and
+// --benchmark_enable_random_interleaving, compare medians; docs/performance.md).
 #include <cfddem/coupling/force_set.hpp>
 #include <cfddem/models.hpp>
 
@@ -152,6 +153,36 @@ using DragOnly = coupling::ForceSet<drag::KochHillLadd>;
 using DragNoOp = coupling::ForceSet<drag::KochHillLadd, force::NoOp>;
 BENCHMARK_TEMPLATE(BM_ForceSet, DragOnly);
 BENCHMARK_TEMPLATE(BM_ForceSet, DragNoOp);
+
+// What a user would write by hand for drag only: the same law, the same outputs (beta, a zero
+// explicit force), the same OpenMP loop; with the set's finiteness check (the same work as
+// BM_ForceSet<DragOnly>) and without it (the check's own cost).
+template <bool WithCheck>
+void BM_HandWrittenDrag(benchmark::State& state) {
+  const Inputs& in = inputs();
+  coupling::ParticleOutputs out;
+  const drag::KochHillLadd law{};
+  for (auto _ : state) {
+    out.beta.resize(n_particles);
+    out.force.resize(3, n_particles);
+#pragma omp parallel for schedule(static)
+    for (Index p = 0; p < n_particles; ++p) {
+      drag::DragInput di;
+      di.d = in.d[p];
+      di.u_r = in.u_r.col(p);
+      di.eps_f = in.eps[p];
+      out.beta[p] = law.beta(di);
+      out.force.col(p).setZero();
+    }
+    if constexpr (WithCheck) coupling::check_force_batch(out.beta, out.force, in.d, in.eps, in.u_r);
+    benchmark::DoNotOptimize(out.beta.data());
+    benchmark::DoNotOptimize(out.force.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * n_particles);
+}
+BENCHMARK_TEMPLATE(BM_HandWrittenDrag, true)->Name("BM_HandWrittenDrag/with_check");
+BENCHMARK_TEMPLATE(BM_HandWrittenDrag, false)->Name("BM_HandWrittenDrag/no_check");
 }  // namespace
 
 BENCHMARK_MAIN();
