@@ -27,5 +27,9 @@ if(CLI11_FOUND AND nlohmann_json_FOUND AND CFDDEM_BUILD_TESTS)
     add_test(NAME example_settling_sphere_restart
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_restart.py $<TARGET_FILE:settling_sphere>
                      ${CMAKE_CURRENT_BINARY_DIR}/restart_check)
+    # The headline plot's data (fall-time error against d/dx, both variants) and the three plots.
+    add_test(NAME example_settling_sphere_plots
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_plots.py $<TARGET_FILE:settling_sphere>
+                     ${CMAKE_CURRENT_BINARY_DIR}/plots_check)
   endif()
 endif()

@@ -16,7 +16,8 @@
 // program's own); --restart DIR/<tag>.ckpt continues that one coupled run (same configuration),
 // next to the ODE reference, and skips the other coupled runs and the drag table.
 // Outputs in DIR: summary.json, drag_table.csv, velocity_<name>.csv (time, distance, speed, 100 ms mean
-// speed), velocity.png and velocity_zoom.png (gnuplot), plot.gp.
+// speed), fall_time_error.csv (the two-way fall-time error against d/dx, uncorrected and corrected),
+// velocity.png, velocity_zoom.png and fall_time_error.png (gnuplot), plot.gp.
 #include <cfddem/coupling.hpp>
 #include <cfddem/dem/engine.hpp>
 #include <cfddem/fluid/cartesian/piso.hpp>
@@ -39,6 +40,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <string>
 #include <variant>
 #include <vector>
@@ -563,27 +565,79 @@ int main(int argc, char** argv) {
     }
     std::ofstream(out + "/summary.json") << summary.dump(2) << '\n';
 
+    // The headline: fall-time error against d/dx, uncorrected and corrected, with the quiescent and
+    // ODE lines (fall_time_error.csv holds the data of the plot).
+    {
+      std::ofstream fe(out + "/fall_time_error.csv");
+      fe << "dp_over_dx,uncorrected_error_pct,corrected_error_pct\n";
+      std::map<double, std::pair<double, double>> by_dpdx;
+      for (const auto& r : results) {
+        if (r.name.rfind("two_way", 0) != 0) continue;
+        auto& e = by_dpdx.try_emplace(r.dpdx, NAN, NAN).first->second;
+        (r.name == "two_way_uncorrected" ? e.first : e.second) = 100.0 * (r.m.fall_time / ode_fall - 1.0);
+      }
+      for (const auto& [dpdx, e] : by_dpdx) {
+        fe << dpdx << ',';
+        if (std::isfinite(e.first)) fe << e.first;
+        fe << ',';
+        if (std::isfinite(e.second)) fe << e.second;
+        fe << '\n';
+      }
+    }
     if (cfg["plot"].get<bool>()) {
       std::ofstream gp(out + "/plot.gp");
-      // full speed history, then the 100 ms window mean near the terminal speed
+      // One visual rule for every plot: the swept value (d/dx) sets the colour, the variant
+      // (uncorrected dashed, corrected solid) the line style; the ODE is the thick black reference and
+      // the quiescent fluid grey; keys outside the data.
+      const std::vector<std::string> palette = {"#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00",
+                                                "#56B4E9", "#882255", "#F0E442", "#117733", "#999933"};
+      std::map<double, std::string> colour_of;
+      for (const auto& r : results)
+        if (r.name.rfind("two_way", 0) == 0 && !colour_of.count(r.dpdx))
+          colour_of[r.dpdx] = palette[colour_of.size() % palette.size()];
+      auto style = [&](const Result& r) {
+        if (r.name == "ode") return std::string("lc rgb 'black' lw 3 dt 1");
+        if (r.name == "quiescent") return std::string("lc rgb '#777777' lw 2 dt 1");
+        return "lc rgb '" + colour_of[r.dpdx] + "' lw 1.5 dt " + (r.name == "two_way_uncorrected" ? "2" : "1");
+      };
+      auto title = [&](const Result& r) {
+        if (r.name == "ode" || r.name == "quiescent") return r.name;
+        char b[64];
+        std::snprintf(b, sizeof b, "d/dx %.2f %s", r.dpdx, r.name == "two_way_uncorrected" ? "uncorrected" : "corrected");
+        return std::string(b);
+      };
       std::string curves, means;
       for (std::size_t k = 0; k < results.size(); ++k) {
         const std::string file = "'" + out + "/velocity_" + tag(results[k]) + ".csv' every ::1 ";
-        curves += (k ? ", " : "") + file + "using 1:3 with lines title '" + tag(results[k]) + "'";
-        means += (k ? ", " : "") + file + "using 1:4 with lines lw 2 title '" + tag(results[k]) + "'";
+        curves += (k ? ", " : "") + file + "using 1:3 with lines " + style(results[k]) + " title '" + title(results[k]) + "'";
+        means += (k ? ", " : "") + file + "using 1:4 with lines " + style(results[k]) + " title '" + title(results[k]) + "'";
       }
       const double vt = results.front().m.terminal_velocity;
-      gp << "set terminal png size 1000,650 noenhanced\nset datafile separator ','\n"
-         << "set xlabel 'time [s]'\nset ylabel 'settling speed [m/s]'\nset key bottom right\nset grid\n"
+      double q_err = NAN;
+      for (const auto& r : results)
+        if (r.name == "quiescent") q_err = 100.0 * (r.m.fall_time / ode_fall - 1.0);
+      gp << "set terminal pngcairo size 1100,600 noenhanced font ',11'\nset datafile separator ','\n"
+         << "set key outside right top vertical\nset grid\n"
+         << "set xlabel 'time [s]'\nset ylabel 'settling speed [m/s]'\n"
          << "set output '" << out << "/velocity.png'\n"
          << "set title 'settling sphere d = " << s.d * 1e3 << " mm: speed against time'\nplot " << curves << '\n'
          << "set output '" << out << "/velocity_zoom.png'\nset yrange [" << 0.98 * vt << ":" << 1.02 * vt << "]\n"
-         << "set title 'near the terminal speed, mean over 100 ms (ODE " << vt << " m/s)'\nplot " << means << '\n';
+         << "set title 'near the terminal speed, mean over 100 ms (ODE " << vt << " m/s)'\nplot " << means << '\n'
+         << "set output '" << out << "/fall_time_error.png'\nset autoscale y\nset xrange [0:1]\n"
+         << "set xlabel 'd / dx [-]'\nset ylabel 'fall-time error against the ODE [%]'\n"
+         << "set title 'settling sphere d = " << s.d * 1e3 << " mm: fall-time error against the grid'\n"
+         << "plot 0 with lines lc rgb 'black' lw 3 title 'ODE (reference)', "
+         << (std::isfinite(q_err) ? std::to_string(q_err) : std::string("NaN"))
+         << " with lines lc rgb '#777777' lw 2 title 'quiescent fluid (one-way)', '" << out
+         << "/fall_time_error.csv' every ::1 using 1:2 with linespoints lc rgb '#D55E00' dt 2 lw 2 pt 7 title "
+            "'two-way uncorrected', '' every ::1 using 1:3 with linespoints lc rgb '#0072B2' dt 1 lw 2 pt 5 title "
+            "'two-way corrected'\n";
       gp.close();
       if (std::system(("gnuplot '" + out + "/plot.gp' 2>/dev/null").c_str()) != 0)
         std::fprintf(stderr, "settling_sphere: gnuplot not available; %s/plot.gp kept for later\n", out.c_str());
     }
-    std::printf("\nwrote %s/summary.json%s, velocity_*.csv, velocity.png, velocity_zoom.png\n", out.c_str(),
+    std::printf("\nwrote %s/summary.json%s, velocity_*.csv, fall_time_error.csv, velocity.png, velocity_zoom.png, "
+                "fall_time_error.png\n", out.c_str(),
                 cfg["drag_table"].get<bool>() ? ", drag_table.csv" : "");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s\n", e.what());
