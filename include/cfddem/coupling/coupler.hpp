@@ -292,6 +292,10 @@ class Coupler {
                               " smoothing");
     }
     t_ = static_cast<double>(fluid_.time());
+    // pay only for what the force models read: the fluid skips the derived fields no model queries
+    if constexpr (fluid::DerivedQuerySelection<Fluid>)
+      fluid_.set_derived_queries(fluid::DerivedQueries{Forces::needs_vorticity, Forces::needs_fluid_acceleration,
+                                                       Forces::needs_viscous_stress});
     if (p_.history) {
       force::BassetHistory::Params hp;
       hp.dt = p_.dt_fluid;

@@ -81,6 +81,21 @@ concept CellLocation = requires(const F cf, const Vec3& x) {
   { cf.locate(x) } -> std::same_as<Index>;
 };
 
+/// Which derived fields of the velocity a fluid keeps up to date for its optional queries
+/// (vorticity_at, acceleration_at, viscous_stress_divergence_at). All on by default; the coupler
+/// switches off those that no force model reads (DerivedQuerySelection), so a scene pays only for
+/// what it uses. A query of a field switched off returns NaN (never a stale value), which the
+/// coupler's finiteness checks would report.
+struct DerivedQueries {
+  bool vorticity = true;     ///< vorticity_at
+  bool acceleration = true;  ///< acceleration_at (DU/Dt)
+  bool laplacian = true;     ///< viscous_stress_divergence_at (nu lap U)
+  [[nodiscard]] bool any() const noexcept { return vorticity || acceleration || laplacian; }
+};
+/// Optional: a fluid that can skip the derived fields nobody reads (fluid::Piso, fluid::CollocatedPiso).
+template <class F>
+concept DerivedQuerySelection = requires(F f, const DerivedQueries& q) { f.set_derived_queries(q); };
+
 /// What the fluid's pressure holds, declared by the fluid as
 ///   static constexpr bool pressure_includes_hydrostatic = ...;
 /// true: p contains the hydrostatic head (the fluid carries gravity, at rest grad p = g), so the

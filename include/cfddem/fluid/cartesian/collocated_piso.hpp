@@ -69,6 +69,7 @@
 #include <cfddem/fluid/cartesian/piso.hpp>
 #include <cfddem/fluid/cartesian/padded_field.hpp>
 #include <cfddem/fluid/cartesian/pressure_solve.hpp>
+#include <cfddem/fluid/cartesian/velocity_derivatives.hpp>
 #include <cfddem/fluid/concepts.hpp>
 #include <cfddem/fluid/grid.hpp>
 #include <cfddem/fluid/inlet_profile.hpp>
@@ -179,6 +180,14 @@ class CollocatedPiso {
   /// nu lap U at x [m/s^2] (fluid::ViscousStressQuery): 7-point Laplacian of the cell-centred U with
   /// the ghost values (mirrored at walls: the half-cell closure the solver itself uses), trilinear.
   [[nodiscard]] Vec3 viscous_stress_divergence_at(const Vec3& x) const noexcept { return prm_.nu * trilinear(query(lapu_), x); }
+  /// Keeps only the derived fields @p q asks for (fluid::DerivedQueries; the coupler calls it with
+  /// what its force models read); the others read NaN from now on.
+  void set_derived_queries(const DerivedQueries& q) {
+    derived_ = q;
+    poison_unused(derived_, vort_, dudt_, lapu_);
+    query_state_.ready.store(false, std::memory_order_release);  // recomputed on the next query
+  }
+  [[nodiscard]] const DerivedQueries& derived_queries() const noexcept { return derived_; }
   [[nodiscard]] double density() const noexcept { return prm_.rho; }
   [[nodiscard]] double viscosity() const noexcept { return prm_.nu; }
   [[nodiscard]] std::span<double> void_fraction() noexcept { return eps_; }
@@ -1127,32 +1136,20 @@ class CollocatedPiso {
     }
     fill_ghosts(uc_, true);
     fill_ghosts(gq_, false);
+    if (!derived_.any()) return;  // no query reads them (set_derived_queries)
+    const auto padded = [this](Index i, Index j, Index k) { return pad(i, j, k); };
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static) if(m_ >= parallel_min_work)
 #endif
     for (Index q = 0; q < m_; ++q) {
       const auto a = grid_.ijk(cells_[static_cast<std::size_t>(q)]);
       const Index pc = pad(a[0], a[1], a[2]);
-      Eigen::Matrix3d g;  // g(i, j) = d U_i / d x_j
-      Vec3 lap = Vec3::Zero();
-      for (int j = 0; j < 3; ++j) {
-        std::array<Index, 3> lo = a, hi = a;
-        lo[static_cast<std::size_t>(j)] -= 1;
-        hi[static_cast<std::size_t>(j)] += 1;
-        const Vec3 uh = uc_.col(pad(hi[0], hi[1], hi[2])), ul = uc_.col(pad(lo[0], lo[1], lo[2]));
-        g.col(j) = (uh - ul) / (2.0 * h);
-        lap += (uh - 2.0 * Vec3(uc_.col(pc)) + ul) / (h * h);
-      }
-      vort_.col(pc) = Vec3(g(2, 1) - g(1, 2), g(0, 2) - g(2, 0), g(1, 0) - g(0, 1));
-      lapu_.col(pc) = lap;
-      const Vec3 u = uc_.col(pc);
-      Vec3 acc = g * u;
-      if (dt > 0.0) acc += (u - Vec3(u_old_.col(q))) / dt;  // U^old: the previous step's cell value
-      dudt_.col(pc) = acc;
+      // U^old: the previous step's cell value
+      velocity_derivatives_at(a, pc, uc_, u_old_.col(q), h, dt, derived_, padded, vort_, dudt_, lapu_);
     }
-    fill_ghosts(vort_, false);
-    fill_ghosts(dudt_, false);
-    fill_ghosts(lapu_, false);
+    if (derived_.vorticity) fill_ghosts(vort_, false);
+    if (derived_.acceleration) fill_ghosts(dudt_, false);
+    if (derived_.laplacian) fill_ghosts(lapu_, false);
   }
 
   /// The ghost layer of the query fields (padded_field.hpp, as in Piso): the inlet value behind a
@@ -1217,6 +1214,7 @@ class CollocatedPiso {
   /// The query fields (padded, with ghosts), computed lazily (update_cell_fields, query).
   mutable Vec3Field uc_, gq_, vort_, dudt_, lapu_;
   double query_dt_ = 0.0;
+  DerivedQueries derived_{};  ///< the derived query fields kept up to date
   bool gradp_current_ = false;  ///< gradp_ is the Gauss gradient of the present p_
   double rate_ = 0.0;           ///< max_cell_rate() of the present phi_ when rate_valid_
   bool rate_valid_ = false;

@@ -32,6 +32,7 @@
 #include <cfddem/fluid/boundary.hpp>
 #include <cfddem/fluid/cartesian/padded_field.hpp>
 #include <cfddem/fluid/cartesian/van_leer.hpp>
+#include <cfddem/fluid/cartesian/velocity_derivatives.hpp>
 #include <cfddem/fluid/cartesian/pressure_solve.hpp>
 #include <cfddem/fluid/concepts.hpp>
 #include <cfddem/fluid/grid.hpp>
@@ -151,6 +152,14 @@ class Piso {
   /// nu lap U at x [m/s^2] (fluid::ViscousStressQuery): 7-point Laplacian of the cell-centred U with
   /// the ghost values (mirrored at walls, i.e. the half-cell closure there), trilinear.
   [[nodiscard]] Vec3 viscous_stress_divergence_at(const Vec3& x) const noexcept { return prm_.nu * trilinear(lapu_, x); }
+  /// Keeps only the derived fields @p q asks for (fluid::DerivedQueries; the coupler calls it with
+  /// what its force models read); the others read NaN from now on.
+  void set_derived_queries(const DerivedQueries& q) {
+    derived_ = q;
+    poison_unused(derived_, vort_, dudt_, lapu_);
+    update_derived_fields();  // the fields switched on are valid at once
+  }
+  [[nodiscard]] const DerivedQueries& derived_queries() const noexcept { return derived_; }
   [[nodiscard]] double density() const noexcept { return prm_.rho; }
   [[nodiscard]] double viscosity() const noexcept { return prm_.nu; }
   [[nodiscard]] std::span<double> void_fraction() noexcept { return eps_; }
@@ -953,6 +962,17 @@ class Piso {
     }
     fill_ghosts(uc_, true);
     fill_ghosts(gradp_, false);
+    derived_dt_ = dt;
+    update_derived_fields();
+    (void)n;
+  }
+  /// Vorticity, DU/Dt and nu lap U from uc_ (and uc_old_ over the last step's dt), those that
+  /// derived_ asks for (velocity_derivatives.hpp).
+  void update_derived_fields() {
+    if (!derived_.any()) return;  // no query reads them (set_derived_queries)
+    const double h = grid_.cell_size(), dt = derived_dt_;
+    const Index nc = grid_.size();
+    const auto padded = [this](Index i, Index j, Index k) { return pad(i, j, k); };
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static) if(static_cast<Index>(nc) >= parallel_min_work)
 #endif
@@ -960,27 +980,11 @@ class Piso {
       if (!grid_.is_fluid(c)) continue;
       const auto a = grid_.ijk(c);
       const Index pc = pad(a[0], a[1], a[2]);
-      Eigen::Matrix3d g;  // g(i, j) = d U_i / d x_j
-      Vec3 lap = Vec3::Zero();
-      for (int j = 0; j < 3; ++j) {
-        std::array<Index, 3> lo = a, hi = a;
-        lo[static_cast<std::size_t>(j)] -= 1;
-        hi[static_cast<std::size_t>(j)] += 1;
-        const Vec3 uh = uc_.col(pad(hi[0], hi[1], hi[2])), ul = uc_.col(pad(lo[0], lo[1], lo[2]));
-        g.col(j) = (uh - ul) / (2.0 * h);
-        lap += (uh - 2.0 * Vec3(uc_.col(pc)) + ul) / (h * h);
-      }
-      lapu_.col(pc) = lap;
-      vort_.col(pc) = Vec3(g(2, 1) - g(1, 2), g(0, 2) - g(2, 0), g(1, 0) - g(0, 1));
-      const Vec3 u = uc_.col(pc);
-      Vec3 acc = g * u;
-      if (dt > 0.0) acc += (u - Vec3(uc_old_.col(pc))) / dt;
-      dudt_.col(pc) = acc;
+      velocity_derivatives_at(a, pc, uc_, uc_old_.col(pc), h, dt, derived_, padded, vort_, dudt_, lapu_);
     }
-    fill_ghosts(vort_, false);
-    fill_ghosts(dudt_, false);
-    fill_ghosts(lapu_, false);
-    (void)n;
+    if (derived_.vorticity) fill_ghosts(vort_, false);
+    if (derived_.acceleration) fill_ghosts(dudt_, false);
+    if (derived_.laplacian) fill_ghosts(lapu_, false);
   }
 
   /// The ghost layer of the query fields (padded_field.hpp): the inlet value behind a fluid cell
@@ -1031,6 +1035,8 @@ class Piso {
   std::vector<double> rhs_, pc_;
 
   Vec3Field uc_, uc_old_, gradp_, vort_, dudt_, lapu_;
+  DerivedQueries derived_{};  ///< the derived query fields kept up to date
+  double derived_dt_ = 0.0;   ///< the dt of the last update_cell_fields (DU/Dt's time term)
   GhostLayer ghosts_;
 };
 
