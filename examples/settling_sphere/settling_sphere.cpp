@@ -7,7 +7,7 @@
 //   two_way_corrected    the same with correction::RegularisedStokeslet
 // plus a table of every drag law with and without virtual mass and history force (ODE and quiescent).
 // With --dem liggghts the quiescent and two-way runs use dem::Liggghts (LIGGGHTS 3.8, docs/liggghts.md)
-// instead of dem::Engine; the drag table stays on dem::Engine (LIGGGHTS' coupling fix has no added mass).
+// instead of dem::Engine; the drag table (a comparison of force laws) stays on dem::Engine.
 //
 // Usage: settling_sphere [--out DIR] [--config FILE.json] [--dem engine|liggghts] [--checkpoint-every T]
 //                        [--restart FILE] [key=value ...]                 (--help lists the keys)

@@ -255,3 +255,63 @@ TEST_CASE("dem::Liggghts: coupled settling sphere (one-way, still water) as with
   CHECK_THAT(m_lg.terminal_velocity, WithinRel(m_ode.terminal_velocity, 1e-6));
   CHECK_THAT(m_lg.fall_time, WithinRel(m_ode.fall_time, 1e-3));
 }
+
+namespace {
+/// Sets every particle's added-mass coefficient X = m_add / m to @p x.
+template <class E>
+void set_added_mass(E& e, double x) {
+  e.added_mass_coefficient().setConstant(e.particle_count(), x);
+}
+}  // namespace
+
+TEST_CASE("dem::Liggghts: a uniform added-mass ratio is LIGGGHTS' CAddRhoFluid, as dem::Engine's X", "[liggghts]") {
+  // A sphere in vacuum under gravity only, X = m_add / m set in added_mass_coefficient(): the whole
+  // force (here m g) is divided by m (1 + X), so dv/dt = g / (1 + X) and, velocity Verlet being exact
+  // for a constant acceleration, after t: v = g t / (1 + X). Hand values (g = 9.81 m/s^2, 10 ms
+  // per phase): X = 0.4: v1 = 0.0981 / 1.4 = 0.070071428571 m/s; then X = 0: v2 = v1 + 0.0981 =
+  // 0.168171428571 m/s; then X = 1: v3 = v2 + 0.0981 / 2 = 0.217221428571 m/s. The drop over the
+  // three phases: y0 - y = 0.5 g T^2 / 1.4 + v1 T + 0.5 g T^2 + v2 T + 0.5 g T^2 / 2 with T = 0.01 s:
+  // 3.5036e-4 + 7.0071e-4 + 4.905e-4 + 1.68171e-3 + 2.4525e-4 = 3.46854e-3 m.
+  const auto scene = box(Vec3(-0.01, 0.0, -0.01), Vec3(0.01, 0.05, 0.01));
+  const double g = 9.81, dt = 4e-6, T = 0.01, y0 = 0.04;
+  const auto m = anchor_materials(0.69);
+  auto p = anchor_params(dt, Vec3(0.0, -g, 0.0));
+  p.expected_impact_speed = 1.0;
+  dem::Liggghts<> lg(scene, m, p);
+  auto en = liggghts_law_engine<rolling::None>(scene, m, p);
+  lg.add_particle(0, r_p, Vec3(0.0, y0, 0.0));
+  en.add_particle(0, r_p, Vec3(0.0, y0, 0.0));
+  const double v_hand[3] = {0.070071428571429, 0.168171428571429, 0.217221428571429};
+  const double x_add[3] = {0.4, 0.0, 1.0};
+  for (int k = 0; k < 3; ++k) {
+    CAPTURE(k, x_add[k]);
+    set_added_mass(lg, x_add[k]);
+    set_added_mass(en, x_add[k]);
+    lg.step(static_cast<int>(std::lround(T / dt)));
+    en.step(static_cast<int>(std::lround(T / dt)));
+    CHECK(lg.applied_added_mass_ratio() == x_add[k]);
+    CHECK_THAT(-lg.velocities()(1, 0), WithinRel(v_hand[k], 1e-10));
+    CHECK_THAT(-en.velocities()(1, 0), WithinRel(v_hand[k], 1e-10));
+  }
+  CHECK_THAT(y0 - lg.positions()(1, 0), WithinRel(3.46854e-3, 1e-5));
+  CHECK_THAT(lg.positions()(1, 0), WithinAbs(en.positions()(1, 0), 1e-14));
+
+  // A second sphere: X differing by round-off (1e-15 relative, as from separate volumes and masses)
+  // is the same ratio; a physically different one is refused, naming both particles and values, and
+  // the instance stays usable.
+  const auto b = lg.add_particle(0, r_p, Vec3(0.005, y0, 0.0));
+  lg.added_mass_coefficient() << 0.2, 0.2 * (1.0 + 1e-15);
+  lg.step(10);
+  CHECK(lg.applied_added_mass_ratio() == 0.2);
+  lg.added_mass_coefficient() << 0.2, 0.4;
+  REQUIRE_THROWS_AS(lg.step(10), InvalidArgument);
+  REQUIRE_THROWS_WITH(lg.step(10), Contains("particle " + std::to_string(b) + " = 0.4") &&
+                                       Contains("differs from particle 0's 0.2") &&
+                                       Contains("one added-mass ratio") && Contains("dem_added_mass_ratio"));
+  lg.added_mass_coefficient() << -0.1, -0.1;
+  REQUIRE_THROWS_WITH(lg.step(10), Contains("out of range [0, inf)"));
+  set_added_mass(lg, 0.0);
+  lg.step(10);
+  CHECK(lg.applied_added_mass_ratio() == 0.0);
+  CHECK(lg.particle_count() == 2);
+}

@@ -29,9 +29,10 @@
 /// Differences from dem::Engine (measured in tests/dem/liggghts_test.cpp and docs/liggghts.md): with
 /// HertzMindlin::Params::liggghts() dem::Engine gives the same collisions, CDT rolling and coupled
 /// settling to round-off. Here outlet deletion happens after each step(n) call (dem::Engine: every
-/// step); the coupling torque and the added-mass coefficient are not supported (couple/cfd/force/
-/// implicit in 3.8 applies neither outside its Crank-Nicolson mode), so step() refuses non-zero
-/// values; scene planes must be axis-aligned (LIGGGHTS primitives).
+/// step); the coupling torque is not supported (couple/cfd/force/implicit in 3.8 applies none), so
+/// step() refuses a non-zero one; the added-mass coefficient X must be the same for every particle
+/// (LIGGGHTS' `fix nve/sphere update CAddRhoFluid X` is one global value; step() applies it and
+/// refuses a non-uniform X); scene planes must be axis-aligned (LIGGGHTS primitives).
 #pragma once
 
 #include <cfddem/core/error.hpp>
@@ -63,6 +64,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <numeric>
 #include <span>
@@ -275,17 +277,19 @@ class Liggghts {
 
   // ---- time stepping (rank 0) ----
 
-  /// Advances @p n steps: hands the coupling arrays to LIGGGHTS, `run n`, deletes particles past
-  /// outlet faces, gathers the new state. Throws InvalidArgument on a coupling torque or added-mass
-  /// coefficient other than zero, NumericalError (with LIGGGHTS' message) when the run fails.
+  /// Advances @p n steps: hands the coupling arrays to LIGGGHTS (the added-mass ratio, when it
+  /// changed, as the integration fix), `run n`, deletes particles past outlet faces, gathers the new
+  /// state. Throws InvalidArgument on a non-zero coupling torque or a non-uniform added-mass
+  /// coefficient, NumericalError (with LIGGGHTS' message) when the run fails.
   void step(int n = 1) {
     root_only_("step");
     if (n <= 0) return;
-    check_coupling_supported_();
+    const double x_add = check_coupling_supported_();
     const Index before = particle_count();
     guarded_("step", [&] {
       using Clock = std::chrono::steady_clock;
       const auto t0 = Clock::now();
+      apply_added_mass_(x_add);
       scatter_coupling_();
       const auto t1 = Clock::now();
       // As CFDEMcoupling's runLiggghts: `pre no` unless the atoms changed since the last run (a full
@@ -362,8 +366,17 @@ class Liggghts {
   [[nodiscard]] Vec3Field& coupling_force() noexcept { return fc_; }
   /// Must stay zero (step() refuses other values; see the file comment).
   [[nodiscard]] Vec3Field& coupling_torque() noexcept { return tc_; }
-  /// Must stay zero (step() refuses other values; see the file comment).
+  /// X = m_add / m: the same value for every particle (within added_mass_tolerance), applied as
+  /// LIGGGHTS' global `CAddRhoFluid`; step() refuses a non-uniform X.
   [[nodiscard]] ScalarField& added_mass_coefficient() noexcept { return xa_; }
+  /// The added-mass ratio the integration fix uses now (`fix nve/sphere update CAddRhoFluid`).
+  [[nodiscard]] double applied_added_mass_ratio() const noexcept { return applied_xa_; }
+
+  /// "The same X": |X_i - X_0| <= added_mass_tolerance (1 + X_0), i.e. the inertias m (1 + X) agree
+  /// to 1e-12 relative. The coupler computes each X = m_add / m from the particle's own volume and
+  /// mass, so one ratio arrives with a few ulps (1e-16) of scatter; a physical difference (another
+  /// density or fluid) is orders of magnitude larger. The particle with the lowest id sets the value.
+  static constexpr double added_mass_tolerance = 1e-12;
 
  private:
   // One gathered atom: id, LIGGGHTS tag, type, x, v, omega, radius, mass.
@@ -393,6 +406,7 @@ class Liggghts {
   std::string last_command_;
   std::string failure_;
   double time_ = 0.0;
+  double applied_xa_ = 0.0;  ///< CAddRhoFluid of the integration fix (0: plain nve/sphere)
   double exchange_seconds_ = 0.0, run_seconds_ = 0.0;
   std::int64_t steps_ = 0, deleted_ = 0, next_id_ = 0;
 
@@ -681,26 +695,50 @@ class Liggghts {
     setup_needed_ = true;
   }
 
-  void check_coupling_supported_() const {
+  /// Checks the coupling arrays; returns the uniform added-mass ratio X (the applied one when there
+  /// are no particles).
+  [[nodiscard]] double check_coupling_supported_() const {
     const Index n = particle_count();
     require(beta_.size() == n && uf_.cols() == n && fc_.cols() == n && tc_.cols() == n && xa_.size() == n,
             "Liggghts::step", "the coupling arrays must hold particle_count() entries");
+    const double x0 = n > 0 ? xa_[0] : applied_xa_;
+    if (!(std::isfinite(x0) && x0 >= 0.0))
+      throw InvalidArgument("Liggghts::step: added_mass_coefficient of particle " + std::to_string(ids_[0]) + " = " +
+                            cfddem::detail::format_value(x0) + " out of range [0, inf) (X = m_add / m, an added mass)");
     for (Index i = 0; i < n; ++i) {
       if (tc_.col(i).squaredNorm() != 0.0)
         throw InvalidArgument("Liggghts::step: coupling_torque of particle " + std::to_string(ids_[static_cast<std::size_t>(i)]) +
                               " = " + cfddem::detail::format_vec(tc_.col(i)) +
                               " N m; LIGGGHTS 3.8's couple/cfd/force/implicit applies no torque (use dem::Engine "
                               "for force sets with torques)");
-      if (xa_[i] != 0.0)
-        throw InvalidArgument("Liggghts::step: added_mass_coefficient of particle " +
-                              std::to_string(ids_[static_cast<std::size_t>(i)]) + " = " +
-                              cfddem::detail::format_value(xa_[i]) +
-                              "; LIGGGHTS 3.8's couple/cfd/force/implicit has no per-particle added mass (use "
-                              "dem::Engine for force sets with virtual mass)");
+      if (!(std::abs(xa_[i] - x0) <= added_mass_tolerance * (1.0 + x0)))
+        throw InvalidArgument(
+            "Liggghts::step: added_mass_coefficient of particle " + std::to_string(ids_[static_cast<std::size_t>(i)]) +
+            " = " + cfddem::detail::format_value(xa_[i]) + " differs from particle " + std::to_string(ids_[0]) + "'s " +
+            cfddem::detail::format_value(x0) +
+            " (tolerance 1e-12 of 1 + X); LIGGGHTS integrates one added-mass ratio for all particles (fix nve/sphere "
+            "update CAddRhoFluid X), so X must be uniform: set a uniform ratio (coupling::CouplerParams::"
+            "dem_added_mass_ratio >= 0; duct_cavity's dem_added_mass_ratio entry) or use dem::Engine");
       if (!(std::isfinite(beta_[i]) && uf_.col(i).allFinite() && fc_.col(i).allFinite()))
         throw NumericalError("Liggghts::step: non-finite coupling data for particle " +
                              std::to_string(ids_[static_cast<std::size_t>(i)]) + " (" + dem::detail::step_time(steps_, time_) + ")");
     }
+    return x0;
+  }
+
+  /// Redefines the integration fix when the added-mass ratio changed (beyond added_mass_tolerance).
+  /// `fix nve/sphere update CAddRhoFluid X` divides the whole force by m (1 + X) in both half kicks
+  /// (LIGGGHTS' fix_nve_sphere.cpp), as dem::Engine does. A fix with an existing ID and the same
+  /// style replaces the old one in its slot (Modify::add_fix); the new fix's init() (its dt factors)
+  /// runs only in a full set-up, so the next run does one.
+  void apply_added_mass_(double x) {
+    if (std::abs(x - applied_xa_) <= added_mass_tolerance * (1.0 + applied_xa_)) return;
+    char value[32];
+    std::snprintf(value, sizeof value, "%.17g", x);  // round-trips the double through LIGGGHTS' atof
+    command_(x == 0.0 ? std::string("fix cfddem_integrate all nve/sphere")
+                      : std::string("fix cfddem_integrate all nve/sphere update CAddRhoFluid ") + value);
+    applied_xa_ = x;
+    setup_needed_ = true;
   }
 
   [[nodiscard]] TimeStepLimits compute_limits_(const std::vector<double>& min_r) const {
