@@ -6,6 +6,11 @@ if(nlohmann_json_FOUND)
   add_executable(duct_cavity duct_cavity.cpp)
   cfddem_target(duct_cavity)
   target_link_libraries(duct_cavity PRIVATE nlohmann_json::nlohmann_json)
+  if(TARGET cfddem::liggghts)  # --dem liggghts: the dem::Liggghts couplers in their own translation unit
+    target_sources(duct_cavity PRIVATE duct_cavity_liggghts.cpp)
+    target_link_libraries(duct_cavity PRIVATE cfddem::liggghts)
+    target_compile_definitions(duct_cavity PRIVATE CFDDEM_WITH_LIGGGHTS)
+  endif()
 else()
   message(STATUS "duct_cavity: nlohmann_json not found, example skipped (bash scripts/install-deps.sh)")
 endif()
@@ -57,8 +62,25 @@ particles=100 fill_rounds=1 fill_settle_time=0.05 cells_per_dh=4 max_time=0.02 o
              COMMAND sh -c "${Python3_EXECUTABLE} ${dc}/make_test_bed.py bed_ck.csv && \
 ${Python3_EXECUTABLE} ${dc}/check_checkpoint.py $<TARGET_FILE:duct_cavity> bed_ck.csv run_ck ${reduced} plots=false smoothing=true"
              WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    # --dem liggghts (docs/liggghts.md) on the bed test's bed, the study's parametric case Re 1000, chi 2.5
+    # (e = 0.69: the validation configuration's e = 0.05 is outside LIGGGHTS' 0.05 < e <= 1), 0.05 s,
+    # under mpirun -np 2 (the Open MPI settings of dem_liggghts_mpi_test), one OpenMP thread on rank 0:
+    # outputs complete (no checkpoint), then against dem::Engine with LIGGGHTS' law on the same case.
+    if(TARGET cfddem::liggghts AND MPIEXEC_EXECUTABLE)
+      set(lg_case "--run re=1000,chi=2.5 --bed bed_lg.csv max_time=0.05 ${reduced} threads=1")
+      add_test(NAME example_duct_cavity_liggghts
+               COMMAND sh -c "${Python3_EXECUTABLE} ${dc}/make_test_bed.py bed_lg.csv && \
+${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${MPIEXEC_PREFLAGS} $<TARGET_FILE:duct_cavity> --dem liggghts --out run_lg ${lg_case} \
+2>/dev/null >/dev/null && ${Python3_EXECUTABLE} ${dc}/check_run.py run_lg --dem liggghts && \
+$<TARGET_FILE:duct_cavity> --dem engine --out run_lg_engine ${lg_case} contact_law=liggghts 2>/dev/null >/dev/null && \
+${Python3_EXECUTABLE} ${dc}/check_run.py run_lg_engine && ${Python3_EXECUTABLE} ${dc}/check_dem_compare.py run_lg run_lg_engine"
+               WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+      set_tests_properties(example_duct_cavity_liggghts PROPERTIES PROCESSORS 2 ENVIRONMENT
+        "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_hwloc_base_binding_policy=none;OMPI_MCA_mpi_yield_when_idle=1")
+    endif()
     add_test(NAME example_duct_cavity_bad_input
              COMMAND ${Python3_EXECUTABLE} ${dc}/check_bad_input.py $<TARGET_FILE:duct_cavity> bad_input
+                     $<$<TARGET_EXISTS:cfddem::liggghts>:--with-liggghts>
              WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   endif()
 endif()

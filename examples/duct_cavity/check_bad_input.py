@@ -2,7 +2,9 @@
 # SPDX-License-Identifier: MIT
 """Bad input to duct_cavity (ctest example_duct_cavity_bad_input): every case must exit non-zero with
 a message naming the entry, file line or bead, and write nothing (the output folder is not created).
-Usage: check_bad_input.py PATH/TO/duct_cavity SCRATCH_DIR
+Usage: check_bad_input.py PATH/TO/duct_cavity SCRATCH_DIR [--with-liggghts]
+(--with-liggghts: the program was built with LIGGGHTS; the --dem liggghts refusals are checked, and
+otherwise that --dem liggghts says the build has no LIGGGHTS.)
 """
 import os
 import shutil
@@ -10,6 +12,7 @@ import subprocess
 import sys
 
 exe, scratch = sys.argv[1], sys.argv[2]
+with_liggghts = "--with-liggghts" in sys.argv[3:]
 shutil.rmtree(scratch, ignore_errors=True)
 os.makedirs(scratch)
 r = 0.7e-3
@@ -51,6 +54,18 @@ cases = [
     (["diameter_distribution=uniform", "diameter_min=0.002", "diameter_max=0.001"], "UniformSize: d_max = 0.001 m"),
     (["diameter_distribution=lognormal"], "is not one of: single, uniform, truncated_normal"),
 ]
+cases.append((["--dem", "liggghts3"], "--dem liggghts3 is not engine or liggghts"))
+if with_liggghts:  # what dem::Liggghts cannot do, refused before anything is written
+    lg = ["--dem", "liggghts", "--run", "re=1000,chi=2.5"]
+    cases += [
+        (lg + ["--checkpoint-every", "0.1"], "--checkpoint-every needs --dem engine"),
+        (lg + ["--restart", "x.ckpt"], "--restart needs --dem engine"),
+        (lg + ["sleep_speed=0.001"], "sleep_speed = 0.001 m/s: resting beads are dem::Engine's"),
+        (lg + ["contact_law=calibrated"], "contact_law = calibrated is dem::Engine's default law"),
+        (["--dem", "liggghts"], "restitution_pp = 0.05 out of LIGGGHTS 3.8's range (0.05, 1]"),
+    ]
+else:
+    cases.append((["--dem", "liggghts"], "this build has no LIGGGHTS"))
 failed = 0
 for k, (args, expect) in enumerate(cases):
     out = os.path.join(scratch, f"out_{k}")

@@ -3,6 +3,7 @@
 """Checks a duct_cavity run folder (ctest example_duct_cavity_*).
 
   check_run.py DIR [--same-as DIR2] [--momentum-tol TOL] [--allow-null-incline] [--uniform-diameters LO HI]
+               [--dem engine|liggghts]
 
 DIR: summary.json has exactly the documented fields, all finite; no bead lost except through the
 outlet (beads at the end + left = inserted); no bead centre outside the fluid domain or inside a
@@ -13,6 +14,8 @@ flank behind the block (a flat partial fill) has no incline; summary.json then h
 --uniform-diameters LO HI: the start bed's diameters [m] lie in [LO, HI], their mean is within 5
 standard errors of (LO + HI) / 2 and their standard deviation within 15 % of (HI - LO) / sqrt(12)
 (the uniform distribution's; the sample's sd has a relative standard error of about 1 / sqrt(2.5 n)).
+--dem liggghts: the run was on dem::Liggghts (summary "dem"), which writes no checkpoint (the
+checkpoint entry is empty, checkpoint.ckpt not required); default engine.
 """
 import csv
 import json
@@ -20,7 +23,7 @@ import math
 import os
 import sys
 
-FIELDS = ["configuration", "re", "chi", "H_star_floor", "H_star_cavity_bottom", "peak_z_over_dh", "incline_deg",
+FIELDS = ["configuration", "dem", "re", "chi", "H_star_floor", "H_star_cavity_bottom", "peak_z_over_dh", "incline_deg",
           "n_res", "n_p0", "n_res_over_n0", "f_over_f0", "f0_re", "particles_inserted", "particles_left",
           "physical_time_s", "wall_time_s", "wall_time_share", "steady", "ended_by", "model_validity",
           "restarted_from", "checkpoint"]
@@ -39,8 +42,10 @@ def load(d):
         return json.load(f)
 
 
-def check(d, momentum_tol, allow_null_incline=False):
+def check(d, momentum_tol, allow_null_incline=False, dem="engine"):
     for name in OUTPUTS:
+        if name == "checkpoint.ckpt" and dem == "liggghts":
+            continue
         if not os.path.isfile(os.path.join(d, name)) or os.path.getsize(os.path.join(d, name)) == 0:
             fail(f"{d}/{name} missing or empty")
     s = load(d)
@@ -59,9 +64,20 @@ def check(d, momentum_tol, allow_null_incline=False):
             continue
         elif k == "restarted_from":  # null, or the checkpoint the run continued
             continue
-        elif k == "checkpoint":  # written at the end of the run at least
-            if not (isinstance(v["bytes"], int) and v["bytes"] > 0 and v["writes"] >= 1 and v["write_time_s"] >= 0):
+        elif k == "checkpoint":  # written at the end of the run at least (dem::Liggghts: never)
+            if dem == "liggghts":
+                if not (v["bytes"] is None and v["file"] is None and v["writes"] == 0):
+                    fail(f"checkpoint entry {v} of a dem::Liggghts run is not empty")
+            elif not (isinstance(v["bytes"], int) and v["bytes"] > 0 and v["writes"] >= 1 and v["write_time_s"] >= 0):
                 fail(f"checkpoint entry {v} is inconsistent")
+            continue
+        elif k == "dem":  # which DEM ran, on how many ranks
+            want = "dem::Liggghts" if dem == "liggghts" else "dem::Engine"
+            if v.get("engine") != want or not (isinstance(v.get("ranks"), int) and v["ranks"] >= 1):
+                fail(f"dem entry {v}: expected engine {want} and a rank count")
+            if dem == "liggghts" and not (sum(v["particles_per_rank"]) + s["particles_left"] == s["particles_inserted"]
+                                          and v["exchange_s"] >= 0 and v["liggghts_run_s"] > 0):
+                fail(f"dem entry {v} is inconsistent with the bead counts")
             continue
         elif isinstance(v, (bool, str)):
             continue
@@ -109,7 +125,8 @@ def main():
     other = args[args.index("--same-as") + 1] if "--same-as" in args else None
     tol = float(args[args.index("--momentum-tol") + 1]) if "--momentum-tol" in args else 1e-12
     allow = "--allow-null-incline" in args
-    s = check(d, tol, allow)
+    dem = args[args.index("--dem") + 1] if "--dem" in args else "engine"
+    s = check(d, tol, allow, dem)
     if "--uniform-diameters" in args:
         k = args.index("--uniform-diameters")
         lo, hi = float(args[k + 1]), float(args[k + 2])
@@ -125,13 +142,13 @@ def main():
             fail(f"bed diameters: mean {mean} m, sd {sd} m, not those of uniform [{lo}, {hi}]")
         print(f"check_run: {n} bed diameters in [{lo}, {hi}] m, mean {mean:.5g} m, sd {sd:.4g} m (uniform: {sd0:.4g})")
     if other:
-        t = check(other, tol, allow)
+        t = check(other, tol, allow, dem)
         if open(os.path.join(d, "bed.csv"), "rb").read() != open(os.path.join(other, "bed.csv"), "rb").read():
             fail("the start beds differ for the same seed")
         if open(os.path.join(d, "bed_end.csv"), "rb").read() != open(os.path.join(other, "bed_end.csv"), "rb").read():
             fail("the end beds differ for the same seed")
         for k in FIELDS:
-            if k in ("wall_time_s", "wall_time_share", "checkpoint"):
+            if k in ("wall_time_s", "wall_time_share", "checkpoint", "dem"):
                 continue
             if s[k] != t[k]:
                 fail(f"summary field {k} differs: {s[k]} vs {t[k]}")

@@ -83,6 +83,10 @@ inline Configuration schema() {
   c.integer("sleep_check_every", 1000, "-", "resting beads: DEM steps between sweeps", 1, 1000000);
   // ---- contact (validation configuration of the scene) ----
   c.choice("rolling", "cdt", {"cdt", "epsd"}, "rolling resistance law");
+  c.choice("contact_law", "auto", {"auto", "calibrated", "liggghts"},
+           "coupled run's Hertz-Mindlin variant: calibrated (cfddem's default), liggghts (LIGGGHTS 3.8's exact "
+           "law, HertzMindlin::Params::liggghts()); auto: calibrated on --dem engine, LIGGGHTS' own on --dem "
+           "liggghts (the fill always uses the calibrated law)");
   c.number("youngs_pp", 3.3e8, "Pa", "effective particle-particle Young's modulus E*", 0.0, Bound::open);
   c.number("youngs_pw", 2.9e7, "Pa", "effective particle-wall Young's modulus E*", 0.0, Bound::open);
   c.number("poisson_particle", 0.23, "-", "Poisson ratio of the beads", 0.0, Bound::closed, 0.5, Bound::open);

@@ -32,10 +32,12 @@ void fill(E& e) {
 }
 
 /// Fluid drag towards u_f = (0.05, 0, 0) m/s with relaxation time tau = m / beta = 20 ms, handed over
-/// every 100 steps as the coupler does.
+/// every 100 steps as the coupler does, and a uniform added mass X = 0.2 (the fix redefinition runs
+/// on every rank: LIGGGHTS' note about it crashed rank 1 before its screen was set).
 template <class E>
 void couple(E& e) {
   const Index n = e.particle_count();
+  e.added_mass_coefficient().setConstant(n, 0.2);
   for (Index i = 0; i < n; ++i) {
     e.coupling_beta()[i] = e.masses()[i] / 0.02;
     e.coupling_fluid_velocity().col(i) = Vec3(0.05, 0.0, 0.0);

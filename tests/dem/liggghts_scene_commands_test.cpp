@@ -36,6 +36,8 @@ TEST_CASE("liggghts::scene_commands maps the scene, materials and parameters", "
   p.wall_type = 1;
   const auto c = dem::liggghts::scene_commands(s, mt, p, dem::liggghts::rolling_style<dem::rolling::Cdt>(), true, 4242);
   CHECK(has(c, "create_box 2 cfddem_box"));
+  CHECK(has(c, "soft_particles yes"));  // LIGGGHTS' modulus range check off: cfddem checks its own inputs
+  CHECK(has(c, "hard_particles yes"));
   // box widened by max(5 % of 0.04 m, 4 skins) = 2 mm
   CHECK(count_prefix(c, "region cfddem_box block -0.002 0.02") == 1);
   CHECK(has(c, "fix cfddem_youngsModulus all property/global youngsModulus peratomtype 100000000 200000000"));

@@ -202,6 +202,15 @@ TEST_CASE("dem::Liggghts: LIGGGHTS' own errors arrive as cfddem exceptions with 
   again.add_particle(0, r_p, Vec3::Zero());
   again.step(10);
   CHECK(again.particle_count() == 1);
+  // LIGGGHTS' units sanity range for Young's modulus, [5e6, 1e9] Pa, is not cfddem's: a 3.4e6 Pa wall
+  // (duct_cavity's parametric acrylic) runs (soft_particles yes; without it: "youngsModulus >= 5e6
+  // required for SI units")
+  const dem::MaterialTable soft_wall({Material{2500.0, y_part, 0.23}, Material{1190.0, 3.4e6, 0.37}},
+                                     dem::Interaction{0.5, 0.4, 0.0, 0.0});
+  dem::Liggghts<> soft(scene, soft_wall, p);
+  soft.add_particle(0, r_p, Vec3::Zero());
+  soft.step(10);
+  CHECK(soft.particle_count() == 1);
 }
 
 TEST_CASE("dem::Liggghts: coupled settling sphere (one-way, still water) as with dem::Engine", "[liggghts]") {

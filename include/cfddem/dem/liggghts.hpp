@@ -58,6 +58,7 @@
 #include <mpi.h>
 #include <unistd.h>
 
+#include <liggghts/lammps.h>  // LAMMPS_NS::LAMMPS::screen (see the constructor)
 #include <liggghts/library.h>
 
 #include <algorithm>
@@ -143,11 +144,18 @@ class Liggghts {
     // (-screen none would leave LIGGGHTS' screen pointer null, which its STL reader prints to unchecked)
     const char* args[] = {"liggghts", "-screen", "/dev/null", "-log", "none"};
     lammps_open(5, const_cast<char**>(args), comm_, &lmp_);
+    // LIGGGHTS opens the screen file on rank 0 only and leaves the others' null, but some of its
+    // code prints to it unchecked (fix nve/sphere's CAddRhoFluid note: a crash on rank 1)
+    if (rank_ != 0) {
+      devnull_ = std::fopen("/dev/null", "w");
+      static_cast<LAMMPS_NS::LAMMPS*>(lmp_)->screen = devnull_;
+    }
     try {
       for (const auto& c : setup) command_local_(c);
     } catch (const LiggghtsError& e) {
       lammps_close(lmp_);
       lmp_ = nullptr;
+      if (devnull_ != nullptr) std::fclose(devnull_);
       MPI_Comm_free(&comm_);
       if (rank_ == 0) liggghts::remove_scene_files(scene_, tag);
       throw InvalidArgument(std::string("Liggghts: LIGGGHTS refused the set-up built from the scene, materials and "
@@ -168,7 +176,10 @@ class Liggghts {
       Header h{op_stop, 0, 0};
       MPI_Bcast(&h, 3, MPI_LONG_LONG, 0, comm_);
     }
-    if (!failed_) lammps_close(lmp_);  // (a failed instance may hold a half-done command: leak it)
+    if (!failed_) {  // (a failed instance may hold a half-done command: leak it, and its screen)
+      lammps_close(lmp_);
+      if (devnull_ != nullptr) std::fclose(devnull_);
+    }
     MPI_Comm_free(&comm_);
   }
 
@@ -401,6 +412,7 @@ class Liggghts {
   MPI_Comm comm_ = MPI_COMM_NULL;
   int rank_ = 0, size_ = 1;
   void* lmp_ = nullptr;
+  std::FILE* devnull_ = nullptr;  ///< the screen of ranks other than 0
   bool failed_ = false;
   bool setup_needed_ = true;  ///< the next run needs LIGGGHTS' full set-up (atoms added or deleted)
   std::string last_command_;

@@ -44,7 +44,7 @@ template <class C>
 }
 
 /// The particle table of any DemEngine: ids, positions, radii, velocities and spins, and types when
-/// it has particles().type (dem::Engine does).
+/// it has particles().type (dem::Engine) or types() (dem::Liggghts).
 template <class Dem>
 [[nodiscard]] ParticleTable dem_table(const Dem& d) {
   ParticleTable t;
@@ -57,6 +57,9 @@ template <class Dem>
   t.has_velocity = true;
   if constexpr (requires { d.particles().type; }) {
     t.type = d.particles().type;
+    t.has_type = true;
+  } else if constexpr (requires { d.types(); }) {
+    t.type.assign(d.types().begin(), d.types().end());
     t.has_type = true;
   }
   return t;

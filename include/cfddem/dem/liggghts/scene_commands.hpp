@@ -102,7 +102,12 @@ inline void write_box_stl(const std::filesystem::path& f, const Vec3& lo, const 
                              "atom_modify map array",
                              "boundary f f f",
                              "newton off",
-                             "communicate single vel yes"};
+                             "communicate single vel yes",
+                             // LIGGGHTS refuses Young's moduli outside [5e6, 1e9] Pa (SI) as a units sanity
+                             // check; cfddem takes any positive modulus and limits dt itself (the study's
+                             // parametric acrylic wall has 3.4e6 Pa)
+                             "soft_particles yes",
+                             "hard_particles yes"};
   const double m = box_margin(s, p);
   const Vec3 lo = s.domain.lo - Vec3::Constant(m), hi = s.domain.hi + Vec3::Constant(m);
   c.push_back("region cfddem_box block " + num(lo[0]) + " " + num(hi[0]) + " " + num(lo[1]) + " " + num(hi[1]) + " " +
