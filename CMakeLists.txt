@@ -42,8 +42,12 @@ if(CFDDEM_WITH_LIGGGHTS)
   if(MPI_CXX_FOUND AND LIGGGHTS_INCLUDE_DIR AND LIGGGHTS_LIBRARY)
     add_library(cfddem_liggghts STATIC src/dem/liggghts_error_trap.cpp)
     add_library(cfddem::liggghts ALIAS cfddem_liggghts)
-    target_link_libraries(cfddem_liggghts PUBLIC cfddem::cfddem MPI::MPI_CXX ${LIGGGHTS_LIBRARY})
-    target_include_directories(cfddem_liggghts SYSTEM PUBLIC ${LIGGGHTS_INCLUDE_DIR})
+    set_target_properties(cfddem_liggghts PROPERTIES EXPORT_NAME liggghts POSITION_INDEPENDENT_CODE ON)
+    # installed: LIGGGHTS is found again on the consumer's machine (cfddemConfig.cmake), as the
+    # imported target cfddem::liggghts_library, instead of this machine's paths
+    target_link_libraries(cfddem_liggghts PUBLIC cfddem::cfddem MPI::MPI_CXX $<BUILD_INTERFACE:${LIGGGHTS_LIBRARY}>
+                                                 $<INSTALL_INTERFACE:cfddem::liggghts_library>)
+    target_include_directories(cfddem_liggghts SYSTEM PUBLIC $<BUILD_INTERFACE:${LIGGGHTS_INCLUDE_DIR}>)
     # C bindings only (Open MPI's C++ bindings would need libmpi_cxx)
     target_compile_definitions(cfddem_liggghts PUBLIC OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
     set(CFDDEM_HAVE_LIGGGHTS ON)
@@ -64,6 +68,12 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/cfddemConfigVersion.cmake
   COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
 install(FILES ${PROJECT_BINARY_DIR}/cfddemConfig.cmake ${PROJECT_BINARY_DIR}/cfddemConfigVersion.cmake
   DESTINATION ${CFDDEM_CMAKE_DIR})
+# cfddem::liggghts (its error trap, a static library) in its own export set: cfddemConfig.cmake
+# includes it only when the consumer has LIGGGHTS and MPI too
+if(CFDDEM_HAVE_LIGGGHTS)
+  install(TARGETS cfddem_liggghts EXPORT cfddemLiggghtsTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(EXPORT cfddemLiggghtsTargets NAMESPACE cfddem:: DESTINATION ${CFDDEM_CMAKE_DIR})
+endif()
 
 if(PROJECT_IS_TOP_LEVEL)
   include(cmake/cfddem_warnings.cmake)

@@ -37,3 +37,16 @@ add_test(NAME packaging_add_subdirectory
                  --build-options -DCFDDEM_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DCMAKE_BUILD_TYPE=Release
                                  -DCFDDEM_EXAMPLE=${example} -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
                  --test-command consumer)
+
+# cfddem::liggghts from the installed package (only where this build has it: LIGGGHTS and MPI found)
+if(TARGET cfddem::liggghts)
+  add_test(NAME packaging_liggghts
+           COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test
+                   ${CMAKE_CURRENT_SOURCE_DIR}/liggghts_consumer
+                   ${CMAKE_CURRENT_BINARY_DIR}/liggghts_consumer
+                   --build-generator ${CMAKE_GENERATOR}
+                   --build-options -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release
+                                   -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+                   --test-command liggghts_consumer)
+  set_tests_properties(packaging_liggghts PROPERTIES FIXTURES_REQUIRED cfddem_installed)
+endif()
