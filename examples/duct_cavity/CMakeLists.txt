@@ -73,9 +73,12 @@ ${Python3_EXECUTABLE} ${dc}/check_checkpoint.py $<TARGET_FILE:duct_cavity> bed_c
 ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${MPIEXEC_PREFLAGS} $<TARGET_FILE:duct_cavity> --dem liggghts --out run_lg ${lg_case} \
 2>/dev/null >/dev/null && ${Python3_EXECUTABLE} ${dc}/check_run.py run_lg --dem liggghts && \
 $<TARGET_FILE:duct_cavity> --dem engine --out run_lg_engine ${lg_case} contact_law=liggghts 2>/dev/null >/dev/null && \
-${Python3_EXECUTABLE} ${dc}/check_run.py run_lg_engine && ${Python3_EXECUTABLE} ${dc}/check_dem_compare.py run_lg run_lg_engine"
+${Python3_EXECUTABLE} ${dc}/check_run.py run_lg_engine && ${Python3_EXECUTABLE} ${dc}/check_dem_compare.py run_lg run_lg_engine && \
+{ ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${MPIEXEC_PREFLAGS} $<TARGET_FILE:duct_cavity> --dem liggghts --out run_lg_error \
+${lg_case} dt_dem=7e-6 coupling_interval=614 >/dev/null 2>&1; test $? -ne 0; }"
                WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-      set_tests_properties(example_duct_cavity_liggghts PROPERTIES PROCESSORS 2 ENVIRONMENT
+      # (the last run fails on rank 0 while rank 1 serves LIGGGHTS: it must end, not hang; TIMEOUT)
+      set_tests_properties(example_duct_cavity_liggghts PROPERTIES TIMEOUT 300 PROCESSORS 2 ENVIRONMENT
         "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_hwloc_base_binding_policy=none;OMPI_MCA_mpi_yield_when_idle=1")
     endif()
     add_test(NAME example_duct_cavity_bad_input
