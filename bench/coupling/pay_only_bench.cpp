@@ -3,7 +3,10 @@
 // scene: a 14 x 14 x 5 simple cubic bed of 980 glass beads (1.4 mm) at the bottom of an 8 x 8-cell
 // water column (cells 2.8 mm, d/dx = 0.5), Di Felice drag, 100 DEM steps per coupling step.
 //
-//   BM_Step<Piso>              fluid::Piso, no smoothing (the base)
+//   BM_Step<Piso>              fluid::Piso, no smoothing (the base; no model reads vorticity, DU/Dt or
+//                              nu lap U, so the coupler switched those fields off)
+//   BM_Step<PisoAllQueries>    the same with the three derived fields kept up to date anyway (what the
+//                              fluid step cost before fluid::DerivedQueries)
 //   BM_Step<PisoSmoothed>      the same with constant-diffusion smoothing (L = 3 d, tolerance 1e-8)
 //   BM_Step<Quiescent>         fluid::Quiescent (a fluid at rest: no fluid solve at all)
 // Counters per coupling step, from the coupler's own timings (Coupler::timings()): dem_ms,
@@ -37,6 +40,9 @@ struct Piso {
   static std::unique_ptr<C> make(Fluid& f, dem::Engine<>& e, const coupling::CouplerParams& cp) {
     return std::make_unique<C>(f, e, cp, FS(drag::DiFelice{}, force::Buoyancy{}, {}));
   }
+};
+struct PisoAllQueries : Piso {
+  static constexpr bool all_queries = true;
 };
 struct PisoSmoothed {
   using Fluid = fluid::Piso;
@@ -81,6 +87,7 @@ struct Scene {
     cp.override_advice = true;
     cp.print_advice = false;
     c = Comp::make(fluid, dem, cp);
+    if constexpr (requires { Comp::all_queries; }) fluid.set_derived_queries(fluid::DerivedQueries{});
     c->initialize();
     for (int s = 0; s < 5; ++s) c->step();  // past the first contacts
   }
@@ -104,6 +111,7 @@ void BM_Step(benchmark::State& st) {
   st.counters["fluid_share"] = (t1.fluid - t0.fluid) / (t1.total() - t0.total());
 }
 BENCHMARK_TEMPLATE(BM_Step, Piso)->Unit(benchmark::kMillisecond)->Iterations(40);
+BENCHMARK_TEMPLATE(BM_Step, PisoAllQueries)->Unit(benchmark::kMillisecond)->Iterations(40);
 BENCHMARK_TEMPLATE(BM_Step, PisoSmoothed)->Unit(benchmark::kMillisecond)->Iterations(40);
 BENCHMARK_TEMPLATE(BM_Step, Quiescent)->Unit(benchmark::kMillisecond)->Iterations(40);
 }  // namespace
