@@ -54,7 +54,8 @@ void usage() {
       "  --start-tol E0           relative dP band that ends the start (default 1e-4)\n"
       "  --start-window W         time span of that band in Dh / U_avg (default 1)\n"
       "  --correctors K           PISO correctors (default 2)\n"
-      "  --convection upwind|tvd|collocated-upwind  convection scheme (default upwind; collocated-upwind:\n"
+      "  --convection upwind|tvd|linear-upwind|collocated-upwind  convection scheme (default upwind; tvd: van\n"
+      "                           Leer limited; linear-upwind: unlimited second-order upwind; collocated-upwind:\n"
       "                           OpenFOAM's Gauss upwind of cell-centred U, for comparisons with icoFoam)\n"
       "  --wall quadratic|half    wall closure (default quadratic)\n"
       "  --pressure-solver mg|mic pressure preconditioner (default mg: aggregation multigrid)\n"
@@ -67,6 +68,10 @@ void usage() {
       "  --csv FILE               write the centre-plane (x = 0) slice as CSV\n"
       "  --compare-csv FILE       compare |U| at the points of an OpenFOAM anchor centre-plane CSV\n"
       "  --history FILE           write t, dP, wall time per step\n"
+      "  --save-state FILE        write the final fluid state as a checkpoint (docs/checkpoint.md)\n"
+      "  --load-state FILE        start from a state written by --save-state with the same grid, scheme and\n"
+      "                           closure (its clock goes on: --t-end is the absolute end time); --courant\n"
+      "                           may differ (the time step is not part of the state)\n"
       "  --help                   this text\n"
       "Last output line: JSON with cells, f_re (straight) or f_over_f0 (cavity), steps, physical_time_s,\n"
       "wall_time_s, steady, t_ss_1e-4_s, wall_time_to_steady_s and more.\n";
@@ -137,9 +142,12 @@ int main(int argc, char** argv) {
     p.nu = nu;
     p.n_correctors = std::atoi(get("correctors", "2").c_str());
     const std::string conv = get("convection", "upwind");
-    if (conv != "upwind" && conv != "tvd" && conv != "collocated-upwind") fail("--convection must be upwind, tvd or collocated-upwind");
-    p.convection = conv == "tvd" ? fluid::Convection::limited_linear
-                   : conv == "collocated-upwind" ? fluid::Convection::collocated_upwind : fluid::Convection::upwind;
+    if (conv != "upwind" && conv != "tvd" && conv != "linear-upwind" && conv != "collocated-upwind")
+      fail("--convection must be upwind, tvd, linear-upwind or collocated-upwind");
+    p.convection = conv == "tvd"                 ? fluid::Convection::limited_linear
+                   : conv == "linear-upwind"     ? fluid::Convection::linear_upwind
+                   : conv == "collocated-upwind" ? fluid::Convection::collocated_upwind
+                                                 : fluid::Convection::upwind;
     p.wall = get("wall", "quadratic") == "half" ? fluid::WallClosure::half_cell : fluid::WallClosure::quadratic;
     p.pressure_solver = get("pressure-solver", "mg") == "mic" ? fluid::PressureSolver::mic : fluid::PressureSolver::multigrid;
     p.max_courant = std::max(10.0, 10.0 * std::max(courant, start_courant));  // cell Courant peaks near 4 U_avg-based Courant (slot under the block)
@@ -169,6 +177,12 @@ int main(int argc, char** argv) {
         return Vec3(0.0, 0.0, it == prof.end() ? 0.0 : it->second);
       });
     }
+    if (opt.count("load-state")) {
+      checkpoint::Reader r(opt["load-state"]);
+      solver.load_state(r);
+      r.finish();
+    }
+    const double t_start = solver.time();
     const double setup_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_setup0).count();
     const double dt = courant * p.cell_size / u_avg;
     // optional continuation start: larger steps until dP settles, then dt (the fixed point wanted)
@@ -176,7 +190,8 @@ int main(int argc, char** argv) {
         dt, start_courant * p.cell_size / u_avg, start_tol, start_window * dh / u_avg});
     std::cout << "duct_flow: case " << kase << ", " << n << " cells/Dh, Re " << re << ", U_avg " << u_avg
               << " m/s, fluid cells " << solver.grid().fluid_count() << ", dt " << dt << " s (setup " << setup_s
-              << " s)\n";
+              << " s)" << (opt.count("load-state") ? ", from the state at t = " + std::to_string(solver.time()) + " s" : "")
+              << "\n";
 
     analysis::SteadyStateDetector det(analysis::SteadyStateDetector::Params{5.0 * dh / u_avg, steady_tol});
     std::vector<double> wall_at, cpu_at, rec_t, rec_dp;  // every step, both phases
@@ -185,6 +200,7 @@ int main(int argc, char** argv) {
     long piters = 0;
     std::ofstream hist;
     if (opt.count("history")) hist.open(opt["history"]);
+    hist.precision(10);  // dP to 1e-10 relative: the default 6 digits hide changes below 1e-5
     const auto t0 = std::chrono::steady_clock::now();
     const std::clock_t c0 = std::clock();
     while (solver.time() < t_end - 0.5 * sched.dt()) {
@@ -247,6 +263,11 @@ int main(int argc, char** argv) {
       return m / u_avg;
     }();
 
+    if (opt.count("save-state")) {
+      checkpoint::Writer w;
+      solver.save_state(w);
+      w.write_file(opt["save-state"]);
+    }
     if (opt.count("vtk")) io::write_grid_vtk(opt["vtk"], solver);
     if (opt.count("csv")) io::write_centre_plane_csv(opt["csv"], solver, 0, 0.0, u_avg);
     std::ostringstream extra;
@@ -268,7 +289,7 @@ int main(int argc, char** argv) {
     js << "\"dp\": " << dp_end << ", \"dp_first_cell\": " << dp_first_cell << ", \"steps\": " << solver.steps() << ", \"dt\": " << dt
        << ", \"courant_start\": " << start_courant << ", \"start_steps\": " << sched.start_steps()
        << ", \"start_settled\": " << (start_courant > 0.0 && sched.in_start() ? "false" : "true")
-       << ", \"physical_time_s\": " << solver.time() << ", \"wall_time_s\": " << wall_total
+       << ", \"start_time_s\": " << t_start << ", \"physical_time_s\": " << solver.time() << ", \"wall_time_s\": " << wall_total
        << ", \"steady\": " << (steady ? "true" : "false") << ", \"t_ss_1e-4_s\": " << t_ss
        << ", \"t_ss_1e-3_s\": " << (iss3 < dps.size() ? rec_t[iss3] : -1.0)
        << ", \"steps_to_steady\": " << (iss < dps.size() ? long(iss) + 1 : -1)

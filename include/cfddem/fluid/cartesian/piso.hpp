@@ -13,7 +13,8 @@
 ///   the discrete divergence of the corrected velocity is the pressure equation's residual and no
 ///   Rhie-Chow interpolation (nor its time-step dependence of the steady state) is needed;
 /// - implicit Euler in time; convection in the non-conservative form div(phi U) - U div(phi) with
-///   upwind (default) or a bounded second-order van Leer TVD scheme by deferred correction; central
+///   upwind (default) or, by deferred correction, a bounded second-order van Leer TVD scheme or the
+///   unlimited second-order upwind (convection.hpp); central
 ///   Laplacian; Ksl implicit on the diagonal;
 /// - walls: tangential velocity through a ghost value. The half-cell closure u_g = -u_P is first
 ///   order in the wall gradient; the default quadratic closure u_g = -2 u_P + u_PP / 3 (through the
@@ -30,8 +31,8 @@
 #include <cfddem/core/types.hpp>
 #include <cfddem/core/validate.hpp>
 #include <cfddem/fluid/boundary.hpp>
+#include <cfddem/fluid/cartesian/convection.hpp>
 #include <cfddem/fluid/cartesian/padded_field.hpp>
-#include <cfddem/fluid/cartesian/van_leer.hpp>
 #include <cfddem/fluid/cartesian/pressure_solve.hpp>
 #include <cfddem/fluid/concepts.hpp>
 #include <cfddem/fluid/grid.hpp>
@@ -54,17 +55,6 @@ namespace cfddem::fluid {
 enum class ModelType {
   A,  ///< -eps grad p, div(eps nu grad U); pressure equation coefficient eps^2 r_A
   B,  ///< -grad p, div(nu grad U); pressure equation coefficient eps r_A
-};
-/// Convection scheme.
-enum class Convection {
-  upwind,           ///< first order, bounded (the study's Gauss upwind)
-  limited_linear,   ///< second order away from extrema, bounded: van Leer limiter, deferred correction
-  /// OpenFOAM-equivalent upwind (diagnostic): Gauss upwind of the cell-centred velocity with the
-  /// MAC face fluxes, as on a collocated grid, averaged from the two cells onto each staggered
-  /// control volume; applied by deferred correction on top of the staggered upwind matrix, so
-  /// the steady state is that of the collocated scheme. Not the answer to the OpenFOAM difference
-  /// (docs/fluid.md): on the duct cavity it gives lower f/f0 than both `upwind` and icoFoam.
-  collocated_upwind,
 };
 /// Tangential-velocity closure at walls lying half a cell from the velocity node.
 enum class WallClosure {
@@ -594,7 +584,7 @@ class Piso {
     const double h = grid_.cell_size(), vol = h * h * h, nu = prm_.nu, rho = prm_.rho;
     const bool model_a = prm_.model == ModelType::A;
     const bool quad = prm_.wall == WallClosure::quadratic;
-    const bool tvd = prm_.convection == Convection::limited_linear;
+    const bool tvd = uses_face_correction(prm_.convection);
     const bool colloc = prm_.convection == Convection::collocated_upwind;
     if (colloc) collocated_convection();
     for (int d = 0; d < 3; ++d) {
@@ -710,7 +700,7 @@ class Piso {
     }
   }
 
-  /// Van Leer limited face value for side s of active face q (deferred-correction target).
+  /// Higher-order face value for side s of active face q (deferred-correction target, convection.hpp).
   [[nodiscard]] double tvd_face(int d, std::size_t q, int s, double F) const noexcept {
     const auto& ud = u_[d];
     const std::size_t qs = 6 * q + static_cast<std::size_t>(s);
@@ -732,7 +722,7 @@ class Piso {
       if (fa < 0) return uc;
       uu = ud[static_cast<std::size_t>(fa)];
     }
-    return van_leer_face(uu, uc, udn);
+    return corrected_face_value(prm_.convection, uu, uc, udn);
   }
 
   [[nodiscard]] double pressure_drop(int d, std::size_t q) const noexcept {
