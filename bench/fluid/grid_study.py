@@ -1,38 +1,193 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: MIT
-"""Table of grid_study.sh runs: f/f0 per scheme and grid, x asymmetry, steadiness, and Celik/GCI
-(compare_openfoam.celik, Fs = 1.25) of every consecutive grid triplet.
-Usage: grid_study.py OUT_DIR "NS" "SCHEMES" """
+"""Tables of grid_study.sh runs (duct-cavity f/f0 at Re 500, analytic f0), the Celik/GCI estimate
+(compare_openfoam.celik, Fs = 1.25) of every consecutive grid triplet, and, given a reference, each
+run's error against it as a table and as CSV for the run-time-against-error (Pareto) study.
+
+Usage: grid_study.py OUT_DIR "NS" "SCHEMES" [--window W] [--reference R] [--csv FILE]
+  SCHEMES   series: grid_study.sh's entries (convection:wall[:courant[:spinup]] or collocated[:courant]),
+            or alternatives A|B of which each grid takes the first with a run
+  --window  averaging window [s] at the end of each run (default 10). A run that did not reach the
+            steady criterion gives its time mean over the window, with the standard error of five
+            batch means and the drift (mean of the window's second half minus its first half, over
+            the mean); a steady run gives its final value.
+  --reference R   the value the errors are measured against: a number, or SCHEME@N1/N2/N3, the
+            Richardson value of that triplet of that scheme (e.g. tvd:quadratic@16/20/24)
+  --csv FILE      with --reference: write scene,configuration,parameter,value,error,wall_time_s
+            (error = |f/f0 - R| / R; wall_time_s = wall time until dP stayed within 1e-4 of its
+            final value, or the whole run for runs that never did or that are time-averaged)
+"""
+import math
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from compare_openfoam import celik, last_json  # noqa: E402
 
-out, ns, schemes = sys.argv[1], [int(n) for n in sys.argv[2].split()], sys.argv[3].split()
-for s in schemes:
-    conv, wall = s.split(":")
+
+def run_name(scheme, n):
+    """Log base name of grid_study.sh for a scheme entry and grid."""
+    parts = scheme.split(":")
+    if parts[0] == "collocated":
+        return "collocated_C%s_%d" % (parts[1], n) if len(parts) > 1 else "collocated_%d" % n
+    name = "_".join(parts[:2]) + ("_C" + parts[2] if len(parts) > 2 else "") + ("_spinup" + parts[3] if len(parts) > 3 else "")
+    return "%s_%d" % (name, n)
+
+
+def configuration(scheme):
+    """A name without commas: arrangement, convection, wall closure, time step."""
+    parts = scheme.split(":")
+    if parts[0] == "collocated":
+        return "collocated upwind half-cell dt=%s dx/U" % (parts[1] if len(parts) > 1 else "0.11")
+    return "staggered %s %s dt=%s dx/U%s" % (parts[0], parts[1], parts[2] if len(parts) > 2 else "4",
+                                            " after spin-up to %s s" % parts[3] if len(parts) > 3 else "")
+
+
+def history(path):
+    """(t, dP) of a --history file, or None."""
+    if not os.path.exists(path):
+        return None
+    t, dp = [], []
+    with open(path) as f:
+        for line in f:
+            v = line.split()
+            if len(v) >= 2:
+                t.append(float(v[0]))
+                dp.append(float(v[1]))
+    return (t, dp) if t else None
+
+
+def window_statistics(t, y, window):
+    """Statistics of y over t > t_end - window: mean, the standard error of 5 batch means, the
+    relative drift (second-half mean minus first-half mean, over the mean), min, max, samples, and
+    the mean period between upward crossings of the mean (None with fewer than two crossings; two
+    time steps for an odd-even oscillation)."""
+    t0 = t[-1] - window
+    ts = [s for s in t if s > t0]
+    w = [v for s, v in zip(t, y) if s > t0]
+    n = len(w)
+    mean = sum(w) / n
+    k = 5 if n >= 10 else 1
+    bm = [sum(w[i * n // k:(i + 1) * n // k]) / len(w[i * n // k:(i + 1) * n // k]) for i in range(k)]
+    se = math.sqrt(sum((b - mean) ** 2 for b in bm) / (k - 1) / k) if k > 1 else float("nan")
+    half = n // 2
+    drift = (sum(w[half:]) / (n - half) - sum(w[:half]) / half) / mean if half else float("nan")
+    up = [ts[i] for i in range(1, n) if w[i - 1] < mean <= w[i]]
+    period = (up[-1] - up[0]) / (len(up) - 1) if len(up) >= 2 else None
+    return {"mean": mean, "se": se, "drift": drift, "min": min(w), "max": max(w), "samples": n, "period": period}
+
+
+def load(out, ns, series, window):
+    """The runs of a series: a scheme entry, or alternatives A|B|... of which each grid takes the
+    first that has a finished run (e.g. time-accurate runs where they exist, large-step runs else)."""
     rows = []
     for n in ns:
-        p = os.path.join(out, "%s_%s_%d.log" % (conv, wall, n))
-        if os.path.exists(p):
+        r = None
+        for scheme in series.split("|"):
+            base = os.path.join(out, run_name(scheme, n))
             try:
-                rows.append((n, last_json(p)))
-            except (IndexError, ValueError):
-                pass
-    print("\n## --convection %s --wall %s: cavity Re 500, f/f0 (analytic f0)" % (conv, wall))
-    print("| N | cells | f/f0 | f/f0 first-cell dP | steady (1e-6) | t_ss 1e-4 [s] | x asymmetry / U_avg | wall [s] |")
-    print("|---|---|---|---|---|---|---|---|")
+                r = last_json(base + ".log")
+                break
+            except (OSError, IndexError, ValueError):
+                continue
+        if r is None:
+            continue
+        r["scheme"] = scheme
+        r["value"] = r["f_over_f0"]
+        r["window"] = None
+        h = history(base + ".hist")
+        if h and not r["steady"]:
+            # f/f0 is proportional to dP: scale the history by the final ratio
+            scale = r["f_over_f0"] / r["dp"]
+            r["window"] = window_statistics(h[0], [scale * v for v in h[1]], window)
+            r["value"] = r["window"]["mean"]
+        r["cost_s"] = r["wall_time_to_steady_s"] if (r["steady"] or r["window"] is None) and r["wall_time_to_steady_s"] > 0 \
+            else r["wall_time_s"]
+        if os.path.exists(base + ".spinup.log"):  # the spin-up run is part of the cost
+            r["cost_s"] += last_json(base + ".spinup.log")["wall_time_s"]
+        rows.append((n, r))
+    return rows
+
+
+def print_series(series, rows, window):
+    print("\n## %s: cavity Re 500, f/f0 (analytic f0)" % " | ".join(configuration(s) for s in series.split("|")))
+    print("| N | cells | dt [s] | f/f0 final | f/f0 used | window mean +- SE (last %g s) | drift | range | period [s] | steady (1e-6) | x asym / U_avg | wall [s] |" % window)
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for n, r in rows:
-        print("| %d | %d | %.4f | %.4f | %s | %.1f | %s | %.1f |" % (
-            n, r["cells"], r["f_over_f0"], r["f_over_f0_first_cell"], r["steady"], r["t_ss_1e-4_s"],
-            "%.1e" % r["x_asymmetry_over_uavg"] if "x_asymmetry_over_uavg" in r else "-", r["wall_time_s"]))
+        w = r["window"]
+        print("| %d | %d | %.3g | %.4f | %.4f | %s | %s | %s | %s | %s | %s | %.1f |" % (
+            n, r["cells"], r["dt"], r["f_over_f0"], r["value"],
+            "%.4f +- %.1e" % (w["mean"], w["se"]) if w else "-",
+            "%+.1e" % w["drift"] if w else "-",
+            "%.4f-%.4f" % (w["min"], w["max"]) if w else "-",
+            "%.3g" % w["period"] if w and w["period"] else "-", r["steady"],
+            "%.1e" % r["x_asymmetry_over_uavg"] if "x_asymmetry_over_uavg" in r else "-", r["cost_s"]))
+    triplets = {}
     if len(rows) >= 3:
-        print("\n| triplet | p | extrapolated | GCI_fine | asymptotic ratio |")
+        print("\n| triplet | p | extrapolated | GCI_fine | asymptotic ratio (1 = asymptotic) |")
         print("|---|---|---|---|---|")
         for i in range(len(rows) - 2):
             tr = rows[i:i + 3]
-            c = celik([r["f_over_f0"] for _, r in tr], [n for n, _ in tr])
+            c = celik([r["value"] for _, r in tr], [n for n, _ in tr])
             name = "/".join(str(n) for n, _ in tr)
             if c:
+                triplets[name] = c
                 print("| %s | %.2f | %.4f | %.2f %% | %.2f |" % (name, c["p"], c["ext"], 100 * c["gci"], c["asym"]))
+            else:
+                print("| %s | - | - | - | - (two equal values) |" % name)
+    return triplets
+
+
+def main(argv):
+    pos, opts, i = [], {}, 0
+    while i < len(argv):
+        if argv[i].startswith("--"):
+            if i + 1 >= len(argv):
+                sys.exit("grid_study.py: option %s needs a value" % argv[i])
+            opts[argv[i][2:]] = argv[i + 1]
+            i += 2
+        else:
+            pos.append(argv[i])
+            i += 1
+    unknown = set(opts) - {"window", "reference", "csv"}
+    if unknown or len(pos) != 3:
+        sys.exit(__doc__)
+    out, ns, schemes = pos[0], [int(n) for n in pos[1].split()], pos[2].split()
+    window = float(opts.get("window", 10))
+    series, triplets = {}, {}
+    for s in schemes:
+        series[s] = load(out, ns, s, window)
+        triplets[s] = print_series(s, series[s], window)
+    if "reference" not in opts:
+        return
+    ref = opts["reference"]
+    if "@" in ref:
+        s, tr = ref.split("@")
+        if s not in triplets or tr not in triplets[s]:
+            sys.exit("grid_study.py: --reference %s: no such scheme/triplet among the runs" % ref)
+        ref_value, ref_gci = triplets[s][tr]["ext"], triplets[s][tr]["gci"]
+        print("\nReference: Richardson value of %s over N = %s: %.4f (GCI_fine %.2f %%)" % (
+            " | ".join(configuration(a) for a in s.split("|")), tr, ref_value, 100 * ref_gci))
+    else:
+        ref_value = float(ref)
+        print("\nReference: %.4f (given)" % ref_value)
+    print("\n| configuration | N | f/f0 | error vs %.4f | wall [s] |" % ref_value)
+    print("|---|---|---|---|---|")
+    lines, seen = [], set()
+    for s in schemes:
+        for n, r in series[s]:
+            if (r["scheme"], n) in seen:  # a run shared by two series counts once
+                continue
+            seen.add((r["scheme"], n))
+            err = (r["value"] - ref_value) / ref_value
+            print("| %s | %d | %.4f | %+.2f %% | %.1f |" % (configuration(r["scheme"]), n, r["value"], 100 * err, r["cost_s"]))
+            lines.append("duct_cavity_fluid,%s,cells_per_dh,%d,%.6g,%.4g" % (configuration(r["scheme"]), n, abs(err), r["cost_s"]))
+    if "csv" in opts:
+        with open(opts["csv"], "w") as f:
+            f.write("scene,configuration,parameter,value,error,wall_time_s\n")
+            f.write("\n".join(lines) + "\n")
+        print("\nwrote %s (%d rows)" % (opts["csv"], len(lines)))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])

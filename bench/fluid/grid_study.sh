@@ -1,13 +1,23 @@
 #!/bin/bash
 # SPDX-License-Identifier: MIT
 # Grid study of the duct-cavity f/f0 at Re 500 with duct_flow: every scheme of SCHEMES on every grid of
-# NS (cells per Dh), serially, then a table and the Celik/GCI estimate of each consecutive triplet.
+# NS (cells per Dh), serially, one thread, each with its dP history; then grid_study.py prints a table
+# per scheme (time means over the last WINDOW seconds of runs that did not settle), the Celik/GCI
+# estimate of each consecutive triplet and, with REFERENCE, every run's error and a CSV (CSV).
 #
 # Usage: bench/fluid/grid_study.sh [path/to/duct_flow]
 #   env: NS (default "8 10 12 16 20 24"), SCHEMES (default "upwind:quadratic tvd:quadratic"; entries
-#        convection:wall with convection upwind|tvd|collocated-upwind and wall quadratic|half),
-#        COURANT (default 4), T_END (default 40), OUT (default /tmp/cfddem_grid_study), REUSE=1 keeps
-#        finished runs. N = 24 takes a few minutes per scheme on one core.
+#        convection:wall[:courant[:spinup]] for the staggered arrangement, convection
+#        upwind|tvd|linear-upwind|collocated-upwind, wall quadratic|half, courant dt in dx/U_avg (default
+#        COURANT), spinup: first run to t = spinup s with dt = COURANT dx/U_avg, then from that state with
+#        courant's dt to T_END (a time-accurate window for flows that do not settle); or
+#        collocated[:courant] for --arrangement collocated, default courant 0.11, the OpenFOAM anchor's),
+#        COURANT (default 4), T_END (default 40; collocated runs: T_END_COLLOCATED, default 30),
+#        OUT (default /tmp/cfddem_grid_study), REUSE=1 keeps finished runs, WINDOW (default 10 s),
+#        SERIES (what grid_study.py tabulates, default SCHEMES; entries may combine runs: A|B takes
+#        per grid the first of A, B with a run), REFERENCE (a number or SERIES@N1/N2/N3, see
+#        grid_study.py), CSV (file for the error table). NS_TABLE: the grids tabulated (default NS).
+#        N = 24 takes a few minutes per scheme on one core; the collocated arrangement ~20x longer.
 set -e
 HERE=$(dirname "$(readlink -f "$0")")
 DUCT_FLOW=$(readlink -f "${1:-$HERE/../../build/fluid/bin/duct_flow}")
@@ -17,13 +27,29 @@ SCHEMES=${SCHEMES:-"upwind:quadratic tvd:quadratic"}
 OUT=${OUT:-/tmp/cfddem_grid_study}
 mkdir -p "$OUT"
 for s in $SCHEMES; do
-  conv=${s%%:*}; wall=${s##*:}
+  IFS=: read -r conv wall courant spinup <<< "$s"
+  if [ "$conv" = collocated ]; then
+    courant=$wall; name=collocated${courant:+_C$courant}
+    args=(--arrangement collocated --courant "${courant:-0.11}" --t-end "${T_END_COLLOCATED:-30}")
+  else
+    name=${conv}_${wall}${courant:+_C$courant}${spinup:+_spinup$spinup}
+    args=(--convection "$conv" --wall "$wall" --courant "${courant:-${COURANT:-4}}" --t-end "${T_END:-40}")
+  fi
   for n in $NS; do
-    log="$OUT/${conv}_${wall}_$n.log"
+    log="$OUT/${name}_$n.log"
     if [ "${REUSE:-0}" = 1 ] && grep -q '^{' "$log" 2>/dev/null; then continue; fi
-    echo "[$(date +%T)] duct_flow cavity Re 500 N=$n --convection $conv --wall $wall"
-    "$DUCT_FLOW" --case cavity --cells-per-dh "$n" --re 500 --threads 1 --courant "${COURANT:-4}" \
-        --t-end "${T_END:-40}" --convection "$conv" --wall "$wall" > "$log"
+    start=()
+    if [ -n "$spinup" ]; then
+      echo "[$(date +%T)] duct_flow cavity Re 500 N=$n spin-up to $spinup s, dt = ${COURANT:-4} dx/U"
+      "$DUCT_FLOW" --case cavity --cells-per-dh "$n" --re 500 --threads 1 --convection "$conv" --wall "$wall" \
+          --courant "${COURANT:-4}" --t-end "$spinup" --history "$OUT/${name}_$n.spinup.hist" \
+          --save-state "$OUT/${name}_$n.spinup.ckpt" > "$OUT/${name}_$n.spinup.log"
+      start=(--load-state "$OUT/${name}_$n.spinup.ckpt")
+    fi
+    echo "[$(date +%T)] duct_flow cavity Re 500 N=$n ${args[*]} ${start[*]}"
+    "$DUCT_FLOW" --case cavity --cells-per-dh "$n" --re 500 --threads 1 "${args[@]}" "${start[@]}" \
+        --history "$OUT/${name}_$n.hist" > "$log"
   done
 done
-HERE=$HERE python3 "$HERE/grid_study.py" "$OUT" "$NS" "$SCHEMES"
+HERE=$HERE python3 "$HERE/grid_study.py" "$OUT" "${NS_TABLE:-$NS}" "${SERIES:-$SCHEMES}" --window "${WINDOW:-10}" \
+    ${REFERENCE:+--reference "$REFERENCE"} ${CSV:+--csv "$CSV"}
