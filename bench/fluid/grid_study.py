@@ -7,15 +7,17 @@ run's error against it as a table and as CSV for the run-time-against-error (Par
 Usage: grid_study.py OUT_DIR "NS" "SCHEMES" [--window W] [--reference R] [--csv FILE]
   SCHEMES   series: grid_study.sh's entries (convection:wall[:courant[:spinup]] or collocated[:courant]),
             or alternatives A|B of which each grid takes the first with a run
-  --window  averaging window [s] at the end of each run (default 10). A run that did not reach the
-            steady criterion gives its time mean over the window, with the standard error of five
-            batch means and the drift (mean of the window's second half minus its first half, over
-            the mean); a steady run gives its final value.
+  --window  averaging window [s] at the end of each run (default 10). A run that did not settle
+            (neither steady to 1e-6 nor within 1e-4 of its final dP over its last 5 Dh/U_avg) gives
+            its time mean over the window, with the standard error of five batch means (absolute),
+            the drift (mean of the window's second half minus its first half, over the mean), the
+            range and the mean period between upward crossings of the mean; a settled run gives
+            its final value.
   --reference R   the value the errors are measured against: a number, or SCHEME@N1/N2/N3, the
             Richardson value of that triplet of that scheme (e.g. tvd:quadratic@16/20/24)
   --csv FILE      with --reference: write scene,configuration,parameter,value,error,wall_time_s
             (error = |f/f0 - R| / R; wall_time_s = wall time until dP stayed within 1e-4 of its
-            final value, or the whole run for runs that never did or that are time-averaged)
+            final value for settled runs, the whole run (spin-up included) for time-averaged ones)
 """
 import math
 import os
@@ -96,13 +98,15 @@ def load(out, ns, series, window):
         r["value"] = r["f_over_f0"]
         r["window"] = None
         h = history(base + ".hist")
-        if h and not r["steady"]:
+        # settled: steady (1e-6), or dP within 1e-4 of its final value over the last 5 Dh/U_avg
+        # (3.99 s for this Re 500 cavity: Dh = 0.02 m, U_avg = 0.02506 m/s); then the final value
+        r["settled"] = r["steady"] or 0.0 <= r["t_ss_1e-4_s"] <= r["physical_time_s"] - 5.0 * 0.02 / 0.0250575
+        if h and not r["settled"]:
             # f/f0 is proportional to dP: scale the history by the final ratio
             scale = r["f_over_f0"] / r["dp"]
             r["window"] = window_statistics(h[0], [scale * v for v in h[1]], window)
             r["value"] = r["window"]["mean"]
-        r["cost_s"] = r["wall_time_to_steady_s"] if (r["steady"] or r["window"] is None) and r["wall_time_to_steady_s"] > 0 \
-            else r["wall_time_s"]
+        r["cost_s"] = r["wall_time_to_steady_s"] if r["settled"] and r["wall_time_to_steady_s"] > 0 else r["wall_time_s"]
         if os.path.exists(base + ".spinup.log"):  # the spin-up run is part of the cost
             r["cost_s"] += last_json(base + ".spinup.log")["wall_time_s"]
         rows.append((n, r))
@@ -111,7 +115,7 @@ def load(out, ns, series, window):
 
 def print_series(series, rows, window):
     print("\n## %s: cavity Re 500, f/f0 (analytic f0)" % " | ".join(configuration(s) for s in series.split("|")))
-    print("| N | cells | dt [s] | f/f0 final | f/f0 used | window mean +- SE (last %g s) | drift | range | period [s] | steady (1e-6) | x asym / U_avg | wall [s] |" % window)
+    print("| N | cells | dt [s] | f/f0 final | f/f0 used | window mean +- SE (last %g s) | drift | range | period [s] | settled | x asym / U_avg | wall [s] |" % window)
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for n, r in rows:
         w = r["window"]
@@ -120,7 +124,7 @@ def print_series(series, rows, window):
             "%.4f +- %.1e" % (w["mean"], w["se"]) if w else "-",
             "%+.1e" % w["drift"] if w else "-",
             "%.4f-%.4f" % (w["min"], w["max"]) if w else "-",
-            "%.3g" % w["period"] if w and w["period"] else "-", r["steady"],
+            "%.3g" % w["period"] if w and w["period"] else "-", "steady" if r["steady"] else ("1e-4" if r["settled"] else "no"),
             "%.1e" % r["x_asymmetry_over_uavg"] if "x_asymmetry_over_uavg" in r else "-", r["cost_s"]))
     triplets = {}
     if len(rows) >= 3:

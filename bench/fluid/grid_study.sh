@@ -13,7 +13,8 @@
 #        courant's dt to T_END (a time-accurate window for flows that do not settle); or
 #        collocated[:courant] for --arrangement collocated, default courant 0.11, the OpenFOAM anchor's),
 #        COURANT (default 4), T_END (default 40; collocated runs: T_END_COLLOCATED, default 30),
-#        OUT (default /tmp/cfddem_grid_study), REUSE=1 keeps finished runs, WINDOW (default 10 s),
+#        OUT (default /tmp/cfddem_grid_study), REUSE=1 keeps finished runs (and spin-ups), KEEP_STATE=1
+#        writes each run's final state next to its log (to continue it with --load-state), WINDOW (default 10 s),
 #        SERIES (what grid_study.py tabulates, default SCHEMES; entries may combine runs: A|B takes
 #        per grid the first of A, B with a run), REFERENCE (a number or SERIES@N1/N2/N3, see
 #        grid_study.py), CSV (file for the error table). NS_TABLE: the grids tabulated (default NS).
@@ -39,13 +40,15 @@ for s in $SCHEMES; do
     log="$OUT/${name}_$n.log"
     if [ "${REUSE:-0}" = 1 ] && grep -q '^{' "$log" 2>/dev/null; then continue; fi
     start=()
-    if [ -n "$spinup" ]; then
+    if [ -n "$spinup" ] && ! { [ "${REUSE:-0}" = 1 ] && [ -f "$OUT/${name}_$n.spinup.ckpt" ] &&
+                                 grep -q '^{' "$OUT/${name}_$n.spinup.log" 2>/dev/null; }; then
       echo "[$(date +%T)] duct_flow cavity Re 500 N=$n spin-up to $spinup s, dt = ${COURANT:-4} dx/U"
       "$DUCT_FLOW" --case cavity --cells-per-dh "$n" --re 500 --threads 1 --convection "$conv" --wall "$wall" \
           --courant "${COURANT:-4}" --t-end "$spinup" --history "$OUT/${name}_$n.spinup.hist" \
           --save-state "$OUT/${name}_$n.spinup.ckpt" > "$OUT/${name}_$n.spinup.log"
-      start=(--load-state "$OUT/${name}_$n.spinup.ckpt")
     fi
+    [ -n "$spinup" ] && start=(--load-state "$OUT/${name}_$n.spinup.ckpt")
+    [ "${KEEP_STATE:-0}" = 1 ] && start+=(--save-state "$OUT/${name}_$n.ckpt")
     echo "[$(date +%T)] duct_flow cavity Re 500 N=$n ${args[*]} ${start[*]}"
     "$DUCT_FLOW" --case cavity --cells-per-dh "$n" --re 500 --threads 1 "${args[@]}" "${start[@]}" \
         --history "$OUT/${name}_$n.hist" > "$log"
