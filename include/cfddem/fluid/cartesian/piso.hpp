@@ -707,7 +707,7 @@ class Piso {
     const auto P = static_cast<std::size_t>(act_[d][q]);
     const auto N = static_cast<std::size_t>(nbr_[d][qs]);
     double uc, udn, uu;
-    if (F >= 0.0) {  // from P towards N; far upwind is P's opposite neighbour
+    if (F >= 0.0) {  // from P towards N; far upwind: P's opposite neighbour, at a wall its half-cell mirror -uc
       uc = ud[P];
       udn = ud[N];
       const std::size_t qo = 6 * q + static_cast<std::size_t>(s ^ 1);
