@@ -26,7 +26,7 @@ using cfddem_test::g_news;
 using namespace cfddem;
 
 TEST_CASE("a PISO step does not allocate", "[fluid][piso][performance]") {
-  for (auto conv : {fluid::Convection::limited_linear, fluid::Convection::collocated_upwind}) {
+  for (auto conv : {fluid::Convection::limited_linear, fluid::Convection::linear_upwind, fluid::Convection::collocated_upwind}) {
     fluid::Piso::Params p;
     p.cell_size = 0.02 / 8;
     p.nu = 1.0023e-6;
