@@ -59,7 +59,8 @@ while read -r scene; do
     echo "set format x '%g'; set format y '%g'"
     echo "set xlabel 'run time (CPU, one thread) [s]'; set ylabel 'relative error [-]'"
     echo "set key outside right top vertical"
-    echo "set rmargin 40"
+    # room for the key: the longest series name plus the sample line, in character widths
+    echo "set rmargin $(awk '{ if (length($0) > m) m = length($0) } END { print m + 12 }' "$work/$scene.series")"
     printf "plot "
     k=0
     unset fam_of var_of

@@ -15,9 +15,10 @@ Usage: grid_study.py OUT_DIR "NS" "SCHEMES" [--window W] [--reference R] [--csv 
             its final value.
   --reference R   the value the errors are measured against: a number, or SCHEME@N1/N2/N3, the
             Richardson value of that triplet of that scheme (e.g. tvd:quadratic@16/20/24)
-  --csv FILE      with --reference: write scene,configuration,parameter,value,error,wall_time_s
-            (error = |f/f0 - R| / R; wall_time_s = wall time until dP stayed within 1e-4 of its
-            final value for settled runs, the whole run (spin-up included) for time-averaged ones)
+  --csv FILE      with --reference: write scene,configuration,parameter,value,error,cpu_time_s
+            (bench/runtime_error_csv.hpp's layout; error = |f/f0 - R| / R; cpu_time_s = duct_flow's CPU
+            time (one thread) until dP stayed within 1e-4 of its final value for settled runs, the whole
+            run (spin-up included) for time-averaged ones; wall times are printed in the tables)
 """
 import math
 import os
@@ -43,6 +44,16 @@ def configuration(scheme):
         return "collocated upwind half-cell dt=%s dx/U" % (parts[1] if len(parts) > 1 else "0.11")
     return "staggered %s %s dt=%s dx/U%s" % (parts[0], parts[1], parts[2] if len(parts) > 2 else "4",
                                             " after spin-up to %s s" % parts[3] if len(parts) > 3 else "")
+
+
+def series_name(scheme):
+    """The CSV's configuration, "scheme | arrangement and wall closure" (bench/pareto_plots.sh: colour
+    by scheme, line style by arrangement): one Pareto series however the time step of its runs was
+    chosen (the tables name the step of each run)."""
+    parts = scheme.split(":")
+    if parts[0] == "collocated":
+        return "upwind | collocated half-cell wall"
+    return "%s | staggered %s wall" % (parts[0], parts[1])
 
 
 def history(path):
@@ -107,8 +118,10 @@ def load(out, ns, series, window):
             r["window"] = window_statistics(h[0], [scale * v for v in h[1]], window)
             r["value"] = r["window"]["mean"]
         r["cost_s"] = r["wall_time_to_steady_s"] if r["settled"] and r["wall_time_to_steady_s"] > 0 else r["wall_time_s"]
+        r["cpu_s"] = r["cpu_time_to_steady_s"] if r["settled"] and r["cpu_time_to_steady_s"] > 0 else r["cpu_time_s"]
         if os.path.exists(base + ".spinup.log"):  # the spin-up run is part of the cost
             r["cost_s"] += last_json(base + ".spinup.log")["wall_time_s"]
+            r["cpu_s"] += last_json(base + ".spinup.log")["cpu_time_s"]
         rows.append((n, r))
     return rows
 
@@ -185,10 +198,10 @@ def main(argv):
             seen.add((r["scheme"], n))
             err = (r["value"] - ref_value) / ref_value
             print("| %s | %d | %.4f | %+.2f %% | %.1f |" % (configuration(r["scheme"]), n, r["value"], 100 * err, r["cost_s"]))
-            lines.append("duct_cavity_fluid,%s,cells_per_dh,%d,%.6g,%.4g" % (configuration(r["scheme"]), n, abs(err), r["cost_s"]))
+            lines.append("duct_cavity_fluid,%s,cells_per_dh,%d,%.6g,%.4g" % (series_name(r["scheme"]), n, abs(err), r["cpu_s"]))
     if "csv" in opts:
         with open(opts["csv"], "w") as f:
-            f.write("scene,configuration,parameter,value,error,wall_time_s\n")
+            f.write("scene,configuration,parameter,value,error,cpu_time_s\n")
             f.write("\n".join(lines) + "\n")
         print("\nwrote %s (%d rows)" % (opts["csv"], len(lines)))
 
