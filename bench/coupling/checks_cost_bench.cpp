@@ -43,15 +43,8 @@ struct Scene {
   dem::Engine<> dem = settling::engine(scene);
   std::unique_ptr<CouplerT> c;
   Scene() {
-    for (int i = 0; i < 14; ++i)
-      for (int j = 0; j < 5; ++j)
-        for (int k = 0; k < 14; ++k)
-          dem.add_particle(0, 0.5 * settling::d,
-                           Vec3(0.9e-3 + 1.5e-3 * i, 0.5 * settling::d + 1.5e-3 * j, 0.9e-3 + 1.5e-3 * k));
-    coupling::CouplerParams cp;
-    cp.dt_fluid = 1e-3;
-    cp.override_advice = true;
-    cp.print_advice = false;
+    settling::add_cubic_bed(dem);
+    const coupling::CouplerParams cp = settling::bench_coupler_params();
     c = std::make_unique<CouplerT>(fluid, dem, cp, FS(drag::DiFelice{}, force::Buoyancy{}, {}));
     c->initialize();
     for (int s = 0; s < 5; ++s) c->step();  // past the first contacts

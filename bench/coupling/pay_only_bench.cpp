@@ -77,15 +77,8 @@ struct Scene {
   dem::Engine<> dem = settling::engine(scene);
   std::unique_ptr<typename Comp::C> c;
   Scene() {
-    for (int i = 0; i < 14; ++i)
-      for (int j = 0; j < 5; ++j)
-        for (int k = 0; k < 14; ++k)
-          dem.add_particle(0, 0.5 * settling::d,
-                           Vec3(0.9e-3 + 1.5e-3 * i, 0.5 * settling::d + 1.5e-3 * j, 0.9e-3 + 1.5e-3 * k));
-    coupling::CouplerParams cp;
-    cp.dt_fluid = 1e-3;
-    cp.override_advice = true;
-    cp.print_advice = false;
+    settling::add_cubic_bed(dem);
+    const coupling::CouplerParams cp = settling::bench_coupler_params();
     c = Comp::make(fluid, dem, cp);
     if constexpr (requires { Comp::all_queries; }) fluid.set_derived_queries(fluid::DerivedQueries{});
     c->initialize();

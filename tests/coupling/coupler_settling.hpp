@@ -60,6 +60,24 @@ inline Vec3 release(const geometry::Scene& s, double h) {
   return Vec3(centre(0, 0.13), hi[1] - 0.01, centre(2, 0.21));
 }
 
+/// The benchmarks' bed: a 14 x 5 x 14 simple cubic block of 980 beads, 1.5 mm apart, resting on the
+/// floor of an 8 x 8-cell column of 2.8 mm cells (d/dx = 0.5).
+template <class E>
+void add_cubic_bed(E& e) {
+  for (int i = 0; i < 14; ++i)
+    for (int j = 0; j < 5; ++j)
+      for (int k = 0; k < 14; ++k)
+        e.add_particle(0, 0.5 * d, Vec3(0.9e-3 + 1.5e-3 * i, 0.5 * d + 1.5e-3 * j, 0.9e-3 + 1.5e-3 * k));
+}
+/// The coupler parameters the benchmarks on that bed use: coupling step 1 ms, the advice not printed.
+inline coupling::CouplerParams bench_coupler_params() {
+  coupling::CouplerParams cp;
+  cp.dt_fluid = 1e-3;
+  cp.override_advice = true;
+  cp.print_advice = false;
+  return cp;
+}
+
 /// Runs @p c until the sphere (index 0) has fallen @p height; returns its fall measures.
 template <class C>
 coupling::FallMeasures fall(C& c, double height) {
