@@ -10,6 +10,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "parallel_duct_step.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -63,23 +65,7 @@ TEST_CASE("Piso with linear-upwind convection: parallel flow unchanged, the cavi
   // (1) The inlet profile w(x, y) copied onto every w face of a straight duct: along z the two
   // upwind values are equal, so the correction uc + (uc - uu)/2 - uc is 0 on every face, including
   // the first one (far-upwind value: the inlet face) and the outlet; one step equals upwind's.
-  std::vector<std::vector<double>> w;
-  for (auto conv : {fluid::Convection::upwind, fluid::Convection::linear_upwind}) {
-    p.convection = conv;
-    fluid::Piso s(geometry::straight_duct(dh, 2.0), in, p);
-    const auto w_in = s.face_velocity(2);
-    std::vector<double> prof(w_in.begin(), w_in.begin() + 64);
-    s.set_velocity([&](const Vec3& x) {
-      const auto i = static_cast<std::size_t>((x.x() + 0.01) / p.cell_size);
-      const auto j = static_cast<std::size_t>(x.y() / p.cell_size);
-      return Vec3(0.0, 0.0, prof[i + 8 * j]);
-    });
-    s.step(2.0 * p.cell_size / u);
-    w.emplace_back(s.face_velocity(2).begin(), s.face_velocity(2).end());
-  }
-  double dmax = 0.0;
-  for (std::size_t i = 0; i < w[0].size(); ++i) dmax = std::max(dmax, std::abs(w[0][i] - w[1][i]));
-  CHECK(dmax < 1e-12 * u);
+  CHECK(test::parallel_duct_step_difference(p, in, dh, u, fluid::Convection::upwind, fluid::Convection::linear_upwind) < 1e-12 * u);
   // (2) Duct-cavity sudden start, Re 500, dt = 0.5 dx / U: finite and divergence-free after every
   // step; after 60 steps (t U / Dh = 3.75) the pressure differs from upwind's by more than 1 %.
   std::vector<double> pr;

@@ -8,6 +8,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "parallel_duct_step.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -298,23 +300,7 @@ TEST_CASE("collocated-upwind convection: no convection in parallel flow, bounded
   p.nu = nu;
   fluid::Inlet in = duct_inlet(u);
   in.start = fluid::StartUp::sudden;
-  std::vector<std::vector<double>> w;
-  for (auto conv : {fluid::Convection::upwind, fluid::Convection::collocated_upwind}) {
-    p.convection = conv;
-    fluid::Piso s(geometry::straight_duct(dh, 2.0), in, p);
-    const auto w_in = s.face_velocity(2);
-    std::vector<double> prof(w_in.begin(), w_in.begin() + 64);
-    s.set_velocity([&](const Vec3& x) {
-      const auto i = static_cast<std::size_t>((x.x() + 0.01) / p.cell_size);
-      const auto j = static_cast<std::size_t>(x.y() / p.cell_size);
-      return Vec3(0.0, 0.0, prof[i + 8 * j]);
-    });
-    s.step(2.0 * p.cell_size / u);
-    w.emplace_back(s.face_velocity(2).begin(), s.face_velocity(2).end());
-  }
-  double dmax = 0.0;
-  for (std::size_t i = 0; i < w[0].size(); ++i) dmax = std::max(dmax, std::abs(w[0][i] - w[1][i]));
-  CHECK(dmax < 1e-12 * u);
+  CHECK(test::parallel_duct_step_difference(p, in, dh, u, fluid::Convection::upwind, fluid::Convection::collocated_upwind) < 1e-12 * u);
   // (2) Duct-cavity sudden start, Re 500, 8 cells per Dh, dt = 2 dx / U (deferred correction at
   // Courant ~ 8 in the slot): bounded (every face speed below 4 U_avg, as for limited_linear) and
   // divergence-free after every step. After 30 steps (t U / Dh = 7.5) the flow differs from the
