@@ -49,11 +49,13 @@ fill_settle_time=0.1 max_time=0.05 diameter_distribution=uniform dt_dem=4e-6 cou
 --uniform-diameters 1.25e-3 1.55e-3"
              WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     # The parametric driver on a tiny configuration (100 beads, 4 cells per Dh, 0.02 s per case):
-    # nine case folders, the summary table with nine rows and the four plots.
+    # nine case folders, the summary table with nine rows and the four plots; then --resume after
+    # one case lost its summary and another's configuration changed (check_resume.py).
+    set(param_args "particles=100 fill_rounds=1 fill_settle_time=0.05 cells_per_dh=4 max_time=0.02 output_interval=0 threads=2")
     add_test(NAME example_duct_cavity_parametric
-             COMMAND sh -c "rm -rf run_param && $<TARGET_FILE:duct_cavity> --out run_param --run parametric \
-particles=100 fill_rounds=1 fill_settle_time=0.05 cells_per_dh=4 max_time=0.02 output_interval=0 threads=2 \
-2>/dev/null >/dev/null && ${Python3_EXECUTABLE} ${dc}/check_parametric.py run_param"
+             COMMAND sh -c "rm -rf run_param && $<TARGET_FILE:duct_cavity> --out run_param --run parametric ${param_args} \
+2>/dev/null >/dev/null && ${Python3_EXECUTABLE} ${dc}/check_parametric.py run_param && \
+${Python3_EXECUTABLE} ${dc}/check_resume.py $<TARGET_FILE:duct_cavity> run_param ${param_args}"
              WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     # Checkpoint and restart (docs/checkpoint.md): 6 coupling steps against 3 + --restart + 3 (byte-
     # identical end checkpoints), refused restarts (another grid, a damaged file), and SIGTERM in the

@@ -7,7 +7,7 @@
 //
 // Usage: duct_cavity --out DIR [--run validation|parametric|re=R,chi=X] [--config FILE.json]
 //                    [--bed FILE.csv] [--threads T] [--checkpoint-every T] [--restart FILE]
-//                    [--dem engine|liggghts] [key=value ...]               (--help lists every key)
+//                    [--dem engine|liggghts] [--resume] [key=value ...]    (--help lists every key)
 //
 // --dem liggghts runs the coupled DEM on dem::Liggghts (LIGGGHTS 3.8, docs/liggghts.md), also as
 // `mpirun -np N duct_cavity --dem liggghts ...`: rank 0 runs the program, the other ranks serve
@@ -18,6 +18,9 @@
 // --checkpoint-every T, at the end of the run, and when the run is interrupted (SIGINT, SIGTERM: the
 // current coupling step is finished, the checkpoint written, and the program exits with 128 + the
 // signal number). --restart FILE continues a run from its checkpoint with the same configuration.
+//
+// --resume keeps a case whose folder already holds a summary.json of the same configuration (the
+// thread count aside) and runs only the others, so an interrupted --run parametric continues.
 //
 // Model choices are types chosen once here (fluid arrangement x rolling law: four instantiations of
 // run_case on dem::Engine; the four on dem::Liggghts are in duct_cavity_liggghts.cpp); every other switch of the scene (start, smoothing, friction, restitution, ...) is a
@@ -49,6 +52,25 @@ json run_case_any(const Case& cs, const std::optional<BedIn>& bed, const std::st
   if (collocated) return run_case<fluid::CollocatedPiso, Epsd>(cs, bed, dir);
   if (cdt) return run_case<fluid::Piso, Cdt>(cs, bed, dir);
   return run_case<fluid::Piso, Epsd>(cs, bed, dir);
+}
+
+/// --resume: the summary of a finished run of @p cs in @p dir, if its configuration.json equals the
+/// case's configuration apart from the thread count (which changes only the summation order).
+std::optional<json> finished_case(const Case& cs, const std::string& dir) {
+  std::ifstream sf(dir + "/summary.json"), cf(dir + "/configuration.json");
+  if (!sf || !cf) return std::nullopt;
+  json sum, done;
+  try {
+    sf >> sum;
+    cf >> done;
+  } catch (const json::exception&) {
+    return std::nullopt;  // a run interrupted while writing: run it again
+  }
+  json want = cs.cfg.to_json();
+  want.erase("threads");
+  done.erase("threads");
+  if (done != want || !sum.contains("ended_by")) return std::nullopt;
+  return sum;
 }
 
 // ---- parametric study outputs ----
@@ -139,6 +161,8 @@ void usage(const Configuration& c) {
       "                  LIGGGHTS 3.8, when built with it; also under mpirun -np N: rank 0 runs the program,\n"
       "                  the other ranks LIGGGHTS). The fill always runs on dem::Engine. Not with liggghts:\n"
       "                  --checkpoint-every, --restart, sleep_speed > 0, contact_law=calibrated\n"
+      "  --resume        keep each case whose folder already holds summary.json and configuration.json\n"
+      "                  equal to this case's configuration (threads aside); run only the others\n"
       "  key=value       any entry below (applied last; value as JSON, e.g. start=sudden smoothing=false)\n\n"
       "Entries (the defaults are the validation configuration):\n%s",
       c.help_table().c_str());
@@ -148,7 +172,7 @@ int main_(int argc, char** argv) {
   std::string out, run = "validation", config, bed, restart, dem_choice = "engine";
   double checkpoint_every = 0.0;
   std::vector<std::string> overrides;
-  bool help = false;
+  bool help = false, resume = false;
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
     auto value = [&]() -> std::string {
@@ -162,6 +186,7 @@ int main_(int argc, char** argv) {
     else if (arg == "--bed") bed = value();
     else if (arg == "--threads") overrides.push_back("threads=" + value());
     else if (arg == "--restart") restart = value();
+    else if (arg == "--resume") resume = true;
     else if (arg == "--dem") {
       dem_choice = value();
       if (dem_choice != "engine" && dem_choice != "liggghts")
@@ -251,6 +276,14 @@ int main_(int argc, char** argv) {
   bool all_ok = true;
   for (const Case& cs : cases) {
     const std::string dir = cs.name.empty() ? out : out + "/" + cs.name;
+    if (resume) {
+      if (std::optional<json> done = finished_case(cs, dir)) {
+        std::fprintf(stderr, "duct_cavity: %s kept from %s/summary.json (--resume)\n",
+                     cs.name.empty() ? "the run" : cs.name.c_str(), dir.c_str());
+        rows.emplace_back(cs.name.empty() ? "run" : cs.name, *done);
+        continue;
+      }
+    }
     const json sum = run_case_any(cs, bed_table, dir);
     all_ok = all_ok && sum.at("ended_by") != "breakdown";
     rows.emplace_back(cs.name.empty() ? "run" : cs.name, sum);
