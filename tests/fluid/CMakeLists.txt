@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 cfddem_add_test(fluid_inlet_profile_test inlet_profile_test.cpp)
 cfddem_add_test(fluid_grid_test grid_test.cpp)
+cfddem_add_test(fluid_void_fraction_rate_test void_fraction_rate_test.cpp)
 cfddem_add_test(fluid_piso_test piso_test.cpp)
 cfddem_add_test(fluid_duct_test duct_test.cpp)
 cfddem_add_test(fluid_trivial_test trivial_fluids_test.cpp)

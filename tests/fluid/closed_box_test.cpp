@@ -26,11 +26,13 @@ geometry::Scene closed_box() {  // 8 x 6 x 4 cells, all faces walls (the Scene d
   return s;
 }
 template <class F>
-F make_fluid(const geometry::Scene& s, fluid::PressureSolver solver) {
+F make_fluid(const geometry::Scene& s, fluid::PressureSolver solver,
+             fluid::VoidFractionRate rate = fluid::VoidFractionRate::particle_flux) {
   typename F::Params p;
   p.cell_size = h;
   p.rho = rho;
   p.pressure_solver = solver;
+  p.void_fraction_rate = rate;
   return F(s, fluid::Inlet{}, p);
 }
 struct PressureStats {
@@ -125,8 +127,10 @@ TEMPLATE_TEST_CASE("closed box: a rotational force drives a divergence-free flow
 
 TEMPLATE_TEST_CASE("closed box: void-fraction changes, volume-conserving or not", "[fluid][closed_box]", fluid::Piso,
                    fluid::CollocatedPiso) {
+  // eps is set by hand here, without particle velocities: the finite-difference d eps/dt (the
+  // particle-flux rate, the default, reads U_s, which these changes do not have)
   const geometry::Scene s = closed_box();
-  TestType f = make_fluid<TestType>(s, fluid::PressureSolver::multigrid);
+  TestType f = make_fluid<TestType>(s, fluid::PressureSolver::multigrid, fluid::VoidFractionRate::finite_difference);
   const fluid::CellGridView cv = f.cells();
   const auto a = static_cast<std::size_t>(cv.index(2, 3, 1)), b = static_cast<std::size_t>(cv.index(5, 2, 2));
   // conserving: a particle's volume moves from cell a to cell b (sum of eps unchanged)
@@ -145,6 +149,7 @@ TEMPLATE_TEST_CASE("closed box: void-fraction changes, volume-conserving or not"
   typename TestType::Params gp;
   gp.cell_size = h;
   gp.n_correctors = 1;  // the second corrector's right-hand side would also carry the first's H
+  gp.void_fraction_rate = fluid::VoidFractionRate::finite_difference;
   TestType g(s, fluid::Inlet{}, gp);
   g.void_fraction()[a] = 0.9;
   g.step(1e-3);

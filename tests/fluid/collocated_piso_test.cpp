@@ -352,6 +352,7 @@ TEST_CASE("collocated: docs/reference.md 8.3 one-cell example with eps < 1 (mode
     fluid::CollocatedPiso::Params p;
     p.cell_size = 0.01 / 4;
     p.model = model;
+    p.void_fraction_rate = fluid::VoidFractionRate::finite_difference;  // eps held fixed, as the example
     fluid::CollocatedPiso s(sc, uniform_inlet(1.0), p);
     for (double& e : s.void_fraction()) e = 0.93455;
     for (double& k : s.exchange_coefficient()) k = 5991.2;  // kg/(m^3 s), rho = 1000

@@ -69,7 +69,7 @@ void check_flow_independent() {
     f->set_velocity(linear);
     for (int s = 0; s < 4; ++s) f->step(1e-3);
   }
-  for (const Vec3 x : {Vec3(0.0047, 0.0052, 0.0061), Vec3(0.0011, 0.0093, 0.0025)}) {
+  for (const Vec3& x : {Vec3(0.0047, 0.0052, 0.0061), Vec3(0.0011, 0.0093, 0.0025)}) {
     CHECK((all.velocity_at(x) - none.velocity_at(x)).norm() == 0.0);
     CHECK((all.pressure_gradient_at(x) - none.pressure_gradient_at(x)).norm() == 0.0);
     CHECK(all.vorticity_at(x).allFinite());

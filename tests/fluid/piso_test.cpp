@@ -130,9 +130,12 @@ TEST_CASE("uniform slip decays at the rate Ksl implies (docs/reference.md 8.3 on
   // alpha = 0.93455, dt = 1e-3, Ksl/rho = 5.9912, U0 = 0.02, Us = 0.01:
   // U1 = (alpha U0/dt + K Us) / (alpha/dt + K) = 0.0199363005; ten steps of the same recurrence:
   // 0.0193809576 (hand recurrence in python). Viscosity negligible so the walls do not act.
+  // eps held at 0.93455 with U_s = 0.01 m/s, as in the reference example (no d eps/dt): the finite
+  // difference sees no change (the particle flux would read the U_s that these beads never follow)
   fluid::Piso::Params p;
   p.cell_size = 0.01 / 4;
   p.nu = 1e-15;
+  p.void_fraction_rate = fluid::VoidFractionRate::finite_difference;
   fluid::Piso s(open_duct(0.01, 0.01), duct_inlet(1.0), p);
   for (double& e : s.void_fraction()) e = 0.93455;
   for (double& k : s.exchange_coefficient()) k = 5991.2;  // kg/(m^3 s), rho = 1000

@@ -68,6 +68,7 @@
 #include <cfddem/fluid/boundary.hpp>
 #include <cfddem/fluid/cartesian/piso.hpp>
 #include <cfddem/fluid/cartesian/padded_field.hpp>
+#include <cfddem/fluid/cartesian/void_fraction_rate.hpp>
 #include <cfddem/fluid/cartesian/pressure_solve.hpp>
 #include <cfddem/fluid/cartesian/velocity_derivatives.hpp>
 #include <cfddem/fluid/concepts.hpp>
@@ -118,7 +119,10 @@ class CollocatedPiso {
     double openfoam_final_tol = 0.0;
     bool ddt_corr = true;           ///< icoFoam's ddtCorr; false drops it (diagnostic, checkerboard-prone)
     ModelType model = ModelType::A; ///< eps in the pressure and viscous terms (A) or not (B)
-    bool ddt_void_fraction = true;  ///< include d eps/dt in continuity
+    /// d eps/dt in continuity (void_fraction_rate.hpp): the particle flux div((1 - eps) U_s)
+    /// (default; CFDEMcoupling's "a"), the finite difference ("b"; unstable for light beads at short
+    /// coupling intervals, docs/stability.md), or none (CFDEMcoupling's default)
+    VoidFractionRate void_fraction_rate = VoidFractionRate::particle_flux;
     int min_cells_across = 4;       ///< refuse inlets narrower than this many cells
 
     void validate() const {
@@ -171,6 +175,8 @@ class CollocatedPiso {
 
   // ---------------------------------------------------------------- FluidSolver interface
   [[nodiscard]] CellGridView cells() const noexcept { return grid_.view(); }
+  /// The d eps/dt its continuity uses (Params::void_fraction_rate; read by the coupler's advice).
+  [[nodiscard]] VoidFractionRate void_fraction_rate() const noexcept { return prm_.void_fraction_rate; }
   [[nodiscard]] const Grid& grid() const noexcept { return grid_; }
   [[nodiscard]] Index locate(const Vec3& x) const noexcept { return grid_.locate(x); }
   [[nodiscard]] Vec3 velocity_at(const Vec3& x) const noexcept { return trilinear(query(uc_), x); }
@@ -620,15 +626,23 @@ class CollocatedPiso {
   /// V d eps/dt per cell (continuity) and the momentum consistency term (see assemble_momentum).
   void void_fraction_rate(double dt) {
     const double vdt = std::pow(grid_.cell_size(), 3) / dt;
+    const VoidFractionRate mode = prm_.void_fraction_rate;
+    if (mode == VoidFractionRate::particle_flux) particle_flux_rate(cells(), eps_, us_, outlet_faces(grid_.scene()), pflux_);
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static) if(par_)
 #endif
     for (Index q = 0; q < m_; ++q) {
       const auto c = static_cast<std::size_t>(cells_[static_cast<std::size_t>(q)]);
+      const auto sq = static_cast<std::size_t>(q);
       const double now = eps_[c] - eps_old_[c], before = eps_old_[c] - eps_oo_[c];
-      deps_[static_cast<std::size_t>(q)] = prm_.ddt_void_fraction ? vdt * now : 0.0;
-      // the matrix convects with phi^old, whose divergence balanced the previous eps change
-      dcons_[static_cast<std::size_t>(q)] = vdt * (now - (prm_.ddt_void_fraction ? before : 0.0));
+      // the matrix convects with phi^old, whose divergence balanced the previous step's rate
+      const double balanced = mode == VoidFractionRate::finite_difference ? vdt * before
+                              : mode == VoidFractionRate::particle_flux   ? deps_[sq]
+                                                                          : 0.0;
+      dcons_[sq] = vdt * now - balanced;
+      deps_[sq] = mode == VoidFractionRate::finite_difference ? vdt * now
+                  : mode == VoidFractionRate::particle_flux   ? pflux_[c]
+                                                              : 0.0;
     }
   }
   /// Inlet boundary values (vector U_b per inlet face) and inlet fluxes at time @p t.
@@ -1195,6 +1209,7 @@ class CollocatedPiso {
   Eigen::Matrix<double, 3, Eigen::Dynamic> u_, u_old_, hbya_, b_, gradp_;
   std::vector<double> rau_, p_, rhs_;
   std::vector<double> wrau_, erau_, gp_;  ///< eps^2 rAU (A) or eps rAU (B); eps rAU (ddtCorr); eps (A) or 1 (B)
+  std::vector<double> pflux_;                        ///< particle_flux_rate's per-cell result (scratch)
   std::vector<double> deps_, dcons_;                 ///< V d eps/dt (continuity); momentum consistency term
   std::vector<std::int32_t> red_, black_;
   std::vector<std::int32_t> rb_, rb_nb_;     ///< cells in colour order (red, then black); their padded links

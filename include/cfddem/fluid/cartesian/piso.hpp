@@ -34,6 +34,7 @@
 #include <cfddem/fluid/cartesian/convection.hpp>
 #include <cfddem/fluid/cartesian/padded_field.hpp>
 #include <cfddem/fluid/cartesian/velocity_derivatives.hpp>
+#include <cfddem/fluid/cartesian/void_fraction_rate.hpp>
 #include <cfddem/fluid/cartesian/pressure_solve.hpp>
 #include <cfddem/fluid/concepts.hpp>
 #include <cfddem/fluid/grid.hpp>
@@ -81,7 +82,10 @@ class Piso {
     double momentum_tol = 1e-7;    ///< predictor stops when the largest change per sweep < tol * U_scale
     double pressure_tol = 2e-11;   ///< last corrector: largest cell divergence < tol * U_scale * h^2
     double pressure_rel_tol = 0.05;///< other correctors: residual reduction factor (OpenFOAM relTol)
-    bool ddt_void_fraction = true; ///< include d eps/dt in continuity (CFDEMcoupling's default is off)
+    /// d eps/dt in continuity (void_fraction_rate.hpp): the particle flux div((1 - eps) U_s)
+    /// (default; CFDEMcoupling's "a"), the finite difference ("b"; unstable for light beads at short
+    /// coupling intervals, docs/stability.md), or none (CFDEMcoupling's default)
+    VoidFractionRate void_fraction_rate = VoidFractionRate::particle_flux;
     int min_cells_across = 4;      ///< refuse inlets narrower than this many cells
 
     void validate() const {
@@ -133,6 +137,8 @@ class Piso {
 
   // ---------------------------------------------------------------- FluidSolver interface
   [[nodiscard]] CellGridView cells() const noexcept { return grid_.view(); }
+  /// The d eps/dt its continuity uses (Params::void_fraction_rate; read by the coupler's advice).
+  [[nodiscard]] VoidFractionRate void_fraction_rate() const noexcept { return prm_.void_fraction_rate; }
   [[nodiscard]] const Grid& grid() const noexcept { return grid_; }
   [[nodiscard]] Index locate(const Vec3& x) const noexcept { return grid_.locate(x); }
   [[nodiscard]] Vec3 velocity_at(const Vec3& x) const noexcept { return trilinear(uc_, x); }
@@ -838,15 +844,17 @@ class Piso {
   void pressure_rhs(double dt) {
     const double h = grid_.cell_size();
     const Index m = static_cast<Index>(cells_.size());
-    const bool ddt = prm_.ddt_void_fraction;
+    const VoidFractionRate mode = prm_.void_fraction_rate;
     const double vdt = h / dt;  // (eps - eps_old) h^3 / dt divided by h^2
+    if (mode == VoidFractionRate::particle_flux) particle_flux_rate(cells(), eps_, us_, outlet_faces(grid_.scene()), pflux_);
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static) if(static_cast<Index>(m) >= parallel_min_work)
 #endif
     for (Index q = 0; q < m; ++q) {
       const auto c = static_cast<std::size_t>(cells_[static_cast<std::size_t>(q)]);
       double s = net_outflow(hf_, Index(c));
-      if (ddt) s += (eps_[c] - eps_old_[c]) * vdt;
+      if (mode == VoidFractionRate::finite_difference) s += (eps_[c] - eps_old_[c]) * vdt;
+      else if (mode == VoidFractionRate::particle_flux) s += pflux_[c] / (h * h);
       rhs_[static_cast<std::size_t>(q)] = -s * h * h;
     }
   }
@@ -886,7 +894,8 @@ class Piso {
       const auto c = static_cast<std::size_t>(cells_[static_cast<std::size_t>(q)]);
       double s = net_outflow(u_, Index(c));
       s *= h * h;
-      if (prm_.ddt_void_fraction) s += (eps_[c] - eps_old_[c]) * h * h * h / dt;
+      if (prm_.void_fraction_rate == VoidFractionRate::finite_difference) s += (eps_[c] - eps_old_[c]) * h * h * h / dt;
+      else if (prm_.void_fraction_rate == VoidFractionRate::particle_flux) s += pflux_[c];  // of this step's rhs
       mx = std::max(mx, std::abs(s));
     }
     return mx;
@@ -1016,6 +1025,7 @@ class Piso {
   std::array<std::vector<double>, 3> coef_, ap_, b_, g_;
 
   std::vector<double> eps_, eps_old_, ksl_, p_;
+  std::vector<double> pflux_;  ///< particle_flux_rate's per-cell result, V d eps/dt [m^3/s] (pressure_rhs)
   Vec3Field us_, force_;
   Vec3Field ucell_, ccv_;  ///< collocated_upwind: cell-centred velocity and convection per cell
 

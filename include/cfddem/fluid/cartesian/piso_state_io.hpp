@@ -44,7 +44,7 @@ inline std::uint64_t Piso::config_hash() const {
   checkpoint_io::add_grid_and_inlet(h, grid_, inlet_);
   const Params& p = prm_;
   h.add(p.nu).add(p.rho).add(p.model).add(p.convection).add(p.wall).add(p.pressure_solver).add(p.n_correctors);
-  h.add(p.momentum_max_sweeps).add(p.momentum_tol).add(p.pressure_tol).add(p.pressure_rel_tol).add(p.ddt_void_fraction);
+  h.add(p.momentum_max_sweeps).add(p.momentum_tol).add(p.pressure_tol).add(p.pressure_rel_tol).add(static_cast<int>(p.void_fraction_rate));
   return h.value();
 }
 
