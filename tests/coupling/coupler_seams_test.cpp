@@ -356,6 +356,54 @@ TEST_CASE("smoothed exchange: CFDEMcoupling's implicit-force smoothing follows i
   }
 }
 
+TEST_CASE("smoothed exchange: implicit_force caps K_sl at the largest unsmoothed K_sl", "[coupling][coupler][seams]") {
+  // The same single particle, now much faster than the flow (v = 50 U0 at the start, 48 U0 at the
+  // coupling instant): where the filled U_s = v H_c comes close to U0 the cell slip vanishes and K_sl,0 (U0 - v) G_c / (U0 - v H_c) (previous case) has no
+  // bound. The coupler caps it at the largest unsmoothed K_sl, K_sl,0 (docs/coupling.md), and counts
+  // the capped cells; elsewhere the formula holds.
+  const auto s = box(8e-3);
+  const double u0 = 0.01;
+  smoothing::ConstantDiffusion::Params sp;
+  sp.length = 2e-3;
+  StubFluid fl(s, 2e-3, Vec3(u0, 0.0, 0.0));
+  StubDem dem(1e-5, Vec3::Zero());
+  dem.add(Vec3(3.1e-3, 4.2e-3, 3.7e-3), 0.5e-3, 2500.0);
+  dem.v().col(0) = Vec3(50.0 * u0, 0.0, 0.0);
+  SmoothedCoupler c(fl, dem, smoothed_params(coupling::SmoothedExchange::implicit_force), {}, {},
+                    smoothing::ConstantDiffusion(sp));
+  c.initialize();
+  c.step();
+  const double v = dem.velocities()(0, 0);
+  REQUIRE(v > u0);
+  const auto g = coupling::structured_cells(fl.cells());
+  const Index c0 = fl.locate(dem.positions().col(0));
+  const double ksl0 = ConstantDrag{}.k / g.cell_volume(c0);
+  smoothing::ConstantDiffusion ref(sp);
+  ScalarField G = ScalarField::Zero(g.size());
+  G[c0] = 1.0;
+  ref.smooth(g, G);
+  Vec3Field H = Vec3Field::Zero(3, g.size());
+  H(0, c0) = 1.0;
+  ScalarField pin = ScalarField::Zero(g.size());
+  pin[c0] = 1e5;
+  ref.smooth_reference(g, H, pin);
+  const auto ksl = fl.exchange_coefficient();
+  Index above = 0;
+  for (Index cell = 0; cell < g.size(); ++cell) {
+    INFO("cell " << cell);
+    const double formula = std::abs(ksl0 * (u0 - v) * G[cell] / (u0 - v * H(0, cell)));
+    if (formula > ksl0 * (1.0 + 1e-6)) {
+      ++above;
+      CHECK_THAT(ksl[static_cast<std::size_t>(cell)], WithinRel(ksl0, 1e-12));
+    } else if (formula < ksl0 * (1.0 - 1e-6)) {
+      CHECK_THAT(ksl[static_cast<std::size_t>(cell)], WithinRel(formula, 1e-6));
+    }
+    CHECK(ksl[static_cast<std::size_t>(cell)] <= ksl0 * (1.0 + 1e-12));
+  }
+  REQUIRE(above > 0);  // the case does reach past the bound (9 cells here)
+  CHECK(c.balance().ksl_capped_cells >= above);
+}
+
 TEST_CASE("smoothed exchange: implicit_force without a reference-field smoother is refused", "[coupling][coupler][seams]") {
   const auto s = box(8e-3);
   StubFluid fl(s, 2e-3, Vec3(0.01, 0.0, 0.0));

@@ -82,7 +82,9 @@ TEST_CASE("initialize() hands the first void fraction to the fluid as its start 
   coupling::CouplerParams cp = quiet();
   coupling::Coupler<fluid::Piso, dem::Engine<>, FS> c(fl, eng, cp);
   c.initialize();
-  fluid::Piso fresh(s, fluid::Inlet{}, water());
+  fluid::Piso::Params fp = water();  // a volume change over the step: the finite-difference rate
+  fp.void_fraction_rate = fluid::VoidFractionRate::finite_difference;
+  fluid::Piso fresh(s, fluid::Inlet{}, fp);
   std::copy(fl.void_fraction().begin(), fl.void_fraction().end(), fresh.void_fraction().begin());
   fresh.step(1e-3);
   CHECK(max_speed(fresh) > 1e-6);

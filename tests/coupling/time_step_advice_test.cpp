@@ -155,3 +155,28 @@ TEST_CASE("advice through the Coupler: the README's DEM step and a 1 ms coupling
   CHECK_FALSE(a.warned());
   CHECK_THAT(a.table(), !Contains("nan"));
 }
+
+TEST_CASE("advice: the finite-difference d eps/dt is judged at short coupling intervals only", "[coupling][advice]") {
+  // The duct-cavity stability map (docs/stability.md): with the finite-difference rate beds of light
+  // beads broke down at chi^2 T_c / tau_p = 1e-4 to 6e-4; refuse below 1e-3, warn below 3e-3.
+  coupling::AdviceInput in;
+  in.dt_fluid = 4.3e-6;  // one DEM step per fluid step
+  in.tau_p_min = 0.048;  // T_c / tau_p = 8.958e-5
+  in.density_ratio_min = 1.05;  // chi^2 T_c / tau_p = 1.1025 x 8.958e-5 = 9.877e-5
+  const std::size_t row = 5;
+  CHECK(std::isnan(coupling::advise(in).rows[row].value));  // particle flux (the default): not judged
+  CHECK(coupling::advise(in).rows[row].level == coupling::AdviceLevel::ok);
+  in.finite_difference_rate = true;
+  const coupling::TimeStepAdvice a = coupling::advise(in);
+  CHECK_THAT(a.rows[row].value, WithinRel(1.1025 * 4.3e-6 / 0.048, 1e-12));
+  CHECK(a.rows[row].level == coupling::AdviceLevel::refuse);
+  // the remedy: T_c >= 3e-3 tau_p / chi^2 = 3e-3 x 0.048 / 1.1025 = 1.306e-4 s
+  CHECK_THAT(a.rows[row].remedy, Contains("particle_flux") && Contains("at least 0.000130612 s"));
+  in.dt_fluid = 1.3e-4;  // 2.986e-3: warns
+  CHECK(coupling::advise(in).rows[row].level == coupling::AdviceLevel::warn);
+  in.dt_fluid = 4.3e-3;  // the study's interval: 0.0988, ok
+  CHECK(coupling::advise(in).rows[row].level == coupling::AdviceLevel::ok);
+  in.dt_fluid = 4.3e-6;
+  in.density_ratio_min = 10.0;  // heavy beads at one DEM step: 100 x 8.958e-5 = 8.96e-3, ok
+  CHECK(coupling::advise(in).rows[row].level == coupling::AdviceLevel::ok);
+}

@@ -46,11 +46,13 @@
 #include <cfddem/core/validate.hpp>
 #include <cfddem/coupling/composition_checks.hpp>
 #include <cfddem/coupling/finiteness_check.hpp>
+#include <cfddem/coupling/runaway_check.hpp>
 #include <cfddem/coupling/force_set.hpp>
 #include <cfddem/coupling/momentum.hpp>
 #include <cfddem/coupling/particle_remap.hpp>
 #include <cfddem/coupling/start_checks.hpp>
 #include <cfddem/coupling/time_step_advice.hpp>
+#include <cfddem/fluid/void_fraction_rate.hpp>
 #include <cfddem/coupling/transfer.hpp>
 #include <cfddem/coupling/undisturbed_velocity.hpp>
 #include <cfddem/coupling/validity_counts.hpp>
@@ -100,7 +102,9 @@ enum class SmoothedExchange {
   /// CFDEMcoupling-PUBLIC cfdemSolverPiso (docs/reference.md 7.1, 8.1): the implicit force density
   /// f_c = K_sl,c (U_s,c - U_c) smoothed as a vector, U_s by reference-field smoothing (measured
   /// cells kept, empty cells filled), then K_sl = |f_c| / |U_c - U_s,c| (0 below a slip of 1e-15 m/s,
-  /// capped at 1e10 kg/(m^3 s) as CFDEMcoupling's KslLimit; capped cells are counted in
+  /// capped at 1e10 kg/(m^3 s) as CFDEMcoupling's KslLimit and, cfddem's addition, at the largest
+  /// unsmoothed K_sl of the step, which the ratio of a small force and a small slip in a cell without
+  /// beads can exceed by orders of magnitude (docs/coupling.md); capped cells are counted in
   /// CouplingBalance::ksl_capped_cells). The sink is then along the cell slip, not along f_c, so
   /// momentum is conserved only where the two are parallel (balance() shows the difference).
   implicit_force,
@@ -142,6 +146,11 @@ struct CouplerParams {
   bool print_advice = true;      ///< print the advice table to stderr at initialize()
   AdviceBounds advice_bounds{};
   double interval_tolerance = 1e-9;  ///< allowed relative mismatch of dt_fluid / dt_dem from an integer
+  /// Every coupling step, a particle faster than this factor x (fastest fluid + its terminal slip
+  /// under its net weight + the larger of the fastest particle at the start and the DEM's expected
+  /// impact speed) is a runaway: NumericalError
+  /// (runaway_check.hpp, docs/stability.md "Runaway particles"). 0 disables the check.
+  double runaway_speed_factor = 3.0;
 
   void validate() const {
     constexpr std::string_view o = "Coupler::Params";
@@ -152,6 +161,7 @@ struct CouplerParams {
     require_non_negative(o, "history_window", history_window, "s");
     require_non_negative(o, "expected_slip", expected_slip, "m/s");
     require_in_range(o, "interval_tolerance", interval_tolerance, "", 0.0, Bound::open, 1e-3, Bound::closed);
+    require_non_negative(o, "runaway_speed_factor", runaway_speed_factor, "", "3 by default; 0 disables the check");
   }
 };
 
@@ -186,7 +196,8 @@ struct CouplingBalance {
   double lost_to_floor = 0.0;          ///< removed by eps_min [m^3]
   double lost_outside = 0.0;           ///< particles outside every fluid cell [m^3]
   Index uncoupled_particles = 0;
-  /// Cells whose K_sl reached the 1e10 kg/(m^3 s) cap (SmoothedExchange::implicit_force only).
+  /// Cells whose K_sl reached its cap, 1e10 kg/(m^3 s) or the largest unsmoothed K_sl (the
+  /// SmoothedExchange::implicit_force modes only).
   Index ksl_capped_cells = 0;
   /// Force-model evaluations of this coupling step with a clamped input, resp. outside the fitted
   /// range (all models; per model and cumulative: Coupler::validity(), docs/stability.md).
@@ -432,6 +443,8 @@ class Coupler {
   CouplingBalance balance_;
   ValidityCounts<Forces> validity_;
   TimeStepAdvice advice_;
+  double v0_max_ = -1.0;  ///< fastest particle at the first coupling (runaway bound), -1 before it
+  double gravity_norm_ = 0.0;  ///< |g| of the composition (0 if no part declares one)
   CouplerTimings timings_;
   using Clock = std::chrono::steady_clock;
   static double seconds_since_(Clock::time_point t0) noexcept {
@@ -472,9 +485,11 @@ class Coupler {
       const Index n = g.size();
       fimp_.resize(3, n);
       pin_.resize(n);
+      double k_max = 0.0;  // the largest unsmoothed K_sl: no average of the cells' K_sl exceeds it
       for (Index c = 0; c < n; ++c) {
         fimp_.col(c) = ksl_[c] * (us_.col(c) - u_cells_.col(c));
         pin_[c] = ksl_[c] > 0.0 ? pinned : 0.0;
+        k_max = std::max(k_max, ksl_[c]);
       }
       smooth_(g, fimp_, fimp_s_);
       smoothing_.smooth_reference(g, us_, pin_, us_ref_s_.cols() == n ? &us_ref_s_ : nullptr);
@@ -482,8 +497,9 @@ class Coupler {
       for (Index c = 0; c < n; ++c) {
         const double slip = (u_cells_.col(c) - us_.col(c)).norm();
         double k = g.is_fluid(c) && slip > 1e-15 ? fimp_.col(c).norm() / slip : 0.0;
-        if (k > ksl_limit) {
-          k = ksl_limit;
+        const double cap = std::min(ksl_limit, k_max);
+        if (k > cap) {
+          k = cap;
           ++ksl_capped_;
         }
         ksl_[c] = k;
@@ -505,6 +521,29 @@ class Coupler {
   void check_particles_() const {
     check_particle_data(ParticleCouplingData{&vff_.weights(), &beta_, &f_exp_, &u_int_, &u_f_, &eps_p_}, dem_.ids(),
                         CheckContext{steps_, t_});
+  }
+  /// The runaway bound (runaway_check.hpp) with the fluid's fastest cell at this coupling instant;
+  /// the fastest particle of the first call (initialize) is the bound's start speed.
+  void check_speeds_(const Vec3Field& v, const ScalarField& m) {
+    if (!(p_.runaway_speed_factor > 0.0)) return;
+    if (v0_max_ < 0.0) {
+      v0_max_ = v.cols() > 0 ? v.colwise().norm().maxCoeff() : 0.0;
+      std::optional<Vec3> g = gravity_of(dem_);  // (check_gravity_ made every declared one equal)
+      if (!g) g = gravity_of(fluid_);
+      forces_.for_each([&](const auto& fm) {
+        if (!g) g = gravity_of(fm);
+      });
+      gravity_norm_ = g ? g->norm() : 0.0;
+    }
+    SpeedBound b;
+    b.factor = p_.runaway_speed_factor;
+    b.fluid_max = u_cells_.cols() > 0 ? u_cells_.colwise().norm().maxCoeff() : 0.0;
+    b.initial_max = v0_max_;
+    if constexpr (requires { dem_.params().expected_impact_speed; })
+      b.impact_speed = static_cast<double>(dem_.params().expected_impact_speed);
+    b.gravity = gravity_norm_;
+    b.rho_f = static_cast<double>(fluid_.density());
+    check_particle_speeds(v, m, vol_, beta_, dem_.ids(), b, CheckContext{steps_, t_});
   }
   /// Moves the state kept across coupling steps to the current indices when the DEM's ids changed.
   void follow_particles_(Index n) {
@@ -647,6 +686,7 @@ class Coupler {
         correction_.record(p, -(beta_dem_[p] * (uf - vp) + react) * tc);
     }
     check_particles_();
+    check_speeds_(v, m);
     const auto [clamped, extrapolated] = validity_.tally(w);
     hand_to_dem_();  // DEM coupling data for the next interval
     v_prev_ = v;
@@ -797,19 +837,24 @@ class Coupler {
     for (std::size_t c = 0; c < cv.volume.size(); ++c)
       if (cv.volume[c] > 0.0) vmin = std::min(vmin, cv.volume[c]);
     in.cell_volume_min = std::isfinite(vmin) ? vmin : 0.0;
-    double tau = INFINITY, vpmax = 0.0, dsum = 0.0;
+    double tau = INFINITY, vpmax = 0.0, dsum = 0.0, chi = INFINITY;
     const Vec3Field& x = dem_.positions();
+    const double rho_f = static_cast<double>(fluid_.density());
     for (Index p = 0; p < n; ++p) {
       vpmax = std::max(vpmax, vol_[p]);
+      if (vol_[p] > 0.0) chi = std::min(chi, dem_.masses()[p] / (vol_[p] * rho_f));
       dsum += d_[p];
       double b = beta_[p];
       if (p_.expected_slip > 0.0) b = evaluate_(input_(p, x.col(p), Vec3(p_.expected_slip, 0.0, 0.0))).beta;
       if (b > 0.0) tau = std::min(tau, (dem_.masses()[p] + m_add_[p]) / b);
     }
     in.tau_p_min = tau;
+    in.density_ratio_min = std::isfinite(chi) ? chi : NAN;
     in.particle_volume_max = vpmax;
     in.d_mean = n > 0 ? dsum / static_cast<double>(n) : 0.0;
     if constexpr (requires { smoothing_.params().length; }) in.smoothing_length = smoothing_.params().length;
+    if constexpr (requires { { fluid_.void_fraction_rate() } -> std::same_as<fluid::VoidFractionRate>; })
+      in.finite_difference_rate = fluid_.void_fraction_rate() == fluid::VoidFractionRate::finite_difference;
     advice_ = advise(in, p_.advice_bounds);
   }
 };

@@ -29,6 +29,10 @@ struct AdviceInput {
   double particle_volume_max = 0.0;   ///< largest particle volume [m^3]
   double smoothing_length = 0.0;      ///< smoothing length [m] (0 without smoothing)
   double d_mean = 0.0;                ///< mean particle diameter [m]
+  /// The fluid's continuity takes d eps/dt as the finite difference (fluid::VoidFractionRate), which
+  /// beds of light beads do not survive at short coupling intervals (docs/stability.md).
+  bool finite_difference_rate = false;
+  double density_ratio_min = NAN;     ///< smallest rho_p / rho_f over the particles [-]
 };
 
 /// Where "ok" ends ("warn") and where the coupler refuses ("refuse"). One rule for every row: a
@@ -52,6 +56,13 @@ struct AdviceBounds {
   /// 0.005 m = 3.6 d, docs/validation.md); refuse above 10.
   double smoothing_warn = 4.0;
   double smoothing_refuse = 10.0;
+  /// chi^2 T_c / tau_p with the finite-difference d eps/dt (chi the smallest rho_p / rho_f): refuse
+  /// below 1e-3, warn below 3e-3. An empirical bound, fitted to the duct-cavity stability map
+  /// (docs/stability.md): the beds that broke down or shot beads out at 3-10 x the fluid speed lay
+  /// at 1e-4 to 6e-4, the ones with passing spikes at 1e-3 to 2e-3, the clean ones above 2.5e-3 (chi
+  /// 10 at one DEM step per fluid step: 4.1e-3). The particle-flux rate, the default, ran every case.
+  double fd_rate_warn = 3e-3;
+  double fd_rate_refuse = 1e-3;
 };
 
 enum class AdviceLevel { ok, warn, refuse };
@@ -136,6 +147,16 @@ inline AdviceRow judge(std::string name, double value, double warn, double refus
                                  b.smoothing_refuse, true,
                                  "shorten the smoothing length to at most " +
                                      cfddem::detail::format_value(b.smoothing_warn * in.d_mean) + " m"));
+  const double chi2 = in.density_ratio_min * in.density_ratio_min;
+  a.rows.push_back(detail::judge("FD d eps/dt: chi^2 T_c / tau_p",
+                                 in.finite_difference_rate && std::isfinite(in.tau_p_min) && in.tau_p_min > 0.0 &&
+                                         std::isfinite(chi2)
+                                     ? chi2 * in.dt_fluid / in.tau_p_min
+                                     : nan,
+                                 b.fd_rate_warn, b.fd_rate_refuse, false,
+                                 "use the fluid's particle-flux void-fraction rate (VoidFractionRate::particle_flux) "
+                                 "or a fluid step of at least " +
+                                     cfddem::detail::format_value(b.fd_rate_warn * in.tau_p_min / chi2) + " s"));
   return a;
 }
 
