@@ -83,6 +83,14 @@ ${lg_case} dt_dem=7e-6 coupling_interval=614 >/dev/null 2>&1; test $? -ne 0; }"
       set_tests_properties(example_duct_cavity_liggghts PROPERTIES TIMEOUT 300 PROCESSORS 2 ENVIRONMENT
         "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_hwloc_base_binding_policy=none;OMPI_MCA_mpi_yield_when_idle=1")
     endif()
+    # The stress sweeps' fast subset (bench/coupling/stability_map.py --quick, docs/stability.md): every
+    # run bounded and finite or a reported breakdown, never unrefused garbage; the particle-flux
+    # d eps/dt stable at one DEM step per fluid step for chi 1.05 and 10; the DEM step past its
+    # limit refused.
+    add_test(NAME stability_map_quick
+             COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/coupling/stability_map.py
+                     $<TARGET_FILE:duct_cavity> stability_quick --quick
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     add_test(NAME example_duct_cavity_bad_input
              COMMAND ${Python3_EXECUTABLE} ${dc}/check_bad_input.py $<TARGET_FILE:duct_cavity> bad_input
                      $<$<TARGET_EXISTS:cfddem::liggghts>:--with-liggghts>

@@ -54,8 +54,17 @@ json run_case_any(const Case& cs, const std::optional<BedIn>& bed, const std::st
   return run_case<fluid::Piso, Epsd>(cs, bed, dir);
 }
 
+/// What a run from before an entry existed did, where that differs from the entry's default today:
+/// such a run is the entry at this value (void_fraction_rate: the finite difference was the only
+/// rate; runaway_speed_factor: no runaway check).
+const json& legacy_values() {
+  static const json v = {{"void_fraction_rate", "finite_difference"}, {"runaway_speed_factor", 0.0}};
+  return v;
+}
+
 /// --resume: the summary of a finished run of @p cs in @p dir, if its configuration.json equals the
-/// case's configuration apart from the thread count (which changes only the summation order).
+/// case's configuration apart from the thread count (which changes only the summation order); an
+/// entry added to the program since counts as its legacy value (legacy_values) or else its default.
 std::optional<json> finished_case(const Case& cs, const std::string& dir) {
   std::ifstream sf(dir + "/summary.json"), cf(dir + "/configuration.json");
   if (!sf || !cf) return std::nullopt;
@@ -69,6 +78,12 @@ std::optional<json> finished_case(const Case& cs, const std::string& dir) {
   json want = cs.cfg.to_json();
   want.erase("threads");
   done.erase("threads");
+  const json defaults = schema().to_json();
+  for (const auto& [key, value] : want.items())
+    if (!done.contains(key)) {
+      if (legacy_values().contains(key)) done[key] = legacy_values().at(key);
+      else if (defaults.contains(key)) done[key] = defaults.at(key);
+    }
   if (done != want || !sum.contains("ended_by")) return std::nullopt;
   return sum;
 }

@@ -3,11 +3,13 @@
 """Writes a small test bed for duct_cavity --bed (ctest example_duct_cavity_bed): 1.4 mm beads on a
 simple cubic lattice (spacing 1.01 d, no overlaps) in the cavity up to a top line that is flat at
 -0.4 Dh upstream and under the block and rises behind it from -0.4 Dh at z = 2.6 Dh to -0.1 Dh at
-z = 3.4 Dh (a flank of about 20 degrees), flat again to the cavity end. Usage: make_test_bed.py OUT.csv
+z = 3.4 Dh (a flank of about 20 degrees), flat again to the cavity end.
+Usage: make_test_bed.py OUT.csv [DIAMETER_M]   (default 1.4e-3 m, the study's mean diameter)
 """
 import sys
 
-dh, d = 0.02, 1.4e-3
+dh = 0.02
+d = float(sys.argv[2]) if len(sys.argv) > 2 else 1.4e-3
 r, a = d / 2, 1.01 * d
 
 

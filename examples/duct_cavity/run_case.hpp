@@ -289,6 +289,15 @@ json run_case(const Case& cs, const std::optional<BedIn>& bed_in, const std::str
     }
   } else {
     sim.initialize();
+    // The coupler's time-step advice as a table (bench/coupling/stability_map.py sets it beside the
+    // outcome of the run; with override_advice a refused setting runs and says so here).
+    std::ofstream adv(dir + "/time_step_advice.csv");
+    adv << "criterion,value,warn,refuse,verdict\n";
+    adv.precision(8);
+    for (const coupling::AdviceRow& r : sim.advice().rows)
+      adv << r.name << ',' << r.value << ',' << r.warn << ',' << r.refuse << ','
+          << (r.level == coupling::AdviceLevel::ok ? "ok" : r.level == coupling::AdviceLevel::warn ? "warn" : "refuse")
+          << '\n';
   }
   const Index n_start = engine.particle_count();
   lim_check();
@@ -306,7 +315,11 @@ json run_case(const Case& cs, const std::optional<BedIn>& bed_in, const std::str
   ts << "time,bed_kinetic_energy,beads_in_cavity_region,beads_left,pressure_drop,f_over_f0\n";
   ts.precision(10);
   std::ofstream diag(dir + "/diagnostics.csv");
-  diag << "time,courant,max_bead_speed,momentum_error,uncoupled,inlet_factor\n";
+  // (volume_error: the void fraction's volume bookkeeping, particle volume = deposited + floored +
+  // outside, relative; floored_share: the share of the particle volume the eps_min floor discarded;
+  // clamped / extrapolated: force-model evaluations of that coupling step outside their ranges)
+  diag << "time,courant,max_bead_speed,momentum_error,uncoupled,inlet_factor,volume_error,floored_share,clamped,"
+          "extrapolated\n";
   diag.precision(6);
   io::PvdSeries beads_pvd(dir + "/beads.pvd"), fluid_pvd(dir + "/fluid.pvd");
   const io::VtkEncoding vtk_format = io::vtk_encoding(c.str("vtk_format"));
@@ -355,7 +368,10 @@ json run_case(const Case& cs, const std::optional<BedIn>& bed_in, const std::str
     double vmax = 0.0;
     for (Index p = 0; p < engine.particle_count(); ++p) vmax = std::max(vmax, engine.velocities().col(p).norm());
     diag << q.t << ',' << fl.courant_number(sim.dt()) << ',' << vmax << ',' << sim.balance().momentum_error() << ','
-         << sim.balance().uncoupled_particles << ',' << inlet.ramp_factor(q.t, inlet.ramp_time) << '\n';
+         << sim.balance().uncoupled_particles << ',' << inlet.ramp_factor(q.t, inlet.ramp_time) << ','
+         << sim.balance().volume_error() << ','
+         << (sim.balance().particle_volume > 0.0 ? sim.balance().lost_to_floor / sim.balance().particle_volume : 0.0)
+         << ',' << sim.balance().clamped_evaluations << ',' << sim.balance().extrapolated_evaluations << '\n';
   };
   // Steady: over the last window, KE and the cavity count vary less than their thresholds and the
   // top line moved less than its threshold (mean over bins of |change|), once the inlet is at 99.3 %.

@@ -45,11 +45,18 @@ inline Configuration schema() {
   c.choice("start", "exponential", {"exponential", "sudden"}, "inlet start-up: exponential ramp or sudden");
   c.number("ramp_t_star", 25.0, "-", "exponential start: t* = t U_avg / Dh at which the inlet reaches 99.3 %", 0.0,
            Bound::open, 1e3);
+  c.choice("void_fraction_rate", "particle_flux", {"particle_flux", "finite_difference", "none"},
+           "d eps/dt in the fluid's continuity: div((1 - eps) U_s), (eps^{n+1} - eps^n) / dt, or none "
+           "(CFDEMcoupling's useDDTvoidfraction a, b, off; docs/fluid.md)");
   c.number("max_courant", 10.0, "-", "fluid Courant guard (face-flux definition, both arrangements)", 0.0, Bound::open,
            1e3);
   // ---- coupling ----
   c.number("dt_dem", 4.3e-6, "s", "DEM time step", 0.0, Bound::open, 1e-3);
   c.integer("coupling_interval", 1000, "-", "DEM steps per fluid step", 1, 100000);
+  c.number("max_dt_fraction", 0.6, "-",
+           "largest dt_dem as a fraction of the DEM's smallest time-step limit (Rayleigh time here); 0.6 admits "
+           "the study's 0.57, 1 is the limit itself (docs/dem.md)",
+           0.0, Bound::open, 1.0, Bound::closed);
   c.number("eps_min", 0.1, "-", "void-fraction floor", 0.0, Bound::open, 1.0, Bound::open);
   c.boolean("smoothing", true, "constant-diffusion smoothing of the coupling fields");
   c.number("smoothing_length", 0.005, "m", "smoothing length L", 0.0, Bound::open, 1.0);
@@ -62,6 +69,10 @@ inline Configuration schema() {
   c.choice("interpolation", "stencil", {"stencil", "point"},
            "fluid velocity at the particles: void-fraction stencil (conservative) or the fluid's point value");
   c.boolean("override_advice", false, "run even where the coupler's time-step advice refuses");
+  c.number("runaway_speed_factor", 3.0, "-",
+           "a bead faster than this x (fastest fluid + its terminal slip + fastest bead at the start) is a "
+           "breakdown (docs/stability.md); 0: no check",
+           0.0, Bound::closed, 1e6);
   c.choice("particle_velocity_average", "drag_weighted", {"drag_weighted", "count_weighted"},
            "U_s per cell in the implicit coupling: drag-weighted (conserves momentum) or count-weighted "
            "(CFDEMcoupling's dense averaging, the study's)");

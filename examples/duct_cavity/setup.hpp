@@ -6,6 +6,7 @@
 
 #include "settings.hpp"
 
+#include <cfddem/fluid/cartesian/void_fraction_rate.hpp>
 #include <cfddem/core/material.hpp>
 #include <cfddem/coupling.hpp>
 #include <cfddem/dem/engine.hpp>
@@ -72,7 +73,7 @@ inline dem::EngineParams engine_params(const Configuration& c) {
   ep.skin = 0.5 * c.num("particle_diameter");  // one radius, as the study's LIGGGHTS input
   ep.gravity = Vec3(0.0, -c.num("gravity"), 0.0);
   ep.expected_impact_speed = 1.0;  // a fall from the channel ceiling into the cavity: 0.77 m/s
-  ep.max_dt_fraction = 0.6;        // the study's 4.3e-6 s is 0.57 of the Rayleigh time
+  ep.max_dt_fraction = c.num("max_dt_fraction");  // 0.6: the study's 4.3e-6 s is 0.57 of the Rayleigh time
   ep.wall_type = 1;
   return ep;
 }
@@ -145,6 +146,10 @@ typename Fluid::Params fluid_params(const Configuration& c, double dh) {
   p.nu = c.num("nu");
   p.rho = c.num("rho_f");
   p.max_courant = c.num("max_courant");
+  const std::string r = c.str("void_fraction_rate");
+  p.void_fraction_rate = r == "finite_difference" ? fluid::VoidFractionRate::finite_difference
+                         : r == "none"            ? fluid::VoidFractionRate::none
+                                                  : fluid::VoidFractionRate::particle_flux;
   return p;
 }
 
@@ -154,6 +159,7 @@ inline coupling::CouplerParams coupler_params(const Configuration& c) {
   cp.eps_min = c.num("eps_min");
   cp.interpolation = c.str("interpolation") == "point" ? coupling::Interpolation::point : coupling::Interpolation::stencil;
   cp.override_advice = c.flag("override_advice");
+  cp.runaway_speed_factor = c.num("runaway_speed_factor");
   cp.refresh_dem_data = c.flag("refresh_dem_data");
   cp.dem_added_mass_ratio = c.num("dem_added_mass_ratio");
   const std::string sx = c.str("smoothed_exchange");
