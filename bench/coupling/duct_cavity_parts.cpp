@@ -18,6 +18,7 @@
 #include <cfddem/io/omp_wait.hpp>
 #include <cfddem/io/particles_csv.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <sstream>
@@ -50,6 +51,48 @@ void load(Engine& e, const io::ParticleTable& t, const geometry::Scene& scene) {
   e.add_particles(0, r, x);
 }
 
+/// Each force model of the set timed alone over the coupled particles' inputs of the last coupling
+/// step (Coupler::particle_input, the input the DEM's forces came from), one thread, as a share of
+/// the coupled step: what each model costs in the force evaluation (the rest of "forces" is the
+/// interpolation, the spreading and the smoothing of the coupling fields).
+template <class C>
+void model_costs(const C& sim, double step_s) {
+  const int reps = 20;
+  std::vector<cfddem::force::ForceInput> in;
+  std::vector<double> t_in(reps);
+  for (int r = 0; r < reps; ++r) {  // the inputs: the fluid's fields at each particle (u, grad p, vorticity, ...)
+    in.clear();
+    const auto t0 = Clock::now();
+    for (Index p = 0; p < static_cast<Index>(sim.dem().particle_count()); ++p)
+      if (sim.coupled(p)) in.push_back(sim.particle_input(p));
+    t_in[static_cast<std::size_t>(r)] = since(t0);
+  }
+  std::nth_element(t_in.begin(), t_in.begin() + reps / 2, t_in.end());
+  double sink = 0.0;  // (keeps the evaluations from being optimised away)
+  std::printf("# force models, each alone over %zu particle inputs (median of %d passes), as a share of the coupled step\n",
+              in.size(), reps);
+  std::printf("model %-22s %9.3g s per coupling step = %6.3f %% of the coupled step (%.3g ns per particle)\n",
+              "(inputs: field queries)", t_in[reps / 2], 100.0 * t_in[reps / 2] / step_s,
+              1e9 * t_in[reps / 2] / static_cast<double>(in.size()));
+  sim.forces().for_each([&](const auto& m) {
+    using M = std::remove_cvref_t<decltype(m)>;
+    std::vector<double> t(reps);
+    for (int r = 0; r < reps; ++r) {
+      const auto t0 = Clock::now();
+      for (const auto& x : in) {
+        if constexpr (cfddem::drag::DragLaw<M>) sink += static_cast<double>(m.beta(cfddem::coupling::drag_input(x)));
+        else if constexpr (!cfddem::force::is_noop_v<M>) sink += m.force(x).squaredNorm();
+      }
+      t[static_cast<std::size_t>(r)] = since(t0);
+    }
+    std::nth_element(t.begin(), t.begin() + reps / 2, t.end());
+    const double med = t[static_cast<std::size_t>(reps / 2)];
+    std::printf("model %-22s %9.3g s per coupling step = %6.3f %% of the coupled step (%.3g ns per particle)\n",
+                std::string(M::name).c_str(), med, 100.0 * med / step_s, 1e9 * med / static_cast<double>(in.size()));
+  });
+  std::printf("# (checksum %g)\n", sink);
+  std::fflush(stdout);
+}
 template <class Fluid>
 void run(const Configuration& c, const io::ParticleTable& bed, int steps, int threads) {
 #ifdef _OPENMP
@@ -112,7 +155,9 @@ void run(const Configuration& c, const io::ParticleTable& bed, int steps, int th
               fluid_alone, total, tm.dem, tm.void_fraction, tm.forces, tm.fluid, psteps,
               static_cast<double>(e.particle_count()) * interval / tm.dem);
   std::fflush(stdout);
+  model_costs(sim, total);
 }
+
 }  // namespace
 
 int main(int argc, char** argv) {
