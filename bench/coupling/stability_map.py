@@ -21,8 +21,9 @@ base:
                 a dense bed at the void-fraction floor (eps_min 0.3, and 0.5 above the lattice bed's
                 0.49); the DEM step 0.57 of the Rayleigh time of each bead size
 
-  interval_chi_fd  the interval_chi grid with the finite-difference d eps/dt (void_fraction_rate=
-                finite_difference; the default is the particle flux, docs/fluid.md)
+  interval_chi_fd  intervals 1, 3, 10, 30, 1000 x chi 1.05, 2.5, 10 with the finite-difference
+                d eps/dt (void_fraction_rate=finite_difference; the default is the particle flux,
+                docs/fluid.md)
 
 Each run is classified:
   stable     ended at max_time (or steady), summary finite, check_run.py's invariants hold (bead
@@ -73,8 +74,8 @@ def series(quick):
         for n in intervals:
             runs.append(("interval_chi", f"interval {n}, chi {chi}", chi_case(n, chi), 1.4e-3))
     # the same with the finite-difference d eps/dt (the rate before the particle flux became the default)
-    for chi in ([1.05] if quick else chis):
-        for n in ([1] if quick else intervals):
+    for chi in ([1.05] if quick else [1.05, 2.5, 10.0]):
+        for n in ([1] if quick else [1, 3, 10, 30, 1000]):
             runs.append(("interval_chi_fd", f"interval {n}, chi {chi}, finite-difference rate",
                          chi_case(n, chi) + ["void_fraction_rate=finite_difference"], 1.4e-3))
     for n in ([1000, 5000] if quick else [100, 500, 1000, 2000, 5000]):
