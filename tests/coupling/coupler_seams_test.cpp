@@ -11,6 +11,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <utility>
+
 #include <string>
 
 using namespace cfddem;
@@ -289,6 +291,21 @@ namespace {
 /// The smoothed-exchange cases: one particle, centre void fraction, constant-diffusion smoothing.
 using SmoothedCoupler = coupling::Coupler<StubFluid, StubDem, coupling::ForceSet<ConstantDrag>, void_fraction::Centre,
                                           smoothing::ConstantDiffusion>;
+/// The plain filter's response G to a unit value in cell c0, and the reference filter's H (x
+/// component; c0 pinned with 1e5 at 1), as the coupler's implicit-force smoothing applies them.
+std::pair<ScalarField, Vec3Field> filter_responses(const void_fraction::StructuredCells& g,
+                                                   const smoothing::ConstantDiffusion::Params& sp, Index c0) {
+  smoothing::ConstantDiffusion ref(sp);
+  ScalarField G = ScalarField::Zero(g.size());
+  G[c0] = 1.0;
+  ref.smooth(g, G);
+  Vec3Field H = Vec3Field::Zero(3, g.size());
+  H(0, c0) = 1.0;
+  ScalarField pin = ScalarField::Zero(g.size());
+  pin[c0] = 1e5;
+  ref.smooth_reference(g, H, pin);
+  return {std::move(G), std::move(H)};
+}
 coupling::CouplerParams smoothed_params(coupling::SmoothedExchange mode) {
   coupling::CouplerParams cp;
   cp.dt_fluid = 1e-3;
@@ -325,15 +342,7 @@ TEST_CASE("smoothed exchange: CFDEMcoupling's implicit-force smoothing follows i
     const auto g = coupling::structured_cells(fl.cells());
     const Index c0 = fl.locate(dem.positions().col(0));
     const double ksl0 = ConstantDrag{}.k / g.cell_volume(c0);
-    smoothing::ConstantDiffusion ref(sp);
-    ScalarField G = ScalarField::Zero(g.size());
-    G[c0] = 1.0;
-    ref.smooth(g, G);
-    Vec3Field H = Vec3Field::Zero(3, g.size());
-    H(0, c0) = 1.0;
-    ScalarField pin = ScalarField::Zero(g.size());
-    pin[c0] = 1e5;
-    ref.smooth_reference(g, H, pin);
+    const auto [G, H] = filter_responses(g, sp, c0);
     const auto ksl = fl.exchange_coefficient();
     const Vec3Field& us = fl.particle_velocity();
     double far_ratio = 0.0;  // K_sl of the cell farthest from c0, against the coefficient mode's
@@ -378,15 +387,7 @@ TEST_CASE("smoothed exchange: implicit_force caps K_sl at the largest unsmoothed
   const auto g = coupling::structured_cells(fl.cells());
   const Index c0 = fl.locate(dem.positions().col(0));
   const double ksl0 = ConstantDrag{}.k / g.cell_volume(c0);
-  smoothing::ConstantDiffusion ref(sp);
-  ScalarField G = ScalarField::Zero(g.size());
-  G[c0] = 1.0;
-  ref.smooth(g, G);
-  Vec3Field H = Vec3Field::Zero(3, g.size());
-  H(0, c0) = 1.0;
-  ScalarField pin = ScalarField::Zero(g.size());
-  pin[c0] = 1e5;
-  ref.smooth_reference(g, H, pin);
+  const auto [G, H] = filter_responses(g, sp, c0);
   const auto ksl = fl.exchange_coefficient();
   Index above = 0;
   for (Index cell = 0; cell < g.size(); ++cell) {
