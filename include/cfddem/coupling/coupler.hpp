@@ -46,18 +46,18 @@
 #include <cfddem/core/validate.hpp>
 #include <cfddem/coupling/composition_checks.hpp>
 #include <cfddem/coupling/finiteness_check.hpp>
-#include <cfddem/coupling/runaway_check.hpp>
 #include <cfddem/coupling/force_set.hpp>
 #include <cfddem/coupling/momentum.hpp>
 #include <cfddem/coupling/particle_remap.hpp>
+#include <cfddem/coupling/runaway_check.hpp>
 #include <cfddem/coupling/start_checks.hpp>
 #include <cfddem/coupling/time_step_advice.hpp>
-#include <cfddem/fluid/void_fraction_rate.hpp>
 #include <cfddem/coupling/transfer.hpp>
 #include <cfddem/coupling/undisturbed_velocity.hpp>
 #include <cfddem/coupling/validity_counts.hpp>
 #include <cfddem/dem/concepts.hpp>
 #include <cfddem/fluid/concepts.hpp>
+#include <cfddem/fluid/void_fraction_rate.hpp>
 #include <cfddem/models/drag/concepts.hpp>
 #include <cfddem/models/force/basset.hpp>
 #include <cfddem/models/force/concepts.hpp>
@@ -485,7 +485,7 @@ class Coupler {
       const Index n = g.size();
       fimp_.resize(3, n);
       pin_.resize(n);
-      double k_max = 0.0;  // the largest unsmoothed K_sl: no average of the cells' K_sl exceeds it
+      double k_max = 0.0;  // the largest unsmoothed K_sl: no cell's smoothed K_sl may exceed it
       for (Index c = 0; c < n; ++c) {
         fimp_.col(c) = ksl_[c] * (us_.col(c) - u_cells_.col(c));
         pin_[c] = ksl_[c] > 0.0 ? pinned : 0.0;
@@ -494,10 +494,10 @@ class Coupler {
       smooth_(g, fimp_, fimp_s_);
       smoothing_.smooth_reference(g, us_, pin_, us_ref_s_.cols() == n ? &us_ref_s_ : nullptr);
       us_ref_s_ = us_;
+      const double cap = std::min(ksl_limit, k_max);
       for (Index c = 0; c < n; ++c) {
         const double slip = (u_cells_.col(c) - us_.col(c)).norm();
         double k = g.is_fluid(c) && slip > 1e-15 ? fimp_.col(c).norm() / slip : 0.0;
-        const double cap = std::min(ksl_limit, k_max);
         if (k > cap) {
           k = cap;
           ++ksl_capped_;
