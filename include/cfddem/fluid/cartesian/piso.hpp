@@ -196,6 +196,7 @@ class Piso {
     prepare_pressure_solver();
     const double us = velocity_scale();
     last_piters_ = 0;
+    update_particle_flux();  // eps and U_s are fixed over the step: once for every corrector
     for (int corr = 0; corr < prm_.n_correctors; ++corr) {
       const bool final_corr = corr + 1 == prm_.n_correctors;
       compute_h();
@@ -291,6 +292,7 @@ class Piso {
     assemble_momentum(dt);
     build_pressure_matrix(dt);
     compute_h();
+    update_particle_flux();
     pressure_rhs(dt);
   }
   /// Solves only the pressure equation of the current state once (benchmark hook).
@@ -300,6 +302,7 @@ class Piso {
     build_pressure_matrix(dt);
     prepare_pressure_solver();
     compute_h();
+    update_particle_flux();
     pressure_rhs(dt);
     const double h = grid_.cell_size();
     return solve_pressure(prm_.pressure_tol * velocity_scale() * h * h, 0.0);
@@ -841,12 +844,18 @@ class Piso {
     return s;
   }
 
+  /// pflux_ = V d eps/dt from the particle flux (void_fraction_rate.hpp), for pressure_rhs and
+  /// max_divergence of this step (nothing in the other modes).
+  void update_particle_flux() {
+    if (prm_.void_fraction_rate == VoidFractionRate::particle_flux)
+      particle_flux_rate(cells(), eps_, us_, outlet_faces(grid_.scene()), pflux_);
+  }
+
   void pressure_rhs(double dt) {
     const double h = grid_.cell_size();
     const Index m = static_cast<Index>(cells_.size());
     const VoidFractionRate mode = prm_.void_fraction_rate;
     const double vdt = h / dt;  // (eps - eps_old) h^3 / dt divided by h^2
-    if (mode == VoidFractionRate::particle_flux) particle_flux_rate(cells(), eps_, us_, outlet_faces(grid_.scene()), pflux_);
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static) if(static_cast<Index>(m) >= parallel_min_work)
 #endif
@@ -1025,7 +1034,7 @@ class Piso {
   std::array<std::vector<double>, 3> coef_, ap_, b_, g_;
 
   std::vector<double> eps_, eps_old_, ksl_, p_;
-  std::vector<double> pflux_;  ///< particle_flux_rate's per-cell result, V d eps/dt [m^3/s] (pressure_rhs)
+  std::vector<double> pflux_;  ///< particle_flux_rate's per-cell result, V d eps/dt [m^3/s] (update_particle_flux)
   Vec3Field us_, force_;
   Vec3Field ucell_, ccv_;  ///< collocated_upwind: cell-centred velocity and convection per cell
 
