@@ -136,6 +136,11 @@ void run(const Configuration& c, const io::ParticleTable& bed, int steps, int th
   sim.initialize();
   sim.step();
   const coupling::CouplerTimings t_before = sim.timings();
+  long long solves0 = 0, iters0 = 0;
+  if constexpr (requires { sim.smoothing().solves(); }) {
+    solves0 = sim.smoothing().solves();
+    iters0 = sim.smoothing().total_iterations();
+  }
   const auto t0 = Clock::now();
   for (int k = 0; k < steps; ++k) sim.step();
   const double total = since(t0) / steps;
@@ -154,6 +159,12 @@ void run(const Configuration& c, const io::ParticleTable& bed, int steps, int th
               std::string(Fluid::name).c_str(), threads, static_cast<long long>(e.particle_count()), steps, dem_alone,
               fluid_alone, total, tm.dem, tm.void_fraction, tm.forces, tm.fluid, psteps,
               static_cast<double>(e.particle_count()) * interval / tm.dem);
+  if constexpr (requires { sim.smoothing().solves(); }) {
+    const long long ns = sim.smoothing().solves() - solves0, ni = sim.smoothing().total_iterations() - iters0;
+    std::printf("# smoothing: %.3g solves and %.4g CG iterations per coupling step (%.3g per solve)\n",
+                static_cast<double>(ns) / steps, static_cast<double>(ni) / steps,
+                ns > 0 ? static_cast<double>(ni) / static_cast<double>(ns) : 0.0);
+  }
   std::fflush(stdout);
   model_costs(sim, total);
 }

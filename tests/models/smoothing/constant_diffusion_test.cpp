@@ -14,6 +14,10 @@
 #include <random>
 #include <vector>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 using namespace cfddem;
 using namespace cfddem::smoothing;
 using Catch::Matchers::WithinAbs;
@@ -108,6 +112,83 @@ TEST_CASE("constant diffusion in 3D: conservative and bounded with solid cells",
     wide.smooth(g, f);
     for (Index c = 0; c < g.size(); ++c)
       if (g.is_fluid(c)) CHECK_THAT(f[c], WithinRel(mean, 1e-3));
+  }
+}
+
+TEST_CASE("constant diffusion: parallel solve, same bits on any thread count, residual checked independently",
+          "[models][smoothing][constant_diffusion]") {
+  // 22 x 16 x 15 = 5280 cells (above parallel_min_cells, so the solve runs in its OpenMP region)
+  // with a solid block. The answer must solve f - L^2 lap f = f0 to the CG tolerance: the residual
+  // |V f0 - A f| / |V f0| is recomputed here from the stencil written out afresh (row c:
+  // V f_c + L^2 sum_faces (A_f / d) (f_c - f_nb) over fluid neighbours), and the three fields of a
+  // vector solve and the scalar solve must be identical for 1, 2 and 3 threads.
+  StructuredCells g;
+  g.h = Vec3(1e-3, 1e-3, 1e-3);
+  g.n = {22, 16, 15};
+  REQUIRE(g.size() >= ConstantDiffusion::parallel_min_cells);
+  std::vector<std::uint8_t> mask(static_cast<std::size_t>(g.size()), 1);
+  for (Index k = 4; k < 9; ++k)
+    for (Index j = 0; j < 6; ++j)
+      for (Index i = 0; i < 22; ++i) mask[static_cast<std::size_t>(g.flat(i, j, k))] = 0;
+  g.fluid = mask.data();
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  ScalarField f0(g.size());
+  Vec3Field v0(3, g.size());
+  for (Index c = 0; c < g.size(); ++c) {
+    f0[c] = g.is_fluid(c) ? 0.5 + 0.5 * u(rng) : 0.0;
+    v0.col(c) = g.is_fluid(c) ? Vec3(u(rng), u(rng), 1e-3 * u(rng)) : Vec3::Zero();
+  }
+  ConstantDiffusion::Params sp{2.5e-3};  // L / h = 2.5, as in the duct cavity at 12 cells per Dh
+  sp.tolerance = 1e-10;
+  auto residual = [&](const ScalarField& f, const ScalarField& b0) {
+    const double l2 = sp.length * sp.length, coef = l2 * g.h[0];  // A_f / d = h^2 / h
+    double rr = 0.0, bb = 0.0;
+    for (Index k = 0; k < g.n[2]; ++k)
+      for (Index j = 0; j < g.n[1]; ++j)
+        for (Index i = 0; i < g.n[0]; ++i) {
+          const Index c = g.flat(i, j, k);
+          if (!g.is_fluid(c)) continue;
+          double row = g.cell_volume(c) * f[c];
+          const Index nb[6][3] = {{i - 1, j, k}, {i + 1, j, k}, {i, j - 1, k}, {i, j + 1, k}, {i, j, k - 1}, {i, j, k + 1}};
+          for (const auto& q : nb)
+            if (g.inside(q[0], q[1], q[2]) && g.is_fluid(g.flat(q[0], q[1], q[2])))
+              row += coef * (f[c] - f[g.flat(q[0], q[1], q[2])]);
+          const double b = g.cell_volume(c) * b0[c];
+          rr += (b - row) * (b - row);
+          bb += b * b;
+        }
+    return std::sqrt(rr / bb);
+  };
+  auto run = [&](int threads) {
+#ifdef _OPENMP
+    const int before = omp_get_max_threads();
+    omp_set_num_threads(threads);
+#else
+    (void)threads;
+#endif
+    ConstantDiffusion cd(sp);
+    ScalarField f = f0;
+    Vec3Field v = v0;
+    cd.smooth(g, f);
+    cd.smooth(g, v);
+#ifdef _OPENMP
+    omp_set_num_threads(before);
+#endif
+    return std::pair{f, v};
+  };
+  const auto [f1, v1] = run(1);
+  CHECK(residual(f1, f0) < 1e-10);
+  for (int q = 0; q < 3; ++q) {
+    ScalarField vq = v1.row(q).transpose(), v0q = v0.row(q).transpose();
+    INFO("component " << q);
+    CHECK(residual(vq, v0q) < 1e-10);
+  }
+  for (int threads : {2, 3}) {
+    const auto [f, v] = run(threads);
+    INFO(threads << " threads");
+    CHECK((f.array() == f1.array()).all());
+    CHECK((v.array() == v1.array()).all());
   }
 }
 
