@@ -8,6 +8,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <random>
 
 #ifdef _OPENMP
@@ -115,6 +116,60 @@ TEST_CASE("bitwise reproducible run to run on 2 threads", "[dem][engine]") {
   CHECK((A.v.array() == B.v.array()).all());
   CHECK((A.omega.array() == B.omega.array()).all());
   CHECK(a.contact_counts().particle_pairs > 0);
+}
+
+TEST_CASE("2 and 3 threads follow the 1-thread trajectory to round-off", "[dem][engine]") {
+  // The threads split the contact rows; each sends the sums of neighbours beyond its rows to a buffer
+  // that the owner of those particles adds. A contribution lost or added twice would change a
+  // bead's velocity by about F dt / m = 1e-3 N x 1e-6 s / 2.9e-6 kg = 3e-4 m/s in one step; summing in
+  // another order changes it by round-off (about 1e-17 m/s per contact), which 200 steps of a
+  // settling pile amplify far less than to 1e-9 m/s.
+#ifndef _OPENMP
+  WARN("built without OpenMP: nothing to compare");
+#else
+  const int saved = omp_get_max_threads();
+  EngineParams p = params(1e-6);
+  p.gravity = cfddem::default_gravity();
+  p.reorder_every = 100;
+  p.particles_per_thread = 100;
+  auto run = [&](int threads) {
+    omp_set_num_threads(threads);
+    Engine<contact::HertzMindlin, rolling::Cdt> eng(box_scene(), table(Interaction{0.69, 0.4, 0.3, 0.0}), p);
+    // a simple cubic column standing on the floor (y = -0.01 m), spacing 0.9999 d: every bead
+    // touches its lattice neighbours under its weight, and small random velocities make it jostle
+    std::mt19937_64 rng(7);
+    auto u = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+    const double a = 0.9999 * 2.0 * r;
+    for (int i = 0; i < 800; ++i) {
+      const int ix = i % 10, iz = (i / 10) % 10, iy = i / 100;
+      eng.add_particle(0, r, Vec3(-0.007 + ix * a, -0.01 + r + iy * a, -0.007 + iz * a),
+                       Vec3(u() - 0.5, u() - 0.5, u() - 0.5) * 0.01);
+    }
+    eng.step(200);
+    return eng;
+  };
+  const auto one = run(1);
+  for (int threads : {2, 3}) {
+    const auto many = run(threads);
+    INFO(threads << " threads");
+    const auto &A = one.particles(), &B = many.particles();
+    REQUIRE(A.size() == B.size());
+    CHECK(one.contact_counts().particle_pairs > 500);
+    double dx = 0.0, dv = 0.0, dw = 0.0;
+    for (Index i = 0; i < A.size(); ++i) {
+      const Index k = B.index_of(A.id[static_cast<std::size_t>(i)]);
+      REQUIRE(k >= 0);
+      dx = std::max(dx, (A.x.col(i) - B.x.col(k)).norm());
+      dv = std::max(dv, (A.v.col(i) - B.v.col(k)).norm());
+      dw = std::max(dw, (A.omega.col(i) - B.omega.col(k)).norm());
+    }
+    INFO("largest differences: x " << dx << " m, v " << dv << " m/s, omega " << dw << " rad/s");
+    CHECK(dx < 1e-12);
+    CHECK(dv < 1e-9);
+    CHECK(dw < 1e-5);
+  }
+  omp_set_num_threads(saved);
+#endif
 }
 
 TEST_CASE("removal keeps ids valid; outlet faces delete and count", "[dem][engine]") {

@@ -26,6 +26,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 
 namespace cfddem::dem {
 
@@ -66,6 +67,11 @@ struct ContactRows {
   std::uint8_t* wake_ = nullptr;          ///< per bead, set to 1 to wake it (Sleep only)
   std::uint8_t* any_wake_ = nullptr;      ///< set to 1 when some bead is marked (Sleep only)
   double wake_speed2_ = 0.0;              ///< squared wake speed [m^2/s^2]
+  /// The sums of particles j >= far_from go to F_far / T_far instead of the F / T given to rows()
+  /// (a thread's contributions to particles another thread owns; by default all go to F / T).
+  Index far_from = std::numeric_limits<Index>::max();
+  double* F_far = nullptr;
+  double* T_far = nullptr;
 
   /// Pair and wall contacts of rows [i0, i1): forces into F, torques into T (both bodies).
   /// Raw pointers and V3 keep the kernel in registers (see contact/v3.hpp).
@@ -144,16 +150,19 @@ struct ContactRows {
                                        V3::load(V + 3 * i) - V3::load(V + 3 * j),
                                        ci * V3::load(W + 3 * i) + cj * V3::load(W + 3 * j)};
         const contact::ContactOutput out = law.evaluate(c, in, h.t, dt);
+        const bool near = j < far_from;
+        double* Fj = (near ? Fp : F_far) + 3 * j;
+        double* Tj = (near ? Tp : T_far) + 3 * j;
         out.force_i.add_to(Fp + 3 * i);
-        out.force_i.sub_from(Fp + 3 * j);
+        out.force_i.sub_from(Fj);
         (ci * out.n_cross_ft).sub_from(Tp + 3 * i);
-        (cj * out.n_cross_ft).sub_from(Tp + 3 * j);
+        (cj * out.n_cross_ft).sub_from(Tj);
         if constexpr (Rolling::enabled) {
           const rolling::RollingInput rin{nrm, V3::load(W + 3 * i) - V3::load(W + 3 * j), out.k_n, delta, out.f_n, in.r_eff, ri, ci,
                                           mi * ri * ri, mj * rj * rj, c.mu_r, c.eta_r, dt};
           const V3 tr = rolling_law.template torque<false>(rin, h.r);
           tr.sub_from(Tp + 3 * i);
-          tr.add_to(Tp + 3 * j);
+          tr.add_to(Tj);
         }
       }
       wall_row_<Sleep>(i, Fp, Tp, max_delta);
@@ -234,6 +243,9 @@ struct ContactRows {
     b.c = s.c.data();
     b.xi = s.xi.data();
     b.dt = dt_;
+    b.far_from = far_from;
+    b.F_far = F_far;
+    b.T_far = T_far;
     double max_delta = 0.0;
     b.max_delta = &max_delta;
     for (Index i = i0; i < i1;) {
@@ -266,10 +278,11 @@ struct ContactRows {
       contact::pair_forces_scalar<Rolling::enabled>(law, b, s.out.data(), S);
       const double* o = s.out.data();
       for (std::size_t q = 0; q < c; ++q) {
+        const bool near = sj[q] < far_from;
         double* fi = Fp + 3 * si[q];
-        double* fj = Fp + 3 * sj[q];
+        double* fj = (near ? Fp : F_far) + 3 * sj[q];
         double* ti = Tp + 3 * si[q];
-        double* tj = Tp + 3 * sj[q];
+        double* tj = (near ? Tp : T_far) + 3 * sj[q];
         for (int a = 0; a < 3; ++a) {
           const double f = o[(contact::out_force + a) * S + q];
           fi[a] += f;

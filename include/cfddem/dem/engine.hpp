@@ -295,10 +295,11 @@ class Engine {
   std::vector<contact::PairCoefficients> coeff_;  // type_count^2, row-major
   std::vector<double> min_radius_;                // per type, INFINITY when none added
   TimeStepLimits limits_;
-  std::vector<Vec3Field> fbuf_, tbuf_;            // per thread > 0
+  std::vector<Vec3Field> fbuf_, tbuf_;            // per thread but the last
   /// Contact rows of thread t: [row_split_[t], row_split_[t + 1]), balanced by estimated work (see
-  /// balance_rows_); thread t > 0 writes only columns >= row_split_[t] of its buffers (pairs j > i).
-  std::vector<Index> row_split_;
+  /// balance_rows_); thread t writes its buffers only in columns [row_split_[t + 1], far_end_[t])
+  /// (neighbours j > i beyond its rows; far_end_ from the neighbour list).
+  std::vector<Index> row_split_, far_end_;
   int split_threads_ = 0;
   std::int64_t split_rebuild_ = -1;
   double time_ = 0.0;
@@ -457,6 +458,16 @@ class Engine {
     split_threads_ = nt;
     split_rebuild_ = rebuilds_;
     balance_rows(p_, list_, wall_list_, walls_, list_valid_, nt, split_cost_, row_split_);
+    far_end_.assign(static_cast<std::size_t>(nt), p_.size());  // (a stale list: the whole range)
+    if (!list_valid_ || list_.size() != p_.size()) return;
+    const Index* off = list_.offsets().data();
+    const Index* nb = list_.neighbors().data();
+    for (int t = 0; t + 1 < nt; ++t) {  // the largest neighbour listed under thread t's rows, + 1
+      const Index r0 = row_split_[static_cast<std::size_t>(t)], r1 = row_split_[static_cast<std::size_t>(t) + 1];
+      Index e = r1;
+      for (Index k = off[r0]; k < off[r1]; ++k) e = std::max(e, nb[k] + 1);
+      far_end_[static_cast<std::size_t>(t)] = e;
+    }
   }
 
   /// Starts the force sums of [i0, i1): m g, plus the coupling terms once the coupling is in use.
@@ -492,9 +503,12 @@ class Engine {
     {  // the contacts of its rows; their largest overlap for check_contacts_
       Index* touch = touch_.data() + static_cast<std::size_t>(t) * row_cap_;
       PairGeometry* geo = geo_.data() + static_cast<std::size_t>(t) * row_cap_;
-      Vec3Field& Fo = t == 0 ? p_.force : fbuf_[static_cast<std::size_t>(t - 1)];
-      Vec3Field& To = t == 0 ? p_.torque : tbuf_[static_cast<std::size_t>(t - 1)];
-      max_delta_[static_cast<std::size_t>(t)] = contacts_(r0, r1, Fo, To, touch, geo, t);
+      // Rows [r0, r1) and their neighbours j < r1 are this thread's alone (no other thread's pairs
+      // reach them: a half list has j > i), so their sums go straight into the particle arrays;
+      // those of j >= r1 go to its buffer (the last thread has none).
+      const auto st = static_cast<std::size_t>(t);
+      max_delta_[st] = t + 1 < nt ? contacts_(r0, r1, p_.force, p_.torque, touch, geo, t, r1, fbuf_[st].data(), tbuf_[st].data())
+                                  : contacts_(r0, r1, p_.force, p_.torque, touch, geo, t);
     }
 #ifdef _OPENMP
 #pragma omp barrier
@@ -503,10 +517,11 @@ class Engine {
     const double max_delta = *std::max_element(max_delta_.begin(), max_delta_.begin() + nt);
     double* F = p_.force.data();
     double* T = p_.torque.data();
-    for (int s = 0; s < nt - 1; ++s) {  // buffer s is thread s + 1's, written from its first row on
+    for (int s = 0; s < nt - 1; ++s) {  // buffer s is thread s's, non-zero in [row_split_[s + 1], far_end_[s])
       double* fb = fbuf_[static_cast<std::size_t>(s)].data();
       double* tb = tbuf_[static_cast<std::size_t>(s)].data();
-      for (Index k = 3 * std::max(i0, row_split_[static_cast<std::size_t>(s) + 1]); k < 3 * i1; ++k) {
+      const Index k1 = 3 * std::min(i1, far_end_[static_cast<std::size_t>(s)]);
+      for (Index k = 3 * std::max(i0, row_split_[static_cast<std::size_t>(s) + 1]); k < k1; ++k) {
         F[k] += fb[k];
         T[k] += tb[k];
         fb[k] = 0.0;  // consumed: zero for the next evaluation
@@ -681,8 +696,9 @@ class Engine {
 
   /// Body and coupling forces, contacts, and (with @p kick) the second half kick, in one parallel
   /// region: each thread initialises its block, then (after a barrier) accumulates the contacts of
-  /// its rows, thread 0 into the particle arrays and thread t > 0 into buffer t - 1; after a second
-  /// barrier each thread adds the buffers in thread order to its block and kicks it.
+  /// its rows into the particle arrays, except the sums of neighbours beyond its rows, which go to its
+  /// buffer; after a second barrier each thread adds the buffers in thread order to its block and
+  /// kicks it.
   void forces_(bool kick) {
     const Index n = p_.size();
     const int nt = threads_();
@@ -765,10 +781,13 @@ class Engine {
   /// The pair and wall contacts of rows [r0, r1) into F and T (thread @p t's scratch); returns the
   /// largest overlap. One view of the arrays per call (contact_rows.hpp), the lane or the scalar
   /// loop, with or without resting beads.
-  double contacts_(Index r0, Index r1, Vec3Field& F, Vec3Field& T, Index* touch, PairGeometry* geo, int t) {
+  /// Contacts of rows [r0, r1) into F, T, except the sums of particles from @p far_from on, which go
+  /// to @p Ffar, @p Tfar (another thread's particles).
+  double contacts_(Index r0, Index r1, Vec3Field& F, Vec3Field& T, Index* touch, PairGeometry* geo, int t,
+                   Index far_from = std::numeric_limits<Index>::max(), double* Ffar = nullptr, double* Tfar = nullptr) {
     const bool sleep = params_.sleep.enabled();
     const double ws = params_.sleep.effective_wake_speed();
-    const Rows view{contact_,           rolling_,          walls_,
+    Rows view{contact_,           rolling_,          walls_,
                     pair_hist_,         wall_hist_,        list_.offsets().data(),
                     list_.neighbors().data(), wall_list_.offsets().data(), wall_list_.walls().data(),
                     coeff_.data(),      materials_.type_count(), params_.wall_type,
@@ -776,6 +795,9 @@ class Engine {
                     p_.radius.data(),   p_.mass.data(),    p_.type.data(),
                     params_.dt,         eval_,             sleep ? p_.asleep.data() : nullptr,
                     sleep ? wake_.data() : nullptr, sleep ? &any_wake_ : nullptr, ws * ws};
+    view.far_from = far_from;
+    view.F_far = Ffar;
+    view.T_far = Tfar;
     double* Fp = F.data();
     double* Tp = T.data();
     if constexpr (lanes_supported_) {

@@ -30,6 +30,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 
 /// Whether the AVX2 lane kernel is compiled (x86-64 with GCC or clang; -DCFDDEM_NO_SIMD turns it off).
 #if (defined(__GNUC__) || defined(__clang__)) && defined(__x86_64__) && !defined(CFDDEM_NO_SIMD)
@@ -57,6 +58,12 @@ struct PairBatch {
   /// Overlap check (dem/state_checks.hpp): when non-null, *max_delta is raised to the largest
   /// overlap delta of the batch (one max per four pairs).
   double* max_delta = nullptr;
+  /// pair_forces_add_avx2 only: the sums of particles j >= far_from go to F_far / T_far instead
+  /// of F / T (a thread's contributions to particles another thread owns; the default sends all
+  /// to F / T).
+  Index far_from = std::numeric_limits<Index>::max();
+  double* F_far = nullptr;
+  double* T_far = nullptr;
 };
 
 /// Output components: out[comp * stride + q] for pair q.
@@ -476,10 +483,11 @@ CFDDEM_AVX2_INLINE void pair_driver_avx2(const HertzMindlin& law, const PairBatc
         if constexpr (WithCdt) rows(o.rolling, tr);
         const int lanes = b.n - q0 >= 4 ? 4 : static_cast<int>(b.n - q0);
         for (int l = 0; l < lanes; ++l) {
+          const bool near = J[l] < b.far_from;
           double* Fi = F + 3 * I[l];
-          double* Fj = F + 3 * J[l];
+          double* Fj = (near ? F : b.F_far) + 3 * J[l];
           double* Ti = T + 3 * I[l];
-          double* Tj = T + 3 * J[l];
+          double* Tj = (near ? T : b.T_far) + 3 * J[l];
           add_row(Fi, f, l);
           sub_row(Fj, f, l);
           sub_row(Ti, ti, l);
