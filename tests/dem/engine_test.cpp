@@ -123,7 +123,8 @@ TEST_CASE("2 and 3 threads follow the 1-thread trajectory to round-off", "[dem][
   // that the owner of those particles adds. A contribution lost or added twice would change a
   // bead's velocity by about F dt / m = 1e-3 N x 1e-6 s / 2.9e-6 kg = 3e-4 m/s in one step; summing in
   // another order changes it by round-off (about 1e-17 m/s per contact), which 200 steps of a
-  // settling pile amplify far less than to 1e-9 m/s.
+  // settling pile amplify far less than to 1e-9 m/s. Each thread also checks its block for beads
+  // past the outlet; every thread count must delete the same beads.
 #ifndef _OPENMP
   WARN("built without OpenMP: nothing to compare");
 #else
@@ -132,9 +133,11 @@ TEST_CASE("2 and 3 threads follow the 1-thread trajectory to round-off", "[dem][
   p.gravity = cfddem::default_gravity();
   p.reorder_every = 100;
   p.particles_per_thread = 100;
+  geometry::Scene scene = box_scene();
+  scene.faces[5] = geometry::FaceKind::outlet;  // +z: the threads' outlet checks decide the deletions
   auto run = [&](int threads) {
     omp_set_num_threads(threads);
-    Engine<contact::HertzMindlin, rolling::Cdt> eng(box_scene(), table(Interaction{0.69, 0.4, 0.3, 0.0}), p);
+    Engine<contact::HertzMindlin, rolling::Cdt> eng(scene, table(Interaction{0.69, 0.4, 0.3, 0.0}), p);
     // a simple cubic column standing on the floor (y = -0.01 m), spacing 0.9999 d: every bead
     // touches its lattice neighbours under its weight, and small random velocities make it jostle
     std::mt19937_64 rng(7);
@@ -145,7 +148,11 @@ TEST_CASE("2 and 3 threads follow the 1-thread trajectory to round-off", "[dem][
       eng.add_particle(0, r, Vec3(-0.007 + ix * a, -0.01 + r + iy * a, -0.007 + iz * a),
                        Vec3(u() - 0.5, u() - 0.5, u() - 0.5) * 0.01);
     }
-    eng.step(200);
+    // and 36 beads flying out through the +z outlet (0.3 mm from it at 1 to 2 m/s: gone within 300 steps)
+    for (int i = 0; i < 36; ++i)
+      eng.add_particle(0, r, Vec3(-0.0085 + 2.9e-3 * (i % 6), -0.0085 + 2.9e-3 * (i / 6), 0.0097),
+                       Vec3(0.0, 0.0, 1.0 + u()));
+    eng.step(300);
     return eng;
   };
   const auto one = run(1);
@@ -153,6 +160,8 @@ TEST_CASE("2 and 3 threads follow the 1-thread trajectory to round-off", "[dem][
     const auto many = run(threads);
     INFO(threads << " threads");
     const auto &A = one.particles(), &B = many.particles();
+    CHECK(one.deleted_count() == 36);
+    CHECK(many.deleted_count() == 36);
     REQUIRE(A.size() == B.size());
     CHECK(one.contact_counts().particle_pairs > 500);
     double dx = 0.0, dv = 0.0, dw = 0.0;

@@ -542,11 +542,15 @@ class Engine {
 
   /// Whether between_() has work to do (it then runs outside the parallel region: the neighbour
   /// build and the reordering have parallel regions of their own).
-  [[nodiscard]] bool needs_between_(double maxd2) const {
-    if (needs_rebuild_(maxd2) || sweep_due_()) return true;
-    if (!walls_.outlets().empty())
-      for (Index i = 0; i < p_.size(); ++i)
-        if (walls_.past_outlet(p_.x.col(i))) return true;
+  /// @p past_outlet: some particle is past an outlet (past_outlet_in_ over all blocks).
+  [[nodiscard]] bool needs_between_(double maxd2, bool past_outlet) const {
+    return past_outlet || needs_rebuild_(maxd2) || sweep_due_();
+  }
+  /// Whether a particle of [i0, i1) is past an outlet (each thread checks its own block).
+  [[nodiscard]] bool past_outlet_in_(Index i0, Index i1) const noexcept {
+    if (walls_.outlets().empty()) return false;
+    for (Index i = i0; i < i1; ++i)
+      if (walls_.past_outlet(p_.x.col(i))) return true;
     return false;
   }
 
@@ -562,6 +566,7 @@ class Engine {
     }
     const double dt = params_.dt;
     std::vector<double> m2(static_cast<std::size_t>(nt), 0.0);
+    std::vector<char> out(static_cast<std::size_t>(nt), 0);  // per thread: a particle of its block past an outlet
     int done = 0;
     while (done < nsteps) {
       prepare_buffers_(nt);
@@ -579,6 +584,7 @@ class Engine {
           m2[static_cast<std::size_t>(t)] =
               s == done ? integrate::kick_drift(p_, dt, n * t / nt, n * (t + 1) / nt, xr)
                         : integrate::kick_kick_drift(p_, dt, n * t / nt, n * (t + 1) / nt, xr);
+          out[static_cast<std::size_t>(t)] = past_outlet_in_(n * t / nt, n * (t + 1) / nt) ? 1 : 0;
           // Body forces of the block now (they need only the drifted block), so that this barrier
           // orders them before the contacts: two barriers per step (this one and the one after the
           // contacts). If the step pauses for serial work, forces_(true) recomputes them. The master
@@ -588,10 +594,11 @@ class Engine {
 #pragma omp master
           ++eval_;
 #pragma omp barrier
-          // Every thread reads all displacements (written before the barrier, rewritten only after
-          // the next one) and takes the same decision, so no extra barrier is needed for it.
+          // Every thread reads all displacements and outlet flags (written before the barrier,
+          // rewritten only after the next one) and takes the same decision, so no extra barrier is
+          // needed for it.
           const double maxd2 = *std::max_element(m2.begin(), m2.end());
-          if (needs_between_(maxd2)) {
+          if (needs_between_(maxd2, std::find(out.begin(), out.end(), 1) != out.end())) {
             if (t == 0) {
               paused = true;
               paused_maxd2 = maxd2;
