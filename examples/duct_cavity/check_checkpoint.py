@@ -11,6 +11,7 @@
 3. SIGTERM: a long run is sent SIGTERM once it is in the coupled loop; it must finish the coupling
    step, write DIR/checkpoint.ckpt, say so, and exit with 128 + 15; the checkpoint must restart.
 """
+import json
 import os
 import shutil
 import signal
@@ -39,7 +40,19 @@ shutil.rmtree(work, ignore_errors=True)
 os.makedirs(work)
 d = lambda name: os.path.join(work, name)
 
-# 1. N = 6 coupling steps straight, and 3 + restart + 3
+# 1. N = 6 coupling steps straight, and 3 + restart + 3. Three beads are added with their centres
+# 10 um before the outlet plane (z = 7 Dh, mid-height), so that they leave in the first coupling
+# step, before the checkpoint: the restarted run must still count them as inserted and left.
+DH = 0.02
+bed_out = d("bed_outlet.csv")
+with open(bed) as f:
+    lines = f.read().splitlines()
+last_id = max(int(l.split(",")[0]) for l in lines[1:])
+with open(bed_out, "w") as f:
+    f.write("\n".join(lines) + "\n")
+    for k, x in enumerate((-0.25 * DH, 0.0, 0.25 * DH)):
+        f.write(f"{last_id + 1 + k},{x!r},{0.5 * DH!r},{7 * DH - 1e-5!r},0.0007\n")
+bed = bed_out
 run(["--out", d("full"), "--bed", bed, f"max_time={6 * TC}"])
 run(["--out", d("half"), "--bed", bed, f"max_time={3 * TC}", "--checkpoint-every", str(TC)])
 p = run(["--out", d("rest"), "--restart", d("half/checkpoint.ckpt"), f"max_time={6 * TC}"])
@@ -49,7 +62,15 @@ a = open(d("full/checkpoint.ckpt"), "rb").read()
 b = open(d("rest/checkpoint.ckpt"), "rb").read()
 if a != b:
     fail(f"full and restarted end states differ ({len(a)} and {len(b)} bytes)")
-print(f"check_checkpoint: 6 steps and 3 + restart + 3 end in the same {len(a)}-byte state")
+sf = json.load(open(d("full/summary.json")))
+sr = json.load(open(d("rest/summary.json")))
+if sf["particles_left"] < 3:
+    fail(f"the beads at the outlet did not leave: particles_left {sf['particles_left']}")
+for key in ("particles_inserted", "particles_left"):
+    if sf[key] != sr[key]:
+        fail(f"{key}: {sf[key]} in the straight run, {sr[key]} after the restart")
+print(f"check_checkpoint: 6 steps and 3 + restart + 3 end in the same {len(a)}-byte state "
+      f"({sr['particles_inserted']} inserted, {sr['particles_left']} left in both)")
 
 # 2. refused restarts
 p = run(["--out", d("bad"), "--restart", d("half/checkpoint.ckpt"), f"max_time={6 * TC}"], expect=1, after=["cells_per_dh=4"])

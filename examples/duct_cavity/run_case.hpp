@@ -300,6 +300,9 @@ json run_case(const Case& cs, const std::optional<BedIn>& bed_in, const std::str
           << '\n';
   }
   const Index n_start = engine.particle_count();
+  // Inserted = in the domain + left through the outlet: after a restart the beads that left before
+  // it count too (the checkpoint carries the engine's deletion count), so the balance still closes.
+  const long long n_inserted = static_cast<long long>(n_start) + static_cast<long long>(engine.deleted_count());
   lim_check();
 
   // ---- the run ----
@@ -405,7 +408,7 @@ json run_case(const Case& cs, const std::optional<BedIn>& bed_in, const std::str
                sim.dt(), c.str("start").c_str(),
                inlet.start == fluid::StartUp::exponential ? (" (ramp " + std::to_string(t_ramp) + " s)").c_str() : "",
                c.flag("smoothing") ? ("L = " + std::to_string(sp.length) + " m").c_str() : "off", max_time);
-  io::Progress progress("duct_cavity", max_time, stderr, 2.0);
+  io::Progress progress("duct_cavity", max_time, stderr, 2.0, sim.time());
   write_frame();
   next_frame = sim.time() + c.num("output_interval");
   double next_ckpt = sim.time() + cs.checkpoint_every;
@@ -536,7 +539,7 @@ json run_case(const Case& cs, const std::optional<BedIn>& bed_in, const std::str
   sum["n_res_over_n0"] = static_cast<double>(n_res) / n_p0;
   sum["f_over_f0"] = num(f_over_f0);
   sum["f0_re"] = analysis::square_duct_f_re;
-  sum["particles_inserted"] = n_start;
+  sum["particles_inserted"] = n_inserted;
   sum["particles_left"] = static_cast<long long>(engine.deleted_count());
   sum["physical_time_s"] = sim.time();
   sum["wall_time_s"] = wall;

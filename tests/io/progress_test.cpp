@@ -34,6 +34,14 @@ TEST_CASE("plain progress prints one line per 10 percent and one at the end", "[
   CHECK(out.find("eta") != std::string::npos);
 }
 
+TEST_CASE("the ETA of a restarted run counts only the progress since its start", "[io][progress]") {
+  // 20 s to 20.5 s of a 22 s run in 60 s of wall time: 1.5 s left at 0.5 s per minute = 180 s;
+  // counted from 0 it would say 60 x 1.5 / 20.5 = 4.4 s.
+  CHECK_THAT(Progress::eta_seconds(60.0, 20.5 / 22.0, 20.0 / 22.0), Catch::Matchers::WithinRel(180.0, 1e-12));
+  CHECK_THAT(Progress::eta_seconds(60.0, 20.5 / 22.0), Catch::Matchers::WithinRel(60.0 * 1.5 / 20.5, 1e-12));
+  CHECK(Progress::eta_seconds(60.0, 0.5, 0.5) == INFINITY);  // nothing done since the start
+}
+
 TEST_CASE("time formatting", "[io][progress]") {
   CHECK(Progress::format_seconds(3.44) == "3.4s");
   CHECK(Progress::format_seconds(123.0) == "2m03s");

@@ -21,9 +21,13 @@ class Progress {
   /// @param label   printed in front of every line
   /// @param total   the amount of work at 100 % (steps, simulated seconds, ...), > 0
   /// @param stream  where to print (stderr by default, so stdout stays clean for results)
-  Progress(std::string label, double total, std::FILE* stream = stderr, double line_every_percent = 10.0)
+  /// @param start   the amount already done when this run began (a restarted run): the ETA is the
+  ///                rate since then applied to what is left
+  Progress(std::string label, double total, std::FILE* stream = stderr, double line_every_percent = 10.0,
+           double start = 0.0)
       : label_(std::move(label)),
         total_(total > 0.0 ? total : 1.0),
+        start_frac_(std::clamp(start / total_, 0.0, 1.0)),
         stream_(stream),
         terminal_(::isatty(::fileno(stream)) != 0),
         line_every_(line_every_percent),
@@ -63,6 +67,12 @@ class Progress {
     return std::chrono::duration<double>(Clock::now() - start_).count();
   }
 
+  /// Time left [s] when the fraction done went from @p start_frac to @p frac in @p elapsed seconds:
+  /// the rate since the start applied to what is left (infinite before any progress).
+  [[nodiscard]] static double eta_seconds(double elapsed, double frac, double start_frac = 0.0) noexcept {
+    return frac > start_frac ? elapsed * (1.0 - frac) / (frac - start_frac) : INFINITY;
+  }
+
   /// "1h02m03s" / "2m03s" / "3.4s".
   static std::string format_seconds(double s) {
     if (!std::isfinite(s)) return "?";
@@ -79,12 +89,11 @@ class Progress {
 
  private:
   using Clock = std::chrono::steady_clock;
-  [[nodiscard]] double eta(double frac) const {
-    return frac > 0.0 ? elapsed() * (1.0 - frac) / frac : INFINITY;
-  }
+  [[nodiscard]] double eta(double frac) const { return eta_seconds(elapsed(), frac, start_frac_); }
 
   std::string label_;
   double total_;
+  double start_frac_;
   std::FILE* stream_;
   bool terminal_;
   double line_every_;
