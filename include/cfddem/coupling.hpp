@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: MIT
-/// @file coupling.hpp  Umbrella of the coupling layer: force sets, momentum coupling, transfers,
+/// @file coupling.hpp  Umbrella of the coupling layer: force sets, per-model sampling, momentum coupling, transfers,
 /// undisturbed-velocity corrections, time-step advice, the Coupler loop, run() and observers, and
 /// the isolated-particle reference.
 #pragma once
 
 #include <cfddem/coupling/coupler.hpp>
 #include <cfddem/coupling/finiteness_check.hpp>
+#include <cfddem/coupling/fluid_sampling.hpp>
 #include <cfddem/coupling/force_breakdown.hpp>
 #include <cfddem/coupling/force_set.hpp>
 #include <cfddem/coupling/force_sets.hpp>

@@ -10,8 +10,9 @@
 ///  2. locate the particles in cells, void fraction (the model's stencils), smoothing of eps_f;
 ///  3. per particle: the fluid velocity interpolated with the same stencils (consistent transfer;
 ///     optionally the undisturbed-velocity correction subtracts the particle's own disturbance),
-///     eps_f at the particle, the inputs the force models declare, the forces (drag -> beta, the
-///     rest explicit; the Basset history if enabled) and the new DEM coupling data;
+///     eps_f at the particle, the inputs the force models declare (a Sampled<M, S> model gets its
+///     own sampling, fluid_sampling.hpp), the forces (drag -> beta, the rest explicit; the Basset
+///     history if enabled) and the new DEM coupling data;
 ///  4. the fluid-side fields: K_sl and U_s (implicit coupling) and the explicit force density,
 ///     spread with the same stencils (conservative transfer), then smoothed;
 ///  5. the fluid advances one step with the new eps_f, K_sl, U_s and force density;
@@ -46,6 +47,7 @@
 #include <cfddem/core/validate.hpp>
 #include <cfddem/coupling/composition_checks.hpp>
 #include <cfddem/coupling/finiteness_check.hpp>
+#include <cfddem/coupling/fluid_sampling.hpp>
 #include <cfddem/coupling/force_set.hpp>
 #include <cfddem/coupling/momentum.hpp>
 #include <cfddem/coupling/particle_remap.hpp>
@@ -81,11 +83,6 @@
 
 namespace cfddem::coupling {
 
-/// How the fluid velocity (and eps_f) reach a particle.
-enum class Interpolation {
-  stencil,  ///< sum_c w_pc U_c with the void-fraction weights (consistent; pairs with the spreading, so momentum is conserved to round-off)
-  point,    ///< the fluid's own velocity_at(x) (trilinear for fluid::Piso; CFDEMcoupling's interpolation on)
-};
 /// How the DEM applies the implicit drag within the interval.
 enum class DragUpdate {
   current_velocity,  ///< F = beta (u_f - v_now) every DEM step (LIGGGHTS fix couple/cfd/force/implicit)
@@ -117,6 +114,7 @@ enum class SmoothedExchange {
 /// Coupler settings (SI).
 struct CouplerParams {
   double dt_fluid = 1e-4;       ///< fluid step = coupling time T_c [s]; an integer multiple of the DEM step
+  /// How the models that do not sample the fluid themselves (Sampled<M, S>, fluid_sampling.hpp) get u_f.
   Interpolation interpolation = Interpolation::stencil;
   DragUpdate drag_update = DragUpdate::current_velocity;
   /// CN weight alpha in [0, 1]. The CN drag of docs/reference.md 9.3, k = beta dt / (2 m (1 + X)),
@@ -251,6 +249,7 @@ template <fluid::FluidSolver Fluid, dem::DemEngine Dem, class Forces,
           correction::UndisturbedVelocityCorrection Correction = correction::None>
 class Coupler {
   using Models = detail::ForceSetModels<Forces>;
+  using Sampling_ = detail::SetSampling<Forces>;  // which models sample the fluid themselves
   // the fluid's optional queries and pressure meaning against the force models (composition_checks.hpp)
   static_assert(detail::CompositionCheck<Fluid, Forces>::value);
   static_assert(detail::is_implicit_coupling_v<MomentumCoupling> || detail::is_explicit_coupling_v<MomentumCoupling>,
@@ -399,12 +398,17 @@ class Coupler {
   /// Whether particle @p p was coupled at the last coupling step (false for one the coupler has not
   /// spread yet: after a restart the weights are rebuilt by the first step).
   [[nodiscard]] bool coupled(Index p) const { return p < vff_.weights().size() && vff_.weights().coupled(p); }
-  /// The force-model input of particle @p p for its current position and velocity and its u_f, eps_f
-  /// of the last coupling, with the fluid's fields now: read-only, for per-model output
+  /// The force-model input of particle @p p (of the models that follow CouplerParams::interpolation)
+  /// for its current position and velocity and its u_f, eps_f of the last coupling, with the
+  /// fluid's fields now: read-only, for per-model output
   /// (coupling/force_breakdown.hpp). Between step() calls with refresh_dem_data (the default) it is
   /// the input the DEM's explicit forces were computed from; without, the fluid has stepped since.
-  [[nodiscard]] force::ForceInput particle_input(Index p) const {
-    return input_(p, dem_.positions().col(p), Vec3(u_f_.col(p) - dem_.velocities().col(p)));
+  [[nodiscard]] force::ForceInput particle_input(Index p) const { return particle_inputs_(p).uniform; }
+  /// The input model M of the force set reads, as particle_input(): its own sampling for a
+  /// Sampled<M, S> (fluid_sampling.hpp), particle_input(p) otherwise. Precondition: coupled(p).
+  template <class M>
+  [[nodiscard]] force::ForceInput model_input(Index p) const {
+    return particle_inputs_(p).template of<M>();
   }
   /// Cell fields of the last coupling (before the copy into the fluid).
   [[nodiscard]] const ScalarField& void_fraction() const noexcept { return eps_; }
@@ -561,10 +565,11 @@ class Coupler {
     if constexpr (!correction::is_noop_v<Correction>) correction_.remap(old);
   }
 
-  template <std::size_t I>
-  void add_model_(const force::ForceInput& in, detail::SplitForces& out) const noexcept {
+  template <std::size_t I, class In>
+  void add_model_(const In& ins, detail::SplitForces& out) const noexcept {
     using M = std::tuple_element_t<I, typename Models::type>;
     const M& m = forces_.template get<I>();
+    const force::ForceInput& in = detail::input_of<M>(ins);
     if constexpr (force::is_noop_v<M>) {
       (void)m;
     } else if constexpr (drag::DragLaw<M>) {
@@ -580,7 +585,9 @@ class Coupler {
   [[nodiscard]] double dem_added_mass_(const detail::SplitForces& s, double m) const noexcept {
     return p_.dem_added_mass_ratio >= 0.0 ? p_.dem_added_mass_ratio * m : s.added_mass;
   }
-  [[nodiscard]] detail::SplitForces evaluate_(const force::ForceInput& in) const noexcept {
+  /// Every model for one particle; @p in: one force::ForceInput for all, or detail::ModelInputs.
+  template <class In>
+  [[nodiscard]] detail::SplitForces evaluate_(const In& in) const noexcept {
     detail::SplitForces out;
     [&]<std::size_t... I>(std::index_sequence<I...>) { (add_model_<I>(in, out), ...); }(
         std::make_index_sequence<Models::size>{});
@@ -596,15 +603,40 @@ class Coupler {
     in.eps_f = eps_p_[p];
     in.rho_f = static_cast<double>(fluid_.density());
     in.nu = static_cast<double>(fluid_.viscosity());
-    if constexpr (Forces::needs_vorticity) in.vorticity = fluid_.vorticity_at(x);
+    if constexpr (Sampling_::uniform_vorticity) in.vorticity = fluid_.vorticity_at(x);
     if constexpr (Forces::needs_spin) in.spin = dem_.angular_velocities().col(p);
-    if constexpr (Forces::needs_pressure_gradient) {
+    if constexpr (Sampling_::uniform_pressure_gradient) {
       in.grad_p = in.rho_f * fluid_.pressure_gradient_at(x);
       if constexpr (!correction::is_noop_v<Correction>) in.grad_p -= correction_.self_pressure_gradient(p);
     }
-    if constexpr (Forces::needs_fluid_acceleration) in.fluid_acceleration = fluid_.acceleration_at(x);
-    if constexpr (Forces::needs_viscous_stress) in.div_tau = in.rho_f * fluid_.viscous_stress_divergence_at(x);
+    if constexpr (Sampling_::uniform_fluid_acceleration) in.fluid_acceleration = fluid_.acceleration_at(x);
+    if constexpr (Sampling_::uniform_viscous_stress) in.div_tau = in.rho_f * fluid_.viscous_stress_divergence_at(x);
     return in;
+  }
+  /// The samplings of the fluid over the cell fields of the last coupling (fluid_sampling.hpp).
+  [[nodiscard]] FluidSampler<Fluid> sampler_(const void_fraction::StructuredCells& g) const noexcept {
+    return FluidSampler<Fluid>{fluid_, g, vff_.weights(), u_cells_, eps_};
+  }
+  /// Every model's input for particle p at x with velocity v, own disturbance us and the drag's
+  /// u_f = uf: the uniform one (CouplerParams::interpolation) and those of the Sampled models.
+  [[nodiscard]] detail::ModelInputs<Forces> inputs_(const FluidSampler<Fluid>& fs, Index p, const Vec3& x, const Vec3& v,
+                                                    const Vec3& uf, const Vec3& us) const {
+    (void)fs;
+    Vec3 ur = uf - v;  // the drag's slip; the others' differs only when the drag samples itself
+    if constexpr (Sampling_::drag_sampled) ur = (fs.velocity(p_.interpolation, p, x) - us) - v;
+    detail::ModelInputs<Forces> in{input_(p, x, ur)};
+    if constexpr (Sampling_::any) {
+      Vec3 gp = Vec3::Zero();
+      if constexpr (!correction::is_noop_v<Correction> && Sampling_::cell_pressure_gradient)
+        gp = correction_.self_pressure_gradient(p);
+      fs.fill(in, p, x, us, v, gp);
+    }
+    return in;
+  }
+  /// inputs_() at the particle's current position and velocity with its u_f of the last coupling.
+  [[nodiscard]] detail::ModelInputs<Forces> particle_inputs_(Index p) const {
+    const void_fraction::StructuredCells g = structured_cells(fluid_.cells());
+    return inputs_(sampler_(g), p, dem_.positions().col(p), dem_.velocities().col(p), u_f_.col(p), u_self_.col(p));
   }
 
   void couple_() {
@@ -645,6 +677,7 @@ class Coupler {
     const bool cn = p_.drag_update == DragUpdate::crank_nicolson;
     const double ddem = static_cast<double>(dem_.dt());
     const bool vprev = have_v_prev_;
+    const FluidSampler<Fluid> fs = sampler_(g);
 #pragma omp parallel for schedule(static)
     for (Index p = 0; p < n; ++p) {
       d_[p] = 2.0 * r[p];
@@ -660,7 +693,7 @@ class Coupler {
         continue;
       }
       const Vec3 xp = x.col(p), vp = v.col(p);
-      const Vec3 ui = p_.interpolation == Interpolation::stencil ? w.interpolate(p, u_cells_) : Vec3(fluid_.velocity_at(xp));
+      const Vec3 ui = fs.template drag_velocity<Forces>(p_.interpolation, p, xp);
       u_int_.col(p) = ui;
       Vec3 us = Vec3::Zero();
       if constexpr (!correction::is_noop_v<Correction>)
@@ -668,11 +701,11 @@ class Coupler {
       u_self_.col(p) = us;
       const Vec3 uf = ui - us;
       u_f_.col(p) = uf;
-      const force::ForceInput in = input_(p, xp, uf - vp);
+      const detail::ModelInputs<Forces> in = inputs_(fs, p, xp, vp, uf, us);
       detail::SplitForces s = evaluate_(in);
       validity_.record(forces_, p, in);
-      if (basset_) {
-        const Vec3 fb = basset_->advance(basset_state_, p, in.u_r, in.d, in.rho_f, in.nu);
+      if (basset_) {  // with the drag's slip
+        const Vec3 fb = basset_->advance(basset_state_, p, uf - vp, d_[p], in.uniform.rho_f, in.uniform.nu);
         f_bas_.col(p) = fb;  // kept for refresh_dem_data_()
         s.force += fb;
         s.reacted += fb;
@@ -767,15 +800,16 @@ class Coupler {
     sample_cell_velocity(fluid_, g, u_cells_);
     const bool cn = p_.drag_update == DragUpdate::crank_nicolson;
     const double ddem = static_cast<double>(dem_.dt());
+    const FluidSampler<Fluid> fs = sampler_(g);
 #pragma omp parallel for schedule(static)
     for (Index p = 0; p < n; ++p) {
       if (!w.coupled(p)) continue;  // couple_() zeroed its data
-      const Vec3 xp = x.col(p), vp = v.col(p);
-      const Vec3 ui = p_.interpolation == Interpolation::stencil ? w.interpolate(p, u_cells_) : Vec3(fluid_.velocity_at(xp));
+      const Vec3 xp = x.col(p), vp = v.col(p), us = u_self_.col(p);
+      const Vec3 ui = fs.template drag_velocity<Forces>(p_.interpolation, p, xp);
       u_int_.col(p) = ui;
-      const Vec3 uf = ui - Vec3(u_self_.col(p));
+      const Vec3 uf = ui - us;
       u_f_.col(p) = uf;
-      detail::SplitForces s = evaluate_(input_(p, xp, uf - vp));
+      detail::SplitForces s = evaluate_(inputs_(fs, p, xp, vp, uf, us));
       if (basset_) s.force += f_bas_.col(p);
       (void)store_dem_data_(p, s, m[p], cn, ddem);
     }

@@ -24,8 +24,11 @@ namespace cfddem::coupling {
 namespace detail {
 template <class T>
 std::string policy_name() {
-  if constexpr (requires { T::name; }) return std::string(T::name);
-  else return "unnamed";
+  std::string s = "unnamed";
+  if constexpr (requires { T::name; }) s = std::string(T::name);
+  if constexpr (is_sampled_v<T>)  // a model with its own sampling (fluid_sampling.hpp) is another composition
+    s += T::sampling == Sampling::cell ? "@cell" : T::sampling == Sampling::stencil ? "@stencil" : "@point";
+  return s;
 }
 template <class FS>
 struct ForceNames;

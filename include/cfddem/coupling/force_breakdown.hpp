@@ -4,7 +4,8 @@
 /// Basset history (when on) and the total, as the DEM holds them after a coupling step.
 ///
 /// The coupler keeps only the sums (beta and the explicit force); the breakdown evaluates each
-/// model again with Coupler::particle_input(p), once per output frame (the models are pure
+/// model again with Coupler::particle_input(p) (Coupler::model_input<M>(p) for a model with its own
+/// sampling, fluid_sampling.hpp), once per output frame (the models are pure
 /// functions). With refresh_dem_data on (the default) that input is the one the DEM's forces came
 /// from, so the explicit models add up to Coupler::explicit_force() (less the Basset part) to
 /// round-off; with it off, the fluid has stepped since the forces were computed and the breakdown
@@ -14,6 +15,7 @@
 #pragma once
 
 #include <cfddem/core/types.hpp>
+#include <cfddem/coupling/fluid_sampling.hpp>
 #include <cfddem/models/drag/concepts.hpp>
 #include <cfddem/models/force/concepts.hpp>
 #include <cfddem/models/lift/concepts.hpp>
@@ -71,7 +73,10 @@ template <class C>
     c.forces().for_each([&](const auto& m) {
       using M = std::remove_cvref_t<decltype(m)>;
       if constexpr (!drag::DragLaw<M> && !force::is_noop_v<M>) {
-        const Vec3 f = m.force(in);
+        const Vec3 f = [&]() -> Vec3 {
+          if constexpr (is_sampled_v<M>) return m.force(c.template model_input<M>(p));
+          else return m.force(in);
+        }();
         b.forces[model_slot[k++]].col(p) = f;
         sum += f;
         if constexpr (lift::LiftLaw<M>) b.forces[lift_slot].col(p) += f;

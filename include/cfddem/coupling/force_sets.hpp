@@ -2,6 +2,7 @@
 /// @file force_sets.hpp  Named force sets for common scenes, so a first program need not spell out the model list.
 #pragma once
 
+#include <cfddem/coupling/fluid_sampling.hpp>
 #include <cfddem/coupling/force_set.hpp>
 #include <cfddem/models/drag/koch_hill_ladd.hpp>
 #include <cfddem/models/drag/schiller_naumann.hpp>
@@ -28,6 +29,17 @@ using DragOnly = ForceSet<Drag>;
 /// parameters (its gravity), the others default.
 using DuctCavityForces = ForceSet<drag::KochHillLadd, force::PressureGradient<false>, force::Buoyancy, force::Viscous,
                                   lift::LothDorganSecondOrder, force::VirtualMass>;
+
+/// DuctCavityForces sampled per model as the study set CFDEMcoupling's switches (docs/coupling.md,
+/// "Sampling per force model"): KochHillDrag with `interpolation` on, so the drag follows
+/// CouplerParams::interpolation (stencil: momentum conserved to round-off; point: the fluid's value at
+/// the bead, closer to CFDEMcoupling's cellPointFace); gradPForce, viscForce, MeiLift and
+/// virtualMassForce with their default, off: the values of the cell holding the bead. Archimedes
+/// reads no fluid field (the density is a constant).
+using DuctCavityStudySampledForces =
+    ForceSet<drag::KochHillLadd, Sampled<force::PressureGradient<false>, Sampling::cell>, force::Buoyancy,
+             Sampled<force::Viscous, Sampling::cell>, Sampled<lift::LothDorganSecondOrder, Sampling::cell>,
+             Sampled<force::VirtualMass, Sampling::cell>>;
 
 /// A sphere settling in still fluid: drag, Archimedes buoyancy, virtual mass. No pressure-gradient
 /// force, so it suits a fluid with a dynamic pressure (fluid::Piso) and one with the hydrostatic

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cfddem/core/types.hpp>
+#include <cfddem/coupling/fluid_sampling.hpp>
 #include <cfddem/coupling/force_set.hpp>
 #include <cfddem/models/validity.hpp>
 #include <cfddem/models/void_fraction/cell_weights.hpp>
@@ -68,12 +69,14 @@ class ValidityCounts<ForceSet<Ms...>> {
     if constexpr (any_stated)
       if (flags_.size() < static_cast<std::size_t>(n) * model_count) flags_.resize(static_cast<std::size_t>(n) * model_count);
   }
-  /// Records particle @p p's flags for every model (thread-safe for distinct p).
-  void record(const ForceSet<Ms...>& fs, Index p, const force::ForceInput& in) noexcept {
+  /// Records particle @p p's flags for every model (thread-safe for distinct p); @p in: one
+  /// force::ForceInput for all models, or the per-model inputs (fluid_sampling.hpp).
+  template <class In>
+  void record(const ForceSet<Ms...>& fs, Index p, const In& in) noexcept {
     if constexpr (any_stated) {
       std::uint8_t* f = flags_.data() + static_cast<std::size_t>(p) * model_count;
       [&]<std::size_t... I>(std::index_sequence<I...>) {
-        ((f[I] = static_cast<std::uint8_t>(detail::validity_of(fs.template get<I>(), in))), ...);
+        ((f[I] = static_cast<std::uint8_t>(detail::validity_of(fs.template get<I>(), detail::input_of<Ms>(in)))), ...);
       }(std::index_sequence_for<Ms...>{});
     } else {
       (void)fs, (void)p, (void)in;
