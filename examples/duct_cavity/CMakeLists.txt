@@ -33,6 +33,15 @@ $<TARGET_FILE:duct_cavity> --out run_bed --bed bed_test.csv max_time=0.2 csv_fra
 ${Python3_EXECUTABLE} ${dc}/check_run.py run_bed && test -s run_bed/beads_0000.csv && test -s run_bed/fluid_0000.csv && \
 ${pv_check}"
              WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    # force_sampling=study (docs/coupling.md "Sampling per force model") on the same bed, 5 coupling
+    # steps: outputs complete, and the momentum bookkeeping still closed to round-off (Koch-Hill-Ladd
+    # keeps the stencil, which pairs with the spreading; the cell-sampled explicit forces are spread as
+    # they were computed).
+    add_test(NAME example_duct_cavity_study_sampling
+             COMMAND sh -c "${Python3_EXECUTABLE} ${dc}/make_test_bed.py bed_ss.csv && \
+$<TARGET_FILE:duct_cavity> --out run_ss --bed bed_ss.csv max_time=0.0215 force_sampling=study ${reduced} 2>/dev/null && \
+${Python3_EXECUTABLE} ${dc}/check_run.py run_ss && grep -q '\"force_sampling\": \"study\"' run_ss/configuration.json"
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     # The fill path twice with the same seed: the same bed and the same summary (two threads).
     add_test(NAME example_duct_cavity_fill_repro
              COMMAND sh -c "for k in 1 2; do $<TARGET_FILE:duct_cavity> --out run_fill_$k particles=600 \

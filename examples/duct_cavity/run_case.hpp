@@ -186,9 +186,10 @@ inline void write_plots(const std::string& dir, const SceneFacts& s, bool run_gn
     std::fprintf(stderr, "duct_cavity: gnuplot failed or is missing (see %s/gnuplot.log); plot.gp kept\n", dir.c_str());
 }
 
-/// One coupled run into @p dir. Returns the summary (also written as summary.json).
-template <class Fluid, class Engine>
-json run_case(const Case& cs, const std::optional<BedIn>& bed_in, const std::string& dir) {
+/// One coupled run into @p dir with the force set ForceModels. Returns the summary (also written as
+/// summary.json).
+template <class Fluid, class Engine, class ForceModels>
+json run_case_with(const Case& cs, const std::optional<BedIn>& bed_in, const std::string& dir) {
   const Configuration& c = cs.cfg;
   using Hooks = DemHooks<Engine>;
   Hooks::check(cs);  // what this DEM cannot do, before anything is written
@@ -264,7 +265,7 @@ json run_case(const Case& cs, const std::optional<BedIn>& bed_in, const std::str
   const fluid::Inlet inlet = inlet_of(c, s);
   Fluid fl(scene, inlet, fluid_params<Fluid>(c, s.dh));
   const Smoothing::Params sp = smoothing_params(c);
-  Coupled<Fluid, Engine> sim(fl, engine, coupler_params(c), forces(c), {}, Smoothing(sp));
+  Coupled<Fluid, Engine, ForceModels> sim(fl, engine, coupler_params(c), forces<ForceModels>(c), {}, Smoothing(sp));
   configure(sim, c);
   const std::string ckpt_path = dir + "/checkpoint.ckpt";
   double ckpt_wall = 0.0, ckpt_last_wall = 0.0;
@@ -574,5 +575,12 @@ json run_case(const Case& cs, const std::optional<BedIn>& bed_in, const std::str
   return sum;
 }
 
+/// run_case with the force set of the entry force_sampling (the composition is a type: one coupler
+/// per choice, picked here at the program's edge).
+template <class Fluid, class Engine>
+json run_case(const Case& cs, const std::optional<BedIn>& bed_in, const std::string& dir) {
+  if (cs.cfg.str("force_sampling") == "study") return run_case_with<Fluid, Engine, StudySampledForces>(cs, bed_in, dir);
+  return run_case_with<Fluid, Engine, Forces>(cs, bed_in, dir);
+}
 
 }  // namespace duct_cavity

@@ -68,6 +68,11 @@ inline Configuration schema() {
            "momentum)");
   c.choice("interpolation", "stencil", {"stencil", "point"},
            "fluid velocity at the particles: void-fraction stencil (conservative) or the fluid's point value");
+  c.choice("force_sampling", "uniform", {"uniform", "study"},
+           "how each force model samples the fluid: uniform, every model as `interpolation` says; study, "
+           "CFDEMcoupling's per-model switches of the study: Koch-Hill-Ladd as `interpolation` says, the "
+           "pressure-gradient, viscous, lift and virtual-mass forces the values of the cell holding the bead "
+           "(docs/coupling.md \"Sampling per force model\")");
   c.boolean("override_advice", false, "run even where the coupler's time-step advice refuses");
   c.number("runaway_speed_factor", 3.0, "-",
            "a bead faster than this x (fastest fluid + its terminal slip + fastest bead at the start) is a "

@@ -27,9 +27,12 @@ using namespace cfddem;
 /// is the dynamic one: PressureGradient<false> plus Buoyancy for the hydrostatic part (the coupler
 /// checks both at compile time against the fluid's pressure_includes_hydrostatic).
 using Forces = coupling::DuctCavityForces;
+/// The same models sampled per model as the study's CFDEMcoupling switches (force_sampling = study):
+/// the drag as `interpolation` says, the other models the cell holding the bead.
+using StudySampledForces = coupling::DuctCavityStudySampledForces;
 using Smoothing = smoothing::ConstantDiffusion;
-template <class Fluid, class Engine>
-using Coupled = coupling::Coupler<Fluid, Engine, Forces, void_fraction::Divided, Smoothing>;
+template <class Fluid, class Engine, class ForceModels = Forces>
+using Coupled = coupling::Coupler<Fluid, Engine, ForceModels, void_fraction::Divided, Smoothing>;
 
 /// The scene and the lengths the analyses need, in SI.
 struct SceneFacts {
@@ -179,10 +182,11 @@ void configure(Sim& sim, const Configuration& c) {
 
 /// The force models; only the buoyancy has a parameter here, its gravity (the engine's, from the same
 /// configuration value: the coupler refuses the two if they differ).
-inline Forces forces(const Configuration& c) {
+template <class ForceModels = Forces>
+ForceModels forces(const Configuration& c) {
   force::Buoyancy::Params bp;
   bp.gravity = Vec3(0.0, -c.num("gravity"), 0.0);
-  return Forces(force::Buoyancy(bp));
+  return ForceModels(force::Buoyancy(bp));
 }
 
 inline Smoothing::Params smoothing_params(const Configuration& c) {
