@@ -66,6 +66,7 @@
 #include <cfddem/core/types.hpp>
 #include <cfddem/core/validate.hpp>
 #include <cfddem/fluid/boundary.hpp>
+#include <cfddem/fluid/cartesian/cell_gradient.hpp>
 #include <cfddem/fluid/cartesian/piso.hpp>
 #include <cfddem/fluid/cartesian/padded_field.hpp>
 #include <cfddem/fluid/cartesian/void_fraction_rate.hpp>
@@ -456,15 +457,14 @@ class CollocatedPiso {
       if (nbp_[k] < 0) nbp_[k] = static_cast<std::int32_t>(k / 6);
     sf6_.assign(6 * sm, 0);
     sw6_.assign(6 * sm, 0.0);
-    gcs6_.assign(6 * sm, 1.0);
-    gcn6_.assign(6 * sm, 0.0);
+    std::vector<SideKind> pkind(6 * sm, SideKind::zero_gradient);  // p: zero gradient on walls and inlets
     for (std::size_t k = 0; k < 6 * sm; ++k) {
       if (side_[k] == side_wall) continue;
       sf6_[k] = sface_[k];
       sw6_[k] = side_[k] == side_interior && !(k & 1) ? -1.0 : 1.0;  // interior lower side: q is the neighbour
-      if (side_[k] == side_interior) gcs6_[k] = gcn6_[k] = 0.5;
-      if (side_[k] == side_outlet) gcs6_[k] = 0.0;
+      if (side_[k] != side_inlet) pkind[k] = side_[k] == side_interior ? SideKind::interior : SideKind::fixed_zero;
     }
+    grads_.setup(std::move(pkind), nbp_, grid_.cell_size());
     rau_.assign(sm, 0.0);
     wrau_.assign(sm, 0.0);
     erau_.assign(sm, 0.0);
@@ -742,23 +742,7 @@ class CollocatedPiso {
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static) if(par_)
 #endif
-    for (Index q = 0; q < m_; ++q) gauss_gradient_cell(static_cast<std::size_t>(q));
-  }
-  void gauss_gradient_cell(std::size_t sq) noexcept {
-    // branch-free face values p_f = cs p_P + cn p_N: (1/2, 1/2) inside, (1, 0) on walls and
-    // inlets, (0, 0) on outlets; 0.5 pp + 0.5 pn is 0.5 (pp + pn) exactly
-    const double h = grid_.cell_size();
-    const double* p = p_.data();
-    double* g = gradp_.data();
-    const double pp = p[sq];
-    const double* cs = &gcs6_[6 * sq];
-    const double* cn = &gcn6_[6 * sq];
-    const std::int32_t* nq = &nbp_[6 * sq];
-    for (std::size_t ax = 0; ax < 3; ++ax) {
-      const double pf0 = cs[2 * ax] * pp + cn[2 * ax] * p[nq[2 * ax]];
-      const double pf1 = cs[2 * ax + 1] * pp + cn[2 * ax + 1] * p[nq[2 * ax + 1]];
-      g[3 * sq + ax] = (pf1 - pf0) / h;
-    }
+    for (Index q = 0; q < m_; ++q) grads_.gauss(p_.data(), static_cast<std::size_t>(q), gradp_.data());
   }
 
   /// Momentum predictor a_P U_P - sum a_N U_N = b_P - V grad p: red-black Gauss-Seidel over the
@@ -1034,7 +1018,7 @@ class CollocatedPiso {
 #endif
     for (Index q = 0; q < m_; ++q) {
       const auto sq = static_cast<std::size_t>(q);
-      gauss_gradient_cell(sq);
+      grads_.gauss(p_.data(), sq, gradp_.data());
       const double c = rau_[sq] * gp_[sq];
       for (std::size_t d = 0; d < 3; ++d) u[3 * sq + d] = hb[3 * sq + d] - c * g[3 * sq + d];
     }
@@ -1130,23 +1114,7 @@ class CollocatedPiso {
       const auto a = grid_.ijk(cells_[static_cast<std::size_t>(q)]);
       const Index pc = pad(a[0], a[1], a[2]);
       uc_.col(pc) = u_.col(q);
-      const double pp = p_[static_cast<std::size_t>(q)];
-      for (int ax = 0; ax < 3; ++ax) {
-        double gsum = 0.0;
-        int gn = 0;
-        for (int up = 0; up < 2; ++up) {
-          const auto s = static_cast<std::size_t>(6 * q + 2 * ax + up);
-          const double sg = up ? 1.0 : -1.0;
-          if (side_[s] == side_interior) {
-            gsum += sg * (p_[static_cast<std::size_t>(nb_[s])] - pp) / h;
-            ++gn;
-          } else if (side_[s] == side_outlet) {
-            gsum += sg * (0.0 - pp) / (0.5 * h);
-            ++gn;
-          }
-        }
-        gq_(ax, pc) = gn > 0 ? gsum / gn : 0.0;
-      }
+      gq_.col(pc) = grads_.face_difference(p_.data(), static_cast<std::size_t>(q), static_cast<std::size_t>(q));
     }
     fill_ghosts(uc_, true);
     fill_ghosts(gq_, false);
@@ -1198,7 +1166,6 @@ class CollocatedPiso {
   std::vector<std::int32_t> nbp_;                 ///< per cell side: neighbour, or the cell itself
   std::vector<std::int32_t> sf6_;                 ///< per cell side: face (0 for walls)
   std::vector<double> sw6_;                       ///< per cell side: outward sign of the face flux (0 for walls)
-  std::vector<double> gcs6_, gcn6_;               ///< per cell side: Gauss face-value weights of p_P and p_N
   std::vector<std::uint8_t> side_;                ///< per cell side: interior / wall / inlet / outlet
   std::vector<std::int32_t> fo_, fn_;             ///< face owner (lower or boundary cell), neighbour (-1)
   std::vector<std::uint8_t> fa_, fkind_;          ///< face axis; boundary face kind (inlet / outlet)
@@ -1225,6 +1192,7 @@ class CollocatedPiso {
 
   SevenPointMatrix pmat_;
   PressureSolve psolve_;
+  CellGradients grads_;  ///< the Gauss and the queries' gradients of p
 
   /// The query fields (padded, with ghosts), computed lazily (update_cell_fields, query).
   mutable Vec3Field uc_, gq_, vort_, dudt_, lapu_;

@@ -31,6 +31,7 @@
 #include <cfddem/core/types.hpp>
 #include <cfddem/core/validate.hpp>
 #include <cfddem/fluid/boundary.hpp>
+#include <cfddem/fluid/cartesian/cell_gradient.hpp>
 #include <cfddem/fluid/cartesian/convection.hpp>
 #include <cfddem/fluid/cartesian/padded_field.hpp>
 #include <cfddem/fluid/cartesian/velocity_derivatives.hpp>
@@ -574,6 +575,20 @@ class Piso {
     for (const auto& b : outlets_) fixed[static_cast<std::size_t>(cmap_[static_cast<std::size_t>(b.cell)])] = 1;
     psolve_ = PressureSolve(prm_.pressure_solver, PcgMultigrid::Params{});
     psolve_.setup(ijk, pmat_, fixed);
+    // the gradients of p (read from p_, indexed by grid cell): zero gradient on walls and inlets
+    std::vector<SideKind> kinds(static_cast<std::size_t>(6 * m), SideKind::zero_gradient);
+    std::vector<std::int32_t> nb(static_cast<std::size_t>(6 * m));
+    for (Index q = 0; q < m; ++q)
+      for (int s = 0; s < 6; ++s) {
+        const auto a = grid_.ijk(cells_[static_cast<std::size_t>(q)]);
+        const auto k = kind_[static_cast<std::size_t>(s / 2)][static_cast<std::size_t>(cell_face(s / 2, a[0], a[1], a[2], s & 1))];
+        std::array<Index, 3> b = a;
+        b[static_cast<std::size_t>(s / 2)] += s & 1 ? 1 : -1;
+        const auto r = static_cast<std::size_t>(6 * q + s);
+        nb[r] = k == active ? static_cast<std::int32_t>(grid_.index(b[0], b[1], b[2])) : cells_[static_cast<std::size_t>(q)];
+        if (k == active || k == outlet) kinds[r] = k == active ? SideKind::interior : SideKind::fixed_zero;
+      }
+    grads_.setup(std::move(kinds), std::move(nb), grid_.cell_size());
   }
 
   void prepare_pressure_solver() { psolve_.prepare(pmat_); }
@@ -933,8 +948,6 @@ class Piso {
 
   // ---- cell-centred fields for the point queries
   void update_cell_fields(double dt) {
-    const auto n = grid_.counts();
-    const double h = grid_.cell_size();
     std::swap(uc_, uc_old_);
     const Index nc = grid_.size();
 #ifdef _OPENMP
@@ -948,31 +961,13 @@ class Piso {
         const auto fl = static_cast<std::size_t>(cell_face(d, a[0], a[1], a[2], 0));
         const auto fu = static_cast<std::size_t>(cell_face(d, a[0], a[1], a[2], 1));
         uc_(d, pc) = 0.5 * (u_[d][fl] + u_[d][fu]);
-        // pressure gradient from the face differences available on either side
-        double gsum = 0.0;
-        int gn = 0;
-        for (int side = 0; side < 2; ++side) {
-          const auto f = side == 0 ? fl : fu;
-          const auto k = kind_[d][f];
-          std::array<Index, 3> nb = a;
-          nb[static_cast<std::size_t>(d)] += side == 0 ? -1 : 1;
-          if (k == active) {
-            const double pn = p_[static_cast<std::size_t>(grid_.index(nb[0], nb[1], nb[2]))];
-            gsum += (side == 0 ? p_[static_cast<std::size_t>(c)] - pn : pn - p_[static_cast<std::size_t>(c)]) / h;
-            ++gn;
-          } else if (k == outlet) {
-            gsum += (side == 0 ? p_[static_cast<std::size_t>(c)] : -p_[static_cast<std::size_t>(c)]) / (0.5 * h);
-            ++gn;
-          }
-        }
-        gradp_(d, pc) = gn > 0 ? gsum / gn : 0.0;
       }
+      gradp_.col(pc) = grads_.face_difference(p_.data(), static_cast<std::size_t>(cmap_[static_cast<std::size_t>(c)]), static_cast<std::size_t>(c));
     }
     fill_ghosts(uc_, true);
     fill_ghosts(gradp_, false);
     derived_dt_ = dt;
     update_derived_fields();
-    (void)n;
   }
   /// Vorticity, DU/Dt and nu lap U from uc_ (and uc_old_ over the last step's dt), those that
   /// derived_ asks for (velocity_derivatives.hpp).
@@ -1044,6 +1039,7 @@ class Piso {
   std::vector<double> rhs_, pc_;
 
   Vec3Field uc_, uc_old_, gradp_, vort_, dudt_, lapu_;
+  CellGradients grads_;  ///< the queries' gradient of p
   DerivedQueries derived_{};  ///< the derived query fields kept up to date
   double derived_dt_ = 0.0;   ///< the dt of the last update_cell_fields (DU/Dt's time term)
   GhostLayer ghosts_;
