@@ -19,7 +19,9 @@
 ///   diagonal + F_b, no diffusion.
 /// - Momentum predictor: a_P U_P - sum a_N U_N = b_P - V grad p, grad p Gauss linear
 ///   (grad p)_P = (1/V) sum_f p_f S_f, p_f the mean of the two cells, p_P on walls and inlet
-///   (zeroGradient), 0 on the outlet. Solved by red-black Gauss-Seidel to momentum_tol.
+///   (zeroGradient), 0 on the outlet; with gradient_limiter = cell_limited this grad p (predictor
+///   and correctors alike, as OpenFOAM's fvc::grad(p)) is cellLimited (cell_gradient.hpp).
+///   Solved by red-black Gauss-Seidel to momentum_tol.
 /// - n_correctors times (rAU_P = V / a_P fixed within the step; H from the current U):
 ///     HbyA_P = (b_P + sum a_N U_N) / a_P
 ///     phiHbyA_f = interpolate(HbyA)_f . S_f + interpolate(rAU)_f ddtCorr_f
@@ -125,9 +127,14 @@ class CollocatedPiso {
     /// coupling intervals, docs/stability.md), or none (CFDEMcoupling's default)
     VoidFractionRate void_fraction_rate = VoidFractionRate::particle_flux;
     int min_cells_across = 4;       ///< refuse inlets narrower than this many cells
+    /// grad p (momentum equation and queries) and curl U (queries): Gauss linear as is, or OpenFOAM's
+    /// cellLimited Gauss linear with coefficient k in [0, 1] (docs/fluid.md, "Cell-limited gradients")
+    GradientLimiter gradient_limiter = GradientLimiter::none;
+    double limiter_coefficient = 1.0;  ///< cellLimited's k in [0, 1]: 1 strict, 0 no limiting
 
     void validate() const {
       constexpr std::string_view o = "CollocatedPiso::Params";
+      validate_gradient_limiter(o, gradient_limiter, limiter_coefficient);
       require_positive(o, "cell_size", cell_size, "m");
       require_positive(o, "nu", nu, "m^2/s", "the viscosity must be positive");
       require_positive(o, "rho", rho, "kg/m^3");
@@ -464,7 +471,7 @@ class CollocatedPiso {
       sw6_[k] = side_[k] == side_interior && !(k & 1) ? -1.0 : 1.0;  // interior lower side: q is the neighbour
       if (side_[k] != side_inlet) pkind[k] = side_[k] == side_interior ? SideKind::interior : SideKind::fixed_zero;
     }
-    grads_.setup(std::move(pkind), nbp_, grid_.cell_size());
+    grads_.setup(std::move(pkind), nbp_, grid_.cell_size(), prm_.gradient_limiter, prm_.limiter_coefficient);
     rau_.assign(sm, 0.0);
     wrau_.assign(sm, 0.0);
     erau_.assign(sm, 0.0);
@@ -1105,7 +1112,6 @@ class CollocatedPiso {
     return fld;
   }
   void compute_cell_fields() const {
-    const double h = grid_.cell_size();
     const double dt = query_dt_;
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static) if(m_ >= parallel_min_work)
@@ -1119,15 +1125,14 @@ class CollocatedPiso {
     fill_ghosts(uc_, true);
     fill_ghosts(gq_, false);
     if (!derived_.any()) return;  // no query reads them (set_derived_queries)
-    const auto padded = [this](Index i, Index j, Index k) { return pad(i, j, k); };
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static) if(m_ >= parallel_min_work)
 #endif
     for (Index q = 0; q < m_; ++q) {
       const auto a = grid_.ijk(cells_[static_cast<std::size_t>(q)]);
-      const Index pc = pad(a[0], a[1], a[2]);
       // U^old: the previous step's cell value
-      velocity_derivatives_at(a, pc, uc_, u_old_.col(q), h, dt, derived_, padded, vort_, dudt_, lapu_);
+      velocity_derivatives_at(grid_, a, pad(a[0], a[1], a[2]), uc_, u_old_.col(q), dt, derived_, prm_.gradient_limiter,
+                              prm_.limiter_coefficient, vort_, dudt_, lapu_);
     }
     if (derived_.vorticity) fill_ghosts(vort_, false);
     if (derived_.acceleration) fill_ghosts(dudt_, false);

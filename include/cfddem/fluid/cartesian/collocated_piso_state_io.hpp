@@ -24,6 +24,7 @@ inline std::uint64_t CollocatedPiso::config_hash() const {
   const Params& p = prm_;
   h.add(p.nu).add(p.rho).add(p.n_correctors).add(p.pressure_solver).add(p.momentum_max_sweeps).add(p.momentum_tol);
   h.add(p.pressure_tol).add(p.pressure_rel_tol).add(p.openfoam_final_tol).add(p.ddt_corr).add(p.model).add(static_cast<int>(p.void_fraction_rate));
+  if (p.gradient_limiter != GradientLimiter::none) h.add(static_cast<int>(p.gradient_limiter)).add(p.limiter_coefficient);
   return h.value();
 }
 

@@ -88,9 +88,13 @@ class Piso {
     /// coupling intervals, docs/stability.md), or none (CFDEMcoupling's default)
     VoidFractionRate void_fraction_rate = VoidFractionRate::particle_flux;
     int min_cells_across = 4;      ///< refuse inlets narrower than this many cells
+    /// the queries' grad p and curl U as they are, or cellLimited (docs/fluid.md, "Cell-limited gradients")
+    GradientLimiter gradient_limiter = GradientLimiter::none;
+    double limiter_coefficient = 1.0;  ///< cellLimited's k in [0, 1]: 1 strict, 0 no limiting
 
     void validate() const {
       constexpr std::string_view o = "Piso::Params";
+      validate_gradient_limiter(o, gradient_limiter, limiter_coefficient);
       require_positive(o, "cell_size", cell_size, "m");
       require_positive(o, "nu", nu, "m^2/s", "the viscosity must be positive");
       require_positive(o, "rho", rho, "kg/m^3");
@@ -582,13 +586,13 @@ class Piso {
       for (int s = 0; s < 6; ++s) {
         const auto a = grid_.ijk(cells_[static_cast<std::size_t>(q)]);
         const auto k = kind_[static_cast<std::size_t>(s / 2)][static_cast<std::size_t>(cell_face(s / 2, a[0], a[1], a[2], s & 1))];
-        std::array<Index, 3> b = a;
+        auto b = a;
         b[static_cast<std::size_t>(s / 2)] += s & 1 ? 1 : -1;
         const auto r = static_cast<std::size_t>(6 * q + s);
         nb[r] = k == active ? static_cast<std::int32_t>(grid_.index(b[0], b[1], b[2])) : cells_[static_cast<std::size_t>(q)];
         if (k == active || k == outlet) kinds[r] = k == active ? SideKind::interior : SideKind::fixed_zero;
       }
-    grads_.setup(std::move(kinds), std::move(nb), grid_.cell_size());
+    grads_.setup(std::move(kinds), std::move(nb), grid_.cell_size(), prm_.gradient_limiter, prm_.limiter_coefficient);
   }
 
   void prepare_pressure_solver() { psolve_.prepare(pmat_); }
@@ -973,9 +977,8 @@ class Piso {
   /// derived_ asks for (velocity_derivatives.hpp).
   void update_derived_fields() {
     if (!derived_.any()) return;  // no query reads them (set_derived_queries)
-    const double h = grid_.cell_size(), dt = derived_dt_;
+    const double dt = derived_dt_;
     const Index nc = grid_.size();
-    const auto padded = [this](Index i, Index j, Index k) { return pad(i, j, k); };
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static) if(static_cast<Index>(nc) >= parallel_min_work)
 #endif
@@ -983,7 +986,8 @@ class Piso {
       if (!grid_.is_fluid(c)) continue;
       const auto a = grid_.ijk(c);
       const Index pc = pad(a[0], a[1], a[2]);
-      velocity_derivatives_at(a, pc, uc_, uc_old_.col(pc), h, dt, derived_, padded, vort_, dudt_, lapu_);
+      velocity_derivatives_at(grid_, a, pc, uc_, uc_old_.col(pc), dt, derived_, prm_.gradient_limiter, prm_.limiter_coefficient,
+                              vort_, dudt_, lapu_);
     }
     if (derived_.vorticity) fill_ghosts(vort_, false);
     if (derived_.acceleration) fill_ghosts(dudt_, false);

@@ -45,6 +45,7 @@ inline std::uint64_t Piso::config_hash() const {
   const Params& p = prm_;
   h.add(p.nu).add(p.rho).add(p.model).add(p.convection).add(p.wall).add(p.pressure_solver).add(p.n_correctors);
   h.add(p.momentum_max_sweeps).add(p.momentum_tol).add(p.pressure_tol).add(p.pressure_rel_tol).add(static_cast<int>(p.void_fraction_rate));
+  if (p.gradient_limiter != GradientLimiter::none) h.add(static_cast<int>(p.gradient_limiter)).add(p.limiter_coefficient);
   return h.value();
 }
 
