@@ -59,6 +59,10 @@ void usage() {
       "                           OpenFOAM's Gauss upwind of cell-centred U, for comparisons with icoFoam)\n"
       "  --wall quadratic|half    wall closure (default quadratic)\n"
       "  --pressure-solver mg|mic pressure preconditioner (default mg: aggregation multigrid)\n"
+      "  --gradient-limiter none|cell_limited  cell gradients Gauss linear (default) or OpenFOAM's cellLimited;\n"
+      "                           collocated: grad p of the momentum equation and the queries, staggered: the\n"
+      "                           queries only (the flow is the same)\n"
+      "  --limiter-coefficient K  cellLimited's k in [0, 1] (default 1)\n"
       "  --start sudden|exponential  inlet start-up (default sudden)\n"
       "  --inlet developed|uniform   inlet shape (default developed; uniform: plug flow, straight case from rest)\n"
       "  --nu NU                  kinematic viscosity (default 1.0023e-6, the OpenFOAM anchor's)\n"
@@ -150,6 +154,10 @@ int main(int argc, char** argv) {
                                                  : fluid::Convection::upwind;
     p.wall = get("wall", "quadratic") == "half" ? fluid::WallClosure::half_cell : fluid::WallClosure::quadratic;
     p.pressure_solver = get("pressure-solver", "mg") == "mic" ? fluid::PressureSolver::mic : fluid::PressureSolver::multigrid;
+    const std::string lim = get("gradient-limiter", "none");
+    if (lim != "none" && lim != "cell_limited") fail("--gradient-limiter must be none or cell_limited");
+    p.gradient_limiter = lim == "cell_limited" ? fluid::GradientLimiter::cell_limited : fluid::GradientLimiter::none;
+    p.limiter_coefficient = std::atof(get("limiter-coefficient", "1").c_str());
     p.max_courant = std::max(10.0, 10.0 * std::max(courant, start_courant));  // cell Courant peaks near 4 U_avg-based Courant (slot under the block)
     if (collocated && (opt.count("convection") || opt.count("wall")))
       fail("--convection and --wall apply to the staggered arrangement only (collocated: Gauss upwind and the half-cell wall gradient, as icoFoam)");
@@ -282,7 +290,8 @@ int main(int argc, char** argv) {
     std::ostringstream js;
     js.precision(8);
     js << "{\"case\": \"" << kase << "\", \"arrangement\": \"" << arrangement << "\", \"cells_per_dh\": " << n << ", \"re\": " << re
-       << ", \"cells\": " << solver.grid().fluid_count() << ", ";
+       << ", \"cells\": " << solver.grid().fluid_count() << ", \"gradient_limiter\": \"" << lim
+       << "\", \"limiter_coefficient\": " << p.limiter_coefficient << ", ";
     if (straight) js << "\"f_re\": " << f * re << ", \"f_re_first_cell\": " << f_cell * re << ", ";
     else js << "\"f_over_f0\": " << f * re / analysis::square_duct_f_re << ", \"f_over_f0_first_cell\": "
             << f_cell * re / analysis::square_duct_f_re << ", ";
@@ -308,6 +317,8 @@ int main(int argc, char** argv) {
       cp.n_correctors = p.n_correctors;
       cp.pressure_solver = p.pressure_solver;
       cp.max_courant = p.max_courant;
+      cp.gradient_limiter = p.gradient_limiter;
+      cp.limiter_coefficient = p.limiter_coefficient;
       fluid::CollocatedPiso solver(scene, inlet, cp);
       run(solver, t_setup0);
     } else {
