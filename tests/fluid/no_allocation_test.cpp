@@ -26,15 +26,38 @@ using cfddem_test::g_news;
 using namespace cfddem;
 
 TEST_CASE("a PISO step does not allocate", "[fluid][piso][performance]") {
-  for (auto conv : {fluid::Convection::limited_linear, fluid::Convection::linear_upwind, fluid::Convection::collocated_upwind}) {
-    fluid::Piso::Params p;
+  for (auto lim : {fluid::GradientLimiter::none, fluid::GradientLimiter::cell_limited}) {
+    for (auto conv : {fluid::Convection::limited_linear, fluid::Convection::linear_upwind, fluid::Convection::collocated_upwind}) {
+      fluid::Piso::Params p;
+      p.cell_size = 0.02 / 8;
+      p.nu = 1.0023e-6;
+      p.convection = conv;
+      p.gradient_limiter = lim;  // the step computes the (limited) query fields too
+      fluid::Inlet in;
+      in.u_mean = 0.025;
+      fluid::Piso s(geometry::duct_cavity(), in, p);
+      const double dt = 2.0 * p.cell_size / in.u_mean;
+      s.step(dt);  // first step outside the count
+      const long before = g_news.load();
+      Eigen::internal::set_is_malloc_allowed(false);
+      for (int k = 0; k < 5; ++k) s.step(dt);
+      Eigen::internal::set_is_malloc_allowed(true);
+      CHECK(g_news.load() == before);
+      CHECK(s.velocity_at(Vec3(0.0, 0.01, -0.02)).z() > 0.0);
+    }
+  }
+}
+
+TEST_CASE("a collocated PISO step does not allocate", "[fluid][collocated][performance]") {
+  for (auto lim : {fluid::GradientLimiter::none, fluid::GradientLimiter::cell_limited}) {
+    fluid::CollocatedPiso::Params p;
     p.cell_size = 0.02 / 8;
     p.nu = 1.0023e-6;
-    p.convection = conv;
+    p.gradient_limiter = lim;  // the limited Gauss grad p of the predictor and correctors
     fluid::Inlet in;
     in.u_mean = 0.025;
-    fluid::Piso s(geometry::duct_cavity(), in, p);
-    const double dt = 2.0 * p.cell_size / in.u_mean;
+    fluid::CollocatedPiso s(geometry::duct_cavity(), in, p);
+    const double dt = 0.5 * p.cell_size / in.u_mean;
     s.step(dt);  // first step outside the count
     const long before = g_news.load();
     Eigen::internal::set_is_malloc_allowed(false);
@@ -43,21 +66,4 @@ TEST_CASE("a PISO step does not allocate", "[fluid][piso][performance]") {
     CHECK(g_news.load() == before);
     CHECK(s.velocity_at(Vec3(0.0, 0.01, -0.02)).z() > 0.0);
   }
-}
-
-TEST_CASE("a collocated PISO step does not allocate", "[fluid][collocated][performance]") {
-  fluid::CollocatedPiso::Params p;
-  p.cell_size = 0.02 / 8;
-  p.nu = 1.0023e-6;
-  fluid::Inlet in;
-  in.u_mean = 0.025;
-  fluid::CollocatedPiso s(geometry::duct_cavity(), in, p);
-  const double dt = 0.5 * p.cell_size / in.u_mean;
-  s.step(dt);  // first step outside the count
-  const long before = g_news.load();
-  Eigen::internal::set_is_malloc_allowed(false);
-  for (int k = 0; k < 5; ++k) s.step(dt);
-  Eigen::internal::set_is_malloc_allowed(true);
-  CHECK(g_news.load() == before);
-  CHECK(s.velocity_at(Vec3(0.0, 0.01, -0.02)).z() > 0.0);
 }
