@@ -3,9 +3,10 @@
 """duct_cavity --resume (ctest example_duct_cavity_parametric, after check_parametric.py): in a finished
 --run parametric folder, one case loses its summary.json and another's configuration.json is changed;
 a third's configuration.json lacks an entry at its default (as from an older build), a fourth's
-lacks void_fraction_rate (an older build's finite difference, not today's default); the same
-command with --resume (and another thread count, which --resume ignores) must keep the other six
-cases untouched, rerun the three, and write the nine-row table again.
+lacks void_fraction_rate (an older build's finite difference, not today's default), a fifth's lacks
+gradient_limiter (an older build's unlimited gradients, not today's cell_limited); the same command
+with --resume (and another thread count, which --resume ignores) must keep the other five cases
+untouched, rerun the four, and write the nine-row table again.
 Usage: check_resume.py DUCT_CAVITY DIR ARGS...   (ARGS: the first run's arguments after --out DIR)
 """
 import json
@@ -31,13 +32,18 @@ legacy_path = os.path.join(d, "re600_chi2.5", "configuration.json")
 legacy = json.load(open(legacy_path))
 del legacy["void_fraction_rate"]
 json.dump(legacy, open(legacy_path, "w"))
+# a run from before gradient_limiter existed had unlimited gradients, not today's default: rerun
+unlim_path = os.path.join(d, "re1000_chi2.5", "configuration.json")
+unlim = json.load(open(unlim_path))
+del unlim["gradient_limiter"]
+json.dump(unlim, open(unlim_path, "w"))
 args = [a for a in args if not a.startswith("threads=")] + ["threads=1"]
 r = subprocess.run([exe, "--out", d, "--run", "parametric", "--resume"] + args, capture_output=True, text=True)
 errors = []
 if r.returncode != 0:
     errors.append(f"exit code {r.returncode}: {r.stderr[-400:]}")
 kept = [line for line in r.stderr.splitlines() if "(--resume)" in line]
-rerun = {"re800_chi2.0", "re1000_chi1.5", "re600_chi2.5"}
+rerun = {"re800_chi2.0", "re1000_chi1.5", "re600_chi2.5", "re1000_chi2.5"}
 for n in names:
     said = any(f" {n} kept from " in line for line in kept)
     if said == (n in rerun):

@@ -56,9 +56,9 @@ json run_case_any(const Case& cs, const std::optional<BedIn>& bed, const std::st
 
 /// What a run from before an entry existed did, where that differs from the entry's default today:
 /// such a run is the entry at this value (void_fraction_rate: the finite difference was the only
-/// rate; runaway_speed_factor: no runaway check).
+/// rate; runaway_speed_factor: no runaway check; gradient_limiter: the gradients were unlimited).
 const json& legacy_values() {
-  static const json v = {{"void_fraction_rate", "finite_difference"}, {"runaway_speed_factor", 0.0}};
+  static const json v = {{"void_fraction_rate", "finite_difference"}, {"runaway_speed_factor", 0.0}, {"gradient_limiter", "none"}};
   return v;
 }
 

@@ -48,6 +48,12 @@ inline Configuration schema() {
   c.choice("void_fraction_rate", "particle_flux", {"particle_flux", "finite_difference", "none"},
            "d eps/dt in the fluid's continuity: div((1 - eps) U_s), (eps^{n+1} - eps^n) / dt, or none "
            "(CFDEMcoupling's useDDTvoidfraction a, b, off; docs/fluid.md)");
+  c.choice("gradient_limiter", "cell_limited", {"cell_limited", "none"},
+           "cell gradients the force models read (grad p, curl U) and, collocated, the momentum equation's grad p: "
+           "OpenFOAM's cellLimited Gauss linear (the study's gradSchemes) or Gauss linear unlimited (docs/fluid.md, "
+           "\"Cell-limited gradients\")");
+  c.number("limiter_coefficient", 1.0, "-", "cellLimited's k: 1 strict (the study's), 0 no limiting", 0.0, Bound::closed,
+           1.0, Bound::closed);
   c.number("max_courant", 10.0, "-", "fluid Courant guard (face-flux definition, both arrangements)", 0.0, Bound::open,
            1e3);
   // ---- coupling ----

@@ -6,6 +6,7 @@
 
 #include "settings.hpp"
 
+#include <cfddem/fluid/cartesian/cell_gradient.hpp>
 #include <cfddem/fluid/cartesian/void_fraction_rate.hpp>
 #include <cfddem/core/material.hpp>
 #include <cfddem/coupling.hpp>
@@ -150,6 +151,8 @@ typename Fluid::Params fluid_params(const Configuration& c, double dh) {
   p.void_fraction_rate = r == "finite_difference" ? fluid::VoidFractionRate::finite_difference
                          : r == "none"            ? fluid::VoidFractionRate::none
                                                   : fluid::VoidFractionRate::particle_flux;
+  p.gradient_limiter = c.str("gradient_limiter") == "none" ? fluid::GradientLimiter::none : fluid::GradientLimiter::cell_limited;
+  p.limiter_coefficient = c.num("limiter_coefficient");
   return p;
 }
 
