@@ -193,18 +193,19 @@ TEST_CASE("collocated: face-flux divergence below 1e-10 after every step", "[flu
 TEST_CASE("collocated: the fields do not depend on the OpenMP thread count, bit for bit", "[fluid][collocated]") {
   // 8 cells per Dh: 4864 fluid cells, above parallel_min_cells, so the loops of step() are
   // parallel. Model A with eps and Ksl changing every step (every term of the step is non-trivial);
-  // the same 8 steps with 1, 2 and 3 threads (3: uneven static partitions) must give identical p,
-  // phi and U (each value is computed by the same operations on any thread; the reductions are
+  // the same 8 steps with 1, 2 and 3 threads (3: uneven static partitions), with and without the
+  // cellLimited grad p, must give identical p, phi and U (each value is computed by the same operations on any thread; the reductions are
   // maxima). Without OpenMP there is nothing to compare.
 #ifndef _OPENMP
   WARN("built without OpenMP: thread-count independence not tested");
 #else
-  auto run = [](int threads) {
+  auto run = [](int threads, fluid::GradientLimiter lim) {
     const int before = omp_get_max_threads();
     omp_set_num_threads(threads);
     fluid::CollocatedPiso::Params p;
     p.cell_size = 0.02 / 8;
     p.nu = 1.0023e-6;
+    p.gradient_limiter = lim;  // cellLimited: per-cell work on the Gauss grad p, no reduction
     auto in = uniform_inlet(0.0250575);
     in.shape = fluid::InletShape::fully_developed_duct;
     in.start = fluid::StartUp::sudden;
@@ -231,14 +232,16 @@ TEST_CASE("collocated: the fields do not depend on the OpenMP thread count, bit 
     omp_set_num_threads(before);
     return out;
   };
-  const auto one = run(1);
-  for (int threads : {2, 3}) {
-    const auto many = run(threads);
-    REQUIRE(many.size() == one.size());
-    std::size_t differ = 0;
-    for (std::size_t i = 0; i < one.size(); ++i) differ += many[i] != one[i] ? 1 : 0;
-    INFO(threads << " threads");
-    CHECK(differ == 0);
+  for (auto lim : {fluid::GradientLimiter::none, fluid::GradientLimiter::cell_limited}) {
+    const auto one = run(1, lim);
+    for (int threads : {2, 3}) {
+      const auto many = run(threads, lim);
+      REQUIRE(many.size() == one.size());
+      std::size_t differ = 0;
+      for (std::size_t i = 0; i < one.size(); ++i) differ += many[i] != one[i] ? 1 : 0;
+      INFO(threads << " threads, limiter " << int(lim));
+      CHECK(differ == 0);
+    }
   }
 #endif
 }
