@@ -19,7 +19,9 @@
 ///   diagonal + F_b, no diffusion.
 /// - Momentum predictor: a_P U_P - sum a_N U_N = b_P - V grad p, grad p Gauss linear
 ///   (grad p)_P = (1/V) sum_f p_f S_f, p_f the mean of the two cells, p_P on walls and inlet
-///   (zeroGradient), 0 on the outlet. Solved by red-black Gauss-Seidel to momentum_tol.
+///   (zeroGradient), 0 on the outlet; with gradient_limiter = cell_limited this grad p (predictor
+///   and correctors alike, as OpenFOAM's fvc::grad(p)) is cellLimited (cell_gradient.hpp).
+///   Solved by red-black Gauss-Seidel to momentum_tol.
 /// - n_correctors times (rAU_P = V / a_P fixed within the step; H from the current U):
 ///     HbyA_P = (b_P + sum a_N U_N) / a_P
 ///     phiHbyA_f = interpolate(HbyA)_f . S_f + interpolate(rAU)_f ddtCorr_f
@@ -66,6 +68,7 @@
 #include <cfddem/core/types.hpp>
 #include <cfddem/core/validate.hpp>
 #include <cfddem/fluid/boundary.hpp>
+#include <cfddem/fluid/cartesian/cell_gradient.hpp>
 #include <cfddem/fluid/cartesian/piso.hpp>
 #include <cfddem/fluid/cartesian/padded_field.hpp>
 #include <cfddem/fluid/cartesian/void_fraction_rate.hpp>
@@ -124,9 +127,14 @@ class CollocatedPiso {
     /// coupling intervals, docs/stability.md), or none (CFDEMcoupling's default)
     VoidFractionRate void_fraction_rate = VoidFractionRate::particle_flux;
     int min_cells_across = 4;       ///< refuse inlets narrower than this many cells
+    /// grad p (momentum equation and queries) and curl U (queries): Gauss linear as is, or OpenFOAM's
+    /// cellLimited Gauss linear with coefficient k in [0, 1] (docs/fluid.md, "Cell-limited gradients")
+    GradientLimiter gradient_limiter = GradientLimiter::none;
+    double limiter_coefficient = 1.0;  ///< cellLimited's k in [0, 1]: 1 strict, 0 no limiting
 
     void validate() const {
       constexpr std::string_view o = "CollocatedPiso::Params";
+      validate_gradient_limiter(o, gradient_limiter, limiter_coefficient);
       require_positive(o, "cell_size", cell_size, "m");
       require_positive(o, "nu", nu, "m^2/s", "the viscosity must be positive");
       require_positive(o, "rho", rho, "kg/m^3");
@@ -456,15 +464,14 @@ class CollocatedPiso {
       if (nbp_[k] < 0) nbp_[k] = static_cast<std::int32_t>(k / 6);
     sf6_.assign(6 * sm, 0);
     sw6_.assign(6 * sm, 0.0);
-    gcs6_.assign(6 * sm, 1.0);
-    gcn6_.assign(6 * sm, 0.0);
+    std::vector<SideKind> pkind(6 * sm, SideKind::zero_gradient);  // p: zero gradient on walls and inlets
     for (std::size_t k = 0; k < 6 * sm; ++k) {
       if (side_[k] == side_wall) continue;
       sf6_[k] = sface_[k];
       sw6_[k] = side_[k] == side_interior && !(k & 1) ? -1.0 : 1.0;  // interior lower side: q is the neighbour
-      if (side_[k] == side_interior) gcs6_[k] = gcn6_[k] = 0.5;
-      if (side_[k] == side_outlet) gcs6_[k] = 0.0;
+      if (side_[k] != side_inlet) pkind[k] = side_[k] == side_interior ? SideKind::interior : SideKind::fixed_zero;
     }
+    grads_.setup(std::move(pkind), nbp_, grid_.cell_size(), prm_.gradient_limiter, prm_.limiter_coefficient);
     rau_.assign(sm, 0.0);
     wrau_.assign(sm, 0.0);
     erau_.assign(sm, 0.0);
@@ -742,23 +749,7 @@ class CollocatedPiso {
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static) if(par_)
 #endif
-    for (Index q = 0; q < m_; ++q) gauss_gradient_cell(static_cast<std::size_t>(q));
-  }
-  void gauss_gradient_cell(std::size_t sq) noexcept {
-    // branch-free face values p_f = cs p_P + cn p_N: (1/2, 1/2) inside, (1, 0) on walls and
-    // inlets, (0, 0) on outlets; 0.5 pp + 0.5 pn is 0.5 (pp + pn) exactly
-    const double h = grid_.cell_size();
-    const double* p = p_.data();
-    double* g = gradp_.data();
-    const double pp = p[sq];
-    const double* cs = &gcs6_[6 * sq];
-    const double* cn = &gcn6_[6 * sq];
-    const std::int32_t* nq = &nbp_[6 * sq];
-    for (std::size_t ax = 0; ax < 3; ++ax) {
-      const double pf0 = cs[2 * ax] * pp + cn[2 * ax] * p[nq[2 * ax]];
-      const double pf1 = cs[2 * ax + 1] * pp + cn[2 * ax + 1] * p[nq[2 * ax + 1]];
-      g[3 * sq + ax] = (pf1 - pf0) / h;
-    }
+    for (Index q = 0; q < m_; ++q) grads_.gauss(p_.data(), static_cast<std::size_t>(q), gradp_.data());
   }
 
   /// Momentum predictor a_P U_P - sum a_N U_N = b_P - V grad p: red-black Gauss-Seidel over the
@@ -1034,7 +1025,7 @@ class CollocatedPiso {
 #endif
     for (Index q = 0; q < m_; ++q) {
       const auto sq = static_cast<std::size_t>(q);
-      gauss_gradient_cell(sq);
+      grads_.gauss(p_.data(), sq, gradp_.data());
       const double c = rau_[sq] * gp_[sq];
       for (std::size_t d = 0; d < 3; ++d) u[3 * sq + d] = hb[3 * sq + d] - c * g[3 * sq + d];
     }
@@ -1121,7 +1112,6 @@ class CollocatedPiso {
     return fld;
   }
   void compute_cell_fields() const {
-    const double h = grid_.cell_size();
     const double dt = query_dt_;
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static) if(m_ >= parallel_min_work)
@@ -1130,36 +1120,19 @@ class CollocatedPiso {
       const auto a = grid_.ijk(cells_[static_cast<std::size_t>(q)]);
       const Index pc = pad(a[0], a[1], a[2]);
       uc_.col(pc) = u_.col(q);
-      const double pp = p_[static_cast<std::size_t>(q)];
-      for (int ax = 0; ax < 3; ++ax) {
-        double gsum = 0.0;
-        int gn = 0;
-        for (int up = 0; up < 2; ++up) {
-          const auto s = static_cast<std::size_t>(6 * q + 2 * ax + up);
-          const double sg = up ? 1.0 : -1.0;
-          if (side_[s] == side_interior) {
-            gsum += sg * (p_[static_cast<std::size_t>(nb_[s])] - pp) / h;
-            ++gn;
-          } else if (side_[s] == side_outlet) {
-            gsum += sg * (0.0 - pp) / (0.5 * h);
-            ++gn;
-          }
-        }
-        gq_(ax, pc) = gn > 0 ? gsum / gn : 0.0;
-      }
+      gq_.col(pc) = grads_.face_difference(p_.data(), static_cast<std::size_t>(q), static_cast<std::size_t>(q));
     }
     fill_ghosts(uc_, true);
     fill_ghosts(gq_, false);
     if (!derived_.any()) return;  // no query reads them (set_derived_queries)
-    const auto padded = [this](Index i, Index j, Index k) { return pad(i, j, k); };
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static) if(m_ >= parallel_min_work)
 #endif
     for (Index q = 0; q < m_; ++q) {
       const auto a = grid_.ijk(cells_[static_cast<std::size_t>(q)]);
-      const Index pc = pad(a[0], a[1], a[2]);
       // U^old: the previous step's cell value
-      velocity_derivatives_at(a, pc, uc_, u_old_.col(q), h, dt, derived_, padded, vort_, dudt_, lapu_);
+      velocity_derivatives_at(grid_, a, pad(a[0], a[1], a[2]), uc_, u_old_.col(q), dt, derived_, prm_.gradient_limiter,
+                              prm_.limiter_coefficient, vort_, dudt_, lapu_);
     }
     if (derived_.vorticity) fill_ghosts(vort_, false);
     if (derived_.acceleration) fill_ghosts(dudt_, false);
@@ -1198,7 +1171,6 @@ class CollocatedPiso {
   std::vector<std::int32_t> nbp_;                 ///< per cell side: neighbour, or the cell itself
   std::vector<std::int32_t> sf6_;                 ///< per cell side: face (0 for walls)
   std::vector<double> sw6_;                       ///< per cell side: outward sign of the face flux (0 for walls)
-  std::vector<double> gcs6_, gcn6_;               ///< per cell side: Gauss face-value weights of p_P and p_N
   std::vector<std::uint8_t> side_;                ///< per cell side: interior / wall / inlet / outlet
   std::vector<std::int32_t> fo_, fn_;             ///< face owner (lower or boundary cell), neighbour (-1)
   std::vector<std::uint8_t> fa_, fkind_;          ///< face axis; boundary face kind (inlet / outlet)
@@ -1225,6 +1197,7 @@ class CollocatedPiso {
 
   SevenPointMatrix pmat_;
   PressureSolve psolve_;
+  CellGradients grads_;  ///< the Gauss and the queries' gradients of p
 
   /// The query fields (padded, with ghosts), computed lazily (update_cell_fields, query).
   mutable Vec3Field uc_, gq_, vort_, dudt_, lapu_;
