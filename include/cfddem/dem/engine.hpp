@@ -451,6 +451,8 @@ class Engine {
     }
     if (split_threads_ != nt || split_rebuild_ != rebuilds_ || row_split_.empty() || row_split_.back() != n)
       balance_rows_(nt);
+    else if (far_end_.size() != static_cast<std::size_t>(nt))  // a split read from a checkpoint
+      far_ends_(nt);
   }
 
   /// Splits the contact rows into @p nt runs of about equal estimated work (neighbor/row_balance.hpp).
@@ -458,6 +460,10 @@ class Engine {
     split_threads_ = nt;
     split_rebuild_ = rebuilds_;
     balance_rows(p_, list_, wall_list_, walls_, list_valid_, nt, split_cost_, row_split_);
+    far_ends_(nt);
+  }
+  /// far_end_ for the current list and row_split_ (after a balance, or a split read from a checkpoint).
+  void far_ends_(int nt) {
     far_end_.assign(static_cast<std::size_t>(nt), p_.size());  // (a stale list: the whole range)
     if (!list_valid_ || list_.size() != p_.size()) return;
     const Index* off = list_.offsets().data();

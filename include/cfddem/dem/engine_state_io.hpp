@@ -227,6 +227,7 @@ void Engine<Contact, Rolling>::load_state(checkpoint::Reader& r) {
     row_cap_ = std::max(row_cap_, static_cast<std::size_t>(longest));
   }
   row_split_ = std::move(row_split);
+  far_end_.clear();  // recomputed from the rebuilt list and this split before the next force loop
   split_threads_ = split_threads;
   split_rebuild_ = split_current ? rebuilds_ : -1;
   // Written with resting beads, read with sleep off: they all wake, their held contacts continuing.
