@@ -9,6 +9,10 @@ if(nlohmann_json_FOUND)
   add_executable(duct_cavity_parts duct_cavity_parts.cpp)
   cfddem_target(duct_cavity_parts)
   target_link_libraries(duct_cavity_parts PRIVATE nlohmann_json::nlohmann_json)
+  if(TARGET cfddem::liggghts)  # --liggghts: the DEM anchor in the same run
+    target_link_libraries(duct_cavity_parts PRIVATE cfddem::liggghts)
+    target_compile_definitions(duct_cavity_parts PRIVATE CFDDEM_PARTS_LIGGGHTS=1)
+  endif()
 endif()
 # Cost of the coupler's breakdown checks against the coupled step (docs/stability.md).
 add_executable(checks_cost_bench checks_cost_bench.cpp)

@@ -8,8 +8,13 @@
 //   coupled        the duct_cavity composition, N coupling steps from the bed (sudden start), with
 //                  Coupler::timings() per part
 // for each thread count given. Prints a table and one JSON line per row on stdout.
+// With --liggghts (built with cfddem::liggghts), the DEM anchor in the same invocation: the same bed,
+// scene and steps through dem::Engine with LIGGGHTS' contact treatment (contact_law=liggghts) on each
+// thread count and through dem::Liggghts (LIGGGHTS 3.8, one rank), with the study's parametric contact
+// settings (e = 0.69: LIGGGHTS accepts no e <= 0.05, the validation configuration's value).
+// bench/coupling/duct_cavity_parts_anchors.sh adds the fluid anchor (OpenFOAM icoFoam).
 //
-// Usage: duct_cavity_parts --bed FILE [--steps N=20] [--threads 1,2] [key=value ...]
+// Usage: duct_cavity_parts --bed FILE [--steps N=20] [--threads 1,2] [--liggghts] [key=value ...]
 //        (key=value: any duct_cavity configuration entry, e.g. fluid=staggered smoothing=false)
 #include "../../examples/duct_cavity/setup.hpp"
 
@@ -17,6 +22,9 @@
 #include <cfddem/fluid/cartesian/piso.hpp>
 #include <cfddem/io/omp_wait.hpp>
 #include <cfddem/io/particles_csv.hpp>
+#ifdef CFDDEM_PARTS_LIGGGHTS
+#include <cfddem/dem/liggghts.hpp>
+#endif
 
 #include <algorithm>
 #include <chrono>
@@ -37,7 +45,8 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 
 using Engine = dem::Engine<dem::contact::HertzMindlin, dem::rolling::Cdt>;
 
-void load(Engine& e, const io::ParticleTable& t, const geometry::Scene& scene) {
+template <class E>
+void load(E& e, const io::ParticleTable& t, const geometry::Scene& scene) {
   Vec3Field x(3, t.size());
   ScalarField r(t.size());
   Index k = 0;
@@ -169,6 +178,51 @@ void run(const Configuration& c, const io::ParticleTable& bed, int steps, int th
   model_costs(sim, total);
 }
 
+
+/// The DEM anchor (--liggghts): the DEM alone on the same bed and scene, the parametric contact
+/// settings, N x interval steps after one warm-up interval, through dem::Engine with LIGGGHTS'
+/// contact treatment on each thread count and through dem::Liggghts on one rank.
+void dem_anchor(const Configuration& base, const io::ParticleTable& bed, int steps, const std::vector<int>& threads) {
+  Configuration c = base;
+  apply_parametric_contact(c);
+  const SceneFacts s = scene_facts(c);
+  const int interval = c.int_value("coupling_interval");
+  auto timed = [&](auto& e) {
+    load(e, bed, s.scene);
+    e.step(interval);  // lists built, first sort done
+    const auto t0 = Clock::now();
+    for (int k = 0; k < steps; ++k) e.step(interval);
+    return std::pair{since(t0) / steps, static_cast<double>(e.particle_count())};
+  };
+  std::printf("# DEM anchor: the same bed and scene, the parametric contact settings (e 0.69, mu 0.4, mu_r 1.0 / 0.7), "
+              "%d x %d steps\n", steps, interval);
+  double engine_one = 0.0;
+  for (int th : threads) {
+#ifdef _OPENMP
+    omp_set_num_threads(th);
+#endif
+    Engine e(s.scene, materials(c), engine_params(c), dem::contact::HertzMindlin::Params::liggghts());
+    const auto [t, n] = timed(e);
+    if (th == 1) engine_one = t;
+    std::printf("dem anchor  dem::Engine (LIGGGHTS' contact treatment) %d thread(s): %9.4f s per coupling step, %9.3g "
+                "particle-steps/s\n", th, t, n * interval / t);
+    std::printf("{\"anchor\": \"dem::Engine\", \"threads\": %d, \"seconds_per_coupling_step\": %.5f, "
+                "\"particle_steps_per_s\": %.4g}\n", th, t, n * interval / t);
+  }
+#ifdef CFDDEM_PARTS_LIGGGHTS
+  dem::Liggghts<dem::rolling::Cdt> lg(s.scene, materials(c), engine_params(c));
+  const auto [t, n] = timed(lg);
+  std::printf("dem anchor  dem::Liggghts (LIGGGHTS 3.8) 1 rank:                %9.4f s per coupling step, %9.3g "
+              "particle-steps/s%s\n", t, n * interval / t,
+              engine_one > 0.0 ? (", " + std::to_string(t / engine_one) + "x dem::Engine on 1 thread").c_str() : "");
+  std::printf("{\"anchor\": \"dem::Liggghts\", \"ranks\": 1, \"seconds_per_coupling_step\": %.5f, "
+              "\"particle_steps_per_s\": %.4g}\n", t, n * interval / t);
+#else
+  std::printf("# dem::Liggghts: not built (needs libliggghts-dev and MPI: the CMake target cfddem::liggghts)\n");
+#endif
+  std::fflush(stdout);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -177,6 +231,7 @@ int main(int argc, char** argv) {
     std::string bed;
     int steps = 20;
     std::vector<int> threads{1, 2};
+    bool anchor = false;
     Configuration c = schema();
     for (int a = 1; a < argc; ++a) {
       const std::string arg = argv[a];
@@ -185,6 +240,7 @@ int main(int argc, char** argv) {
         return argv[++a];
       };
       if (arg == "--bed") bed = value();
+      else if (arg == "--liggghts") anchor = true;
       else if (arg == "--steps") steps = std::stoi(value());
       else if (arg == "--threads") {
         threads.clear();
@@ -203,6 +259,7 @@ int main(int argc, char** argv) {
       if (c.str("fluid") == "collocated") run<fluid::CollocatedPiso>(c, t, steps, th);
       else run<fluid::Piso>(c, t, steps, th);
     }
+    if (anchor) dem_anchor(c, t, steps, threads);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "duct_cavity_parts: %s\n", e.what());
