@@ -3,7 +3,9 @@
 """Stress sweeps and the stability map of the four-way coupled duct cavity (docs/stability.md,
 "Stress sweeps and the stability map").
 
-  stability_map.py DUCT_CAVITY OUTDIR [--quick] [--only SERIES,...] [--max-time T]
+  stability_map.py DUCT_CAVITY OUTDIR [--quick] [--only SERIES,...] [--max-time T] [--fluid F]
+
+(--fluid collocated, the default, or staggered: the fluid arrangement of every run.)
 
 Every run is duct_cavity on the reduced scene of the example tests: the 1,554-bead lattice bed of
 examples/duct_cavity/make_test_bed.py (flank behind the block), 6 cells per Dh, the sudden start (the
@@ -154,7 +156,7 @@ def classify(d, rc, stderr):
     return "stable", f"max bead speed {vmax:.3g} m/s, momentum ok, floored {100 * floored:.2g} % of the bead volume"
 
 
-def run(exe, out, idx, spec, max_time):
+def run(exe, out, idx, spec, max_time, fluid):
     name, label, overrides, diameter = spec
     d = os.path.join(out, f"run{idx:02d}")
     shutil.rmtree(d, ignore_errors=True)
@@ -167,7 +169,7 @@ def run(exe, out, idx, spec, max_time):
     kv = dict(o.split("=", 1) for o in overrides)
     t_c = float(kv.get("dt_dem", 4.3e-6)) * int(kv.get("coupling_interval", 1000))
     max_time = min(max_time, 3000 * t_c)
-    base = ["cells_per_dh=6", "start=sudden", "smoothing=true", "threads=1", "output_interval=0",
+    base = [f"fluid={fluid}", "cells_per_dh=6", "start=sudden", "smoothing=true", "threads=1", "output_interval=0",
             "override_advice=true", f"max_time={max_time:.6g}"]
     if "max_time" in kv:
         max_time = min(max_time, float(kv["max_time"]))
@@ -248,11 +250,15 @@ def main():
     quick = "--quick" in a
     max_time = float(a[a.index("--max-time") + 1]) if "--max-time" in a else (0.15 if quick else 0.6)
     only = a[a.index("--only") + 1].split(",") if "--only" in a else None
+    fluid = a[a.index("--fluid") + 1] if "--fluid" in a else "collocated"
+    if fluid not in ("collocated", "staggered"):
+        print(f"stability_map: --fluid {fluid}: expected collocated or staggered")
+        sys.exit(2)
     os.makedirs(out, exist_ok=True)
     specs = [s for s in series(quick) if only is None or s[0] in only]
     rows = []
     for i, spec in enumerate(specs):
-        r = run(exe, out, i, spec, max_time)
+        r = run(exe, out, i, spec, max_time, fluid)
         rows.append(r)
         print(f"stability_map {i + 1:2d}/{len(specs)} {r['case']:<34} {r['outcome']:<9} advice {r['advice']:<6} "
               f"{r['wall_s']:7.1f} s  {r['detail'][:90]}", flush=True)
@@ -275,7 +281,7 @@ def main():
             f.write(f"| {r['case']} | {r['physical_time_s']} | {r['tc_over_tau_p']} | {r['outcome']} | {r['advice']} | "
                     f"{r['advice_rows']} | {r['detail']} | {r['wall_s']} |\n")
     if not quick and shutil.which("gnuplot"):
-        scene = "duct cavity, 1,554 beads, 6 cells/Dh, sudden start"
+        scene = f"duct cavity, 1,554 beads, 6 cells/Dh, sudden start, {fluid}"
         if any(r["series"] == "interval_chi" for r in rows):
             plot(out, rows, "stability_map", f"Particle-flux d eps/dt (default): {scene}",
                  {"interval_chi": (lambda c: c, None), "smoothing_off": (lambda c: 0.8 * c, "'2.5, no smoothing' 2.0")})
