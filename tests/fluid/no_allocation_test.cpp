@@ -25,6 +25,21 @@ using cfddem_test::g_news;
 
 using namespace cfddem;
 
+namespace {
+/// Five steps of @p s after a first one make no heap allocation (operator new nor Eigen), and the
+/// flow is under way (the duct's downstream velocity is positive).
+template <class Solver>
+void check_steps_do_not_allocate(Solver& s, double dt) {
+  s.step(dt);  // first step outside the count
+  const long before = g_news.load();
+  Eigen::internal::set_is_malloc_allowed(false);
+  for (int k = 0; k < 5; ++k) s.step(dt);
+  Eigen::internal::set_is_malloc_allowed(true);
+  CHECK(g_news.load() == before);
+  CHECK(s.velocity_at(Vec3(0.0, 0.01, -0.02)).z() > 0.0);
+}
+}  // namespace
+
 TEST_CASE("a PISO step does not allocate", "[fluid][piso][performance]") {
   for (auto lim : {fluid::GradientLimiter::none, fluid::GradientLimiter::cell_limited}) {
     for (auto conv : {fluid::Convection::limited_linear, fluid::Convection::linear_upwind, fluid::Convection::collocated_upwind}) {
@@ -36,14 +51,7 @@ TEST_CASE("a PISO step does not allocate", "[fluid][piso][performance]") {
       fluid::Inlet in;
       in.u_mean = 0.025;
       fluid::Piso s(geometry::duct_cavity(), in, p);
-      const double dt = 2.0 * p.cell_size / in.u_mean;
-      s.step(dt);  // first step outside the count
-      const long before = g_news.load();
-      Eigen::internal::set_is_malloc_allowed(false);
-      for (int k = 0; k < 5; ++k) s.step(dt);
-      Eigen::internal::set_is_malloc_allowed(true);
-      CHECK(g_news.load() == before);
-      CHECK(s.velocity_at(Vec3(0.0, 0.01, -0.02)).z() > 0.0);
+      check_steps_do_not_allocate(s, 2.0 * p.cell_size / in.u_mean);
     }
   }
 }
@@ -57,13 +65,6 @@ TEST_CASE("a collocated PISO step does not allocate", "[fluid][collocated][perfo
     fluid::Inlet in;
     in.u_mean = 0.025;
     fluid::CollocatedPiso s(geometry::duct_cavity(), in, p);
-    const double dt = 0.5 * p.cell_size / in.u_mean;
-    s.step(dt);  // first step outside the count
-    const long before = g_news.load();
-    Eigen::internal::set_is_malloc_allowed(false);
-    for (int k = 0; k < 5; ++k) s.step(dt);
-    Eigen::internal::set_is_malloc_allowed(true);
-    CHECK(g_news.load() == before);
-    CHECK(s.velocity_at(Vec3(0.0, 0.01, -0.02)).z() > 0.0);
+    check_steps_do_not_allocate(s, 0.5 * p.cell_size / in.u_mean);
   }
 }
